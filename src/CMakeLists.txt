@@ -1,0 +1,8 @@
+# Each folder of src/ adds its own translation units to the one library target.
+target_sources(hrom PRIVATE
+  core/instantiate.cpp)
+foreach(sub io collocation)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

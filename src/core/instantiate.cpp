@@ -1,0 +1,1 @@
+// Explicit double instantiations of the HROM core templates are added here.

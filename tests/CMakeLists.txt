@@ -1,0 +1,21 @@
+find_package(Catch2 REQUIRED)
+include(Catch)
+
+# One Catch2 main, compiled once and shared by every test program.
+add_library(hrom_test_main OBJECT main.cpp)
+target_link_libraries(hrom_test_main PUBLIC Catch2::Catch2)
+
+# hrom_add_test(<name> <sources...>): one test program per subsystem, each
+# Catch2 TEST_CASE registered with CTest under its own name.
+function(hrom_add_test name)
+  add_executable(${name} ${ARGN} $<TARGET_OBJECTS:hrom_test_main>)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(${name} PRIVATE hrom::hrom Catch2::Catch2 hrom_warnings)
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(sub core collocation gait sim io e2e)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
