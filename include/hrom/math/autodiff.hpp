@@ -3,6 +3,7 @@
 /// templated function serve both double and AD: `value(s)` strips derivatives
 /// (for branches, which must not depend on derivative parts) and `seed()` builds
 /// AD vectors whose derivative directions are the unit vectors.
+#include <Eigen/Core>  // before the AutoDiff module, which does not include it itself
 #include <unsupported/Eigen/AutoDiff>
 
 #include "hrom/math/types.hpp"

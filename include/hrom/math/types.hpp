@@ -2,7 +2,7 @@
 /// Short names for the fixed-size Eigen types used throughout hrom, templated on
 /// the scalar so the same code runs with double and with automatic-differentiation
 /// scalars.
-#include <Eigen/Core>
+#include <Eigen/Dense>  // cross products (Geometry) and 3x3 inverses (LU) too
 
 namespace hrom {
 

@@ -1,0 +1,107 @@
+#pragma once
+/// Equations of motion of the HROM, x_dot = f(x, u_L, T) (paper eq. manipulator eq,
+/// read through NOTES 2): with massless legs the Euler-Lagrange equations in
+/// v = (p_W_dot, w_B) are the Newton-Euler equations of one rigid body,
+///   m p_ddot = m g + sum_i f_gi + R_WB f_thrust_B                       (world axes)
+///   I w_dot  = -w x (I w) + sum_i r_i x (R_WB^T f_gi) + m_thrust_B     (body axes)
+/// (sum_i r_i x R^T f_gi is B_gi^T u_gi), Phi_dot = E(Phi)^-1 w_B, and each leg
+/// joint is a double integrator, q_L_ddot = u_L (paper eq. joint-inputs).
+#include <array>
+
+#include "hrom/core/ground.hpp"
+#include "hrom/core/kinematics.hpp"
+#include "hrom/core/model.hpp"
+#include "hrom/core/rotations.hpp"
+#include "hrom/core/state.hpp"
+#include "hrom/core/thrusters.hpp"
+
+namespace hrom {
+
+/// What one evaluation of the dynamics computed on the way, for logging and tests.
+template <class S> struct DynamicsDataTpl {
+  std::array<FootKinematics<S>, 4> feet;
+  std::array<FootContact<S>, 4> contacts;
+  Vec6<S> thrust_wrench_B = Vec6<S>::Zero();  ///< (f_B, m_B) of the EDFs at the CoM
+  Mat3<S> R_WB = Mat3<S>::Identity();
+};
+using DynamicsData = DynamicsDataTpl<double>;
+
+/// Rigid-body accelerations for an external force f_W [N, world, gravity excluded]
+/// and torque m_B [N m, body axes] at the CoM: returns (p_ddot_W, w_dot_B).
+template <class S>
+void rigid_body_acceleration(const ModelTpl<S>& model, const Vec3<S>& w_B, const Vec3<S>& f_W,
+                             const Vec3<S>& m_B, Vec3<S>& p_ddot_W, Vec3<S>& w_dot_B) {
+  p_ddot_W = model.gravity_W + f_W / model.mass;
+  w_dot_B = model.inertia_inv_B() * (m_B - w_B.cross(model.inertia_B() * w_B));
+}
+
+/// x_dot (36) for state x (36), joint accelerations u_L (12) and EDF forces T (4) [N].
+/// Works for any scalar S (double, AutoDiffScalar); `data`, when given, receives
+/// the feet, ground forces and thrust wrench of this evaluation.
+template <class S>
+void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<S>& u_L,
+              const ThrustVec<S>& T, StateVec<S>& xdot, DynamicsDataTpl<S>* data = nullptr) {
+  const EulerTrig<S> trig(euler(x));
+  const Mat3<S> R = trig.rotation();
+  const Vec3<S> p = pos(x), v = vel(x), w = omega(x);
+
+  Vec3<S> f_W = Vec3<S>::Zero();  // external force, world axes
+  Vec3<S> m_B = Vec3<S>::Zero();  // external torque about the CoM, body axes
+  for (int i = 0; i < kNumLegs; ++i) {
+    const FootKinematics<S> foot =
+        foot_kinematics<S>(model, i, p, R, v, w, leg(x, i), leg_dot(x, i));
+    const FootContact<S> c = ground_force(model.ground, model.terrain, foot.p_W, foot.v_W);
+    if (c.in_contact) {
+      f_W += c.force_W;
+      m_B += foot.r_B.cross(R.transpose() * c.force_W);
+    }
+    if (data) {
+      data->feet[i] = foot;
+      data->contacts[i] = c;
+    }
+  }
+  const Vec6<S> wrench = thrust_wrench(model.thrusters, T);
+  f_W += R * wrench.template head<3>();
+  m_B += wrench.template tail<3>();
+
+  Vec3<S> p_ddot, w_dot;
+  rigid_body_acceleration(model, w, f_W, m_B, p_ddot, w_dot);
+
+  pos(xdot) = v;
+  euler(xdot) = trig.euler_rates(w);
+  legs(xdot) = legs_dot(x);
+  vel(xdot) = p_ddot;
+  omega(xdot) = w_dot;
+  legs_dot(xdot) = u_L;
+  if (data) {
+    data->thrust_wrench_B = wrench;
+    data->R_WB = R;
+  }
+}
+
+/// The HROM as a generic dynamics functor, x_dot = f(x, u, t) with
+/// u = (u_L (12), T (4)): the interface the integrators and the collocation use.
+struct HromDynamics {
+  static constexpr int nx = StateLayout::nx;
+  static constexpr int nu = StateLayout::nu_legs + StateLayout::n_thrusters;
+  Model model;
+
+  template <class S>
+  void operator()(const Eigen::Matrix<S, nx, 1>& x, const Eigen::Matrix<S, nu, 1>& u, const S& /*t*/,
+                  Eigen::Matrix<S, nx, 1>& xdot) const {
+    if constexpr (std::is_same_v<S, double>) {
+      dynamics<double>(model, x, u.template head<12>(), u.template tail<4>(), xdot);
+    } else {
+      const ModelTpl<S> m = model.template cast<S>();
+      dynamics<S>(m, x, u.template head<12>(), u.template tail<4>(), xdot);
+    }
+  }
+};
+
+}  // namespace hrom
+
+namespace hrom {
+// Compiled once in src/core/instantiate.cpp.
+extern template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
+                                      const ThrustVec<double>&, StateVec<double>&, DynamicsData*);
+}  // namespace hrom

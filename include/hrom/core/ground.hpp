@@ -1,0 +1,74 @@
+#pragma once
+/// Compliant ground with Stribeck friction (paper eq. ground-model, NOTES 6).
+///
+/// With z the foot's height above the surface under it (z < 0: penetration):
+///   u_z = max(0, -k z - d z_dot)                       when z < 0, else 0
+///   u_t = -s(v_t) u_z sgn_eps(v_t) - mu_v v_t           for t = x and y separately
+///   s(v) = mu_c - (mu_c - mu_s) exp(-v^2 / v_s^2),      s(0) = mu_s, s(inf) = mu_c
+/// sgn_eps(v) = tanh(v / eps) is the smooth sign; eps (`ground.smoothing`) is a named
+/// parameter, not a hidden constant.
+#include <cmath>
+
+#include "hrom/core/terrain.hpp"
+#include "hrom/math/types.hpp"
+
+namespace hrom {
+
+template <class S> struct GroundTpl {
+  S stiffness = S(8000.0);         ///< k [N/m], paper
+  S damping = S(250.0);            ///< d [N s/m], paper
+  S mu_coulomb = S(0.5);           ///< mu_c [-], paper
+  S mu_static = S(0.6);            ///< mu_s [-], paper
+  S mu_viscous = S(0.8);           ///< mu_v [N s/m], paper
+  S stribeck_velocity = S(0.01);   ///< v_s [m/s], paper
+  S smoothing = S(0.01);           ///< eps of tanh(v/eps) [m/s]
+
+  template <class T> GroundTpl<T> cast() const {
+    GroundTpl<T> g;
+    g.stiffness = T(stiffness); g.damping = T(damping);
+    g.mu_coulomb = T(mu_coulomb); g.mu_static = T(mu_static); g.mu_viscous = T(mu_viscous);
+    g.stribeck_velocity = T(stribeck_velocity); g.smoothing = T(smoothing);
+    return g;
+  }
+};
+using Ground = GroundTpl<double>;
+
+/// Stribeck coefficient s(v) [-] at sliding speed v [m/s].
+template <class S> S stribeck_coefficient(const GroundTpl<S>& g, const S& v) {
+  using std::exp;
+  const S r = v / g.stribeck_velocity;
+  return g.mu_coulomb - (g.mu_coulomb - g.mu_static) * exp(-r * r);
+}
+
+/// Friction force [N] along one horizontal axis for sliding velocity v [m/s] and
+/// normal force u_z [N] >= 0.
+template <class S> S friction_force(const GroundTpl<S>& g, const S& v, const S& u_z) {
+  using std::tanh;
+  return -stribeck_coefficient(g, v) * u_z * tanh(v / g.smoothing) - g.mu_viscous * v;
+}
+
+/// Ground reaction on one foot: world force [N] and whether it touches the surface.
+template <class S> struct FootContact {
+  Vec3<S> force_W = Vec3<S>::Zero();
+  bool in_contact = false;
+};
+
+/// Force [N, world axes] on a foot at p_W [m] moving with v_W [m/s].
+/// Zero where the terrain has no surface under the foot or the foot is above it.
+template <class S>
+FootContact<S> ground_force(const GroundTpl<S>& g, const Terrain& terrain, const Vec3<S>& p_W,
+                            const Vec3<S>& v_W) {
+  FootContact<S> c;
+  if (!terrain.has_surface(p_W(0), p_W(1))) return c;
+  const S z = p_W(2) - terrain.surface_height(p_W(0), p_W(1));
+  if (!(value(z) < 0.0)) return c;
+  c.in_contact = true;
+  S u_z = -g.stiffness * z - g.damping * v_W(2);
+  if (value(u_z) < 0.0) u_z = S(0.0);  // the surface pushes, never pulls
+  c.force_W(0) = friction_force(g, v_W(0), u_z);
+  c.force_W(1) = friction_force(g, v_W(1), u_z);
+  c.force_W(2) = u_z;
+  return c;
+}
+
+}  // namespace hrom

@@ -1,0 +1,103 @@
+#pragma once
+/// Leg and foot kinematics (paper eq. foot_pos, NOTES 4).
+///
+/// One leg, in hip axes (parallel to body axes, origin at the hip):
+///   p_H(phi, gamma, l) = Ry(phi) Rx(gamma) [0, 0, -l]^T
+///                      = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma))
+/// phi swings the leg fore-aft (positive: foot backwards), gamma sideways
+/// (positive: foot to +y, the robot's left), l is the hip-to-foot length.
+/// In the world: p_F = p_B + R_WB (hip_B + p_H).
+#include <cmath>
+#include <string>
+
+#include "hrom/core/model.hpp"
+#include "hrom/core/rotations.hpp"
+
+namespace hrom {
+
+/// Foot position in hip axes [m] for joints q = (phi, gamma, l).
+template <class S> Vec3<S> leg_forward_kinematics(const Vec3<S>& q) {
+  using std::cos; using std::sin;
+  const S cphi = cos(q(0)), sphi = sin(q(0)), cgam = cos(q(1)), sgam = sin(q(1));
+  return Vec3<S>(-q(2) * sphi * cgam, q(2) * sgam, -q(2) * cphi * cgam);
+}
+
+/// Foot position in hip axes and its Jacobian d p_H / d q (3x3), sharing the trig.
+template <class S> void leg_kinematics(const Vec3<S>& q, Vec3<S>& p_H, Mat3<S>& J) {
+  using std::cos; using std::sin;
+  const S cphi = cos(q(0)), sphi = sin(q(0)), cgam = cos(q(1)), sgam = sin(q(1));
+  const S l = q(2);
+  p_H << -l * sphi * cgam, l * sgam, -l * cphi * cgam;
+  J << -l * cphi * cgam, l * sphi * sgam, -sphi * cgam,
+       S(0),             l * cgam,        sgam,
+       l * sphi * cgam,  l * cphi * sgam, -cphi * cgam;
+}
+
+/// Why an inverse-kinematics query failed (or `ok`).
+enum class IkStatus { ok, too_short, too_long, phi_out_of_range, gamma_out_of_range };
+inline const char* to_string(IkStatus s) {
+  switch (s) {
+    case IkStatus::ok: return "ok";
+    case IkStatus::too_short: return "leg length below length_min";
+    case IkStatus::too_long: return "leg length above length_max";
+    case IkStatus::phi_out_of_range: return "|phi| above phi_max";
+    case IkStatus::gamma_out_of_range: return "|gamma| above gamma_max";
+  }
+  return "?";
+}
+
+struct IkResult {
+  Vec3<double> q = Vec3<double>::Zero();  ///< (phi, gamma, l), valid even when not reachable
+  IkStatus status = IkStatus::ok;
+  bool reachable() const { return status == IkStatus::ok; }
+};
+
+/// Closed-form inverse of leg_forward_kinematics: joints that put the foot at p_H
+/// (hip axes, [m]), with the reach of `limits` checked. The branch is the one with
+/// the foot below the hip's horizontal plane when cos(phi) > 0.
+inline IkResult leg_inverse_kinematics(const Vec3<double>& p_H, const LegLimits& limits) {
+  IkResult r;
+  const double l = p_H.norm();
+  const double gamma = std::atan2(p_H(1), std::hypot(p_H(0), p_H(2)));
+  const double phi = std::atan2(-p_H(0), -p_H(2));
+  r.q = Vec3<double>(phi, gamma, l);
+  if (l < limits.length_min) r.status = IkStatus::too_short;
+  else if (l > limits.length_max) r.status = IkStatus::too_long;
+  else if (std::abs(phi) > limits.phi_max) r.status = IkStatus::phi_out_of_range;
+  else if (std::abs(gamma) > limits.gamma_max) r.status = IkStatus::gamma_out_of_range;
+  return r;
+}
+
+/// One foot's kinematics in the world.
+template <class S> struct FootKinematics {
+  Vec3<S> r_B;  ///< foot from the CoM, body axes [m]
+  Vec3<S> p_W;  ///< foot position, world [m]
+  Vec3<S> v_W;  ///< foot velocity, world [m/s]
+};
+
+/// World position and velocity of foot `i` for body pose (p_W, R_WB), body velocity
+/// (v_W, w_B) and the leg's joints q, q_dot:
+///   v_F = v_W + R_WB (w_B x r_B + J(q) q_dot).
+template <class S>
+FootKinematics<S> foot_kinematics(const ModelTpl<S>& model, int i, const Vec3<S>& p_W,
+                                  const Mat3<S>& R_WB, const Vec3<S>& v_W, const Vec3<S>& w_B,
+                                  const Vec3<S>& q, const Vec3<S>& q_dot) {
+  Vec3<S> p_H;
+  Mat3<S> J;
+  leg_kinematics(q, p_H, J);
+  FootKinematics<S> f;
+  f.r_B = model.hip_B[i] + p_H;
+  f.p_W = p_W + R_WB * f.r_B;
+  f.v_W = v_W + R_WB * (w_B.cross(f.r_B) + J * q_dot);
+  return f;
+}
+
+/// Foot kinematics of leg i straight from a 36-state x (see state.hpp).
+template <class S>
+FootKinematics<S> foot_kinematics(const ModelTpl<S>& model, const StateVec<S>& x, int i) {
+  const Vec3<S> Phi = euler(x);
+  const Mat3<S> R = rotation_zyx(Phi);
+  return foot_kinematics<S>(model, i, pos(x), R, vel(x), omega(x), leg(x, i), leg_dot(x, i));
+}
+
+}  // namespace hrom

@@ -1,0 +1,5 @@
+hrom_add_test(test_core
+  test_kinematics.cpp
+  test_ground.cpp
+  test_thrusters.cpp
+  test_dynamics.cpp)
