@@ -1,0 +1,69 @@
+#pragma once
+/// Non-template Ipopt front end for any NlpInterface: options pass-through, warm
+/// start, timing, status. Implemented in src/collocation/ipopt_solver.cpp.
+///
+/// Thread safety: Debian's MUMPS (dmumps_seq) keeps global state and is not
+/// thread-safe, so every solve in the process holds one mutex (the "MUMPS lock")
+/// for its whole duration; concurrent callers are serialized, never run in parallel.
+#include <Eigen/Core>
+#include <IpReturnCodes.hpp>
+#include <map>
+#include <string>
+#include <variant>
+
+#include "hrom/collocation/nlp.hpp"
+
+namespace hrom::collocation {
+
+enum class HessianMode {
+  exact,          ///< the transcription's exact Hessian of the Lagrangian (default)
+  limited_memory  ///< Ipopt's L-BFGS approximation (hessian_approximation = limited-memory)
+};
+
+/// An Ipopt option value: string, integer or number, passed to Ipopt as is.
+using IpoptOption = std::variant<std::string, int, double>;
+
+/// Primal-dual point to start from (sizes n, n, n, m): typically a previous
+/// Solution's. Enables Ipopt's warm_start_init_point.
+struct WarmStart {
+  Eigen::VectorXd x, z_lower, z_upper, lambda;
+};
+
+struct SolveOptions {
+  HessianMode hessian = HessianMode::exact;
+  /// Ipopt options, applied after hrom's defaults (so they override them). The
+  /// defaults: print_level 0, sb yes, tol 1e-8, mumps_mem_percent 10 (measured in
+  /// bench_collocation; see docs/collocation.md) and, when warm starting,
+  /// warm_start_init_point yes with bound pushes 1e-9 and mu_init 1e-6.
+  std::map<std::string, IpoptOption> ipopt;
+  /// When set (non-empty x), start from this primal-dual point.
+  WarmStart warm_start;
+};
+
+/// What an NLP solve returns: the point, its multipliers and bookkeeping.
+struct NlpResult {
+  Eigen::VectorXd x;        ///< n
+  Eigen::VectorXd z_lower;  ///< n, bound multipliers
+  Eigen::VectorXd z_upper;  ///< n
+  Eigen::VectorXd lambda;   ///< m, constraint multipliers
+  double objective = 0.0;
+  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  std::string status_name;  ///< e.g. "Solve_Succeeded"
+  int iterations = 0;
+  double function_seconds = 0.0;    ///< in f and c evaluations
+  double derivative_seconds = 0.0;  ///< in gradient, Jacobian and Hessian evaluations
+  double total_seconds = 0.0;       ///< wall time of the solve (lock wait excluded)
+  double solver_seconds() const { return total_seconds - function_seconds - derivative_seconds; }
+  bool success() const {
+    return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+  }
+};
+
+/// Ipopt's name of a return status ("Solve_Succeeded", "Maximum_Iterations_Exceeded", ...).
+std::string status_name(Ipopt::ApplicationReturnStatus status);
+
+/// Solve nlp with Ipopt (thread-safe by the MUMPS lock; see above).
+/// Throws std::invalid_argument when a warm start has the wrong sizes.
+NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options = {});
+
+}  // namespace hrom::collocation

@@ -1,0 +1,39 @@
+#pragma once
+/// The small non-template NLP interface between a (templated) transcription and
+/// the Ipopt adapter, in the spirit of ifopt: the adapter only delegates to it.
+///   min f(y)  s.t.  y_l <= y <= y_u,  c_l <= c(y) <= c_u,   y in R^n, c in R^m.
+/// Every evaluation gets the point y (size n); implementations cache by content,
+/// so callers need no new_x bookkeeping.
+#include <Eigen/Core>
+
+namespace hrom::collocation {
+
+using ConstVecRef = Eigen::Ref<const Eigen::VectorXd>;
+using VecRef = Eigen::Ref<Eigen::VectorXd>;
+using IndexVec = Eigen::VectorXi;
+
+class NlpInterface {
+ public:
+  virtual ~NlpInterface() = default;
+  virtual int num_variables() const = 0;    ///< n
+  virtual int num_constraints() const = 0;  ///< m
+  virtual int jacobian_nonzeros() const = 0;
+  virtual int hessian_nonzeros() const = 0;  ///< lower triangle only
+  /// y_l, y_u (n) and c_l, c_u (m); infinite bounds as +-infinity.
+  virtual void bounds(VecRef y_lower, VecRef y_upper, VecRef c_lower, VecRef c_upper) const = 0;
+  /// Start point (n).
+  virtual Eigen::VectorXd start_point() const = 0;
+  virtual double objective(const ConstVecRef& y) = 0;
+  virtual void objective_gradient(const ConstVecRef& y, VecRef gradient) = 0;  ///< n
+  virtual void constraints(const ConstVecRef& y, VecRef c) = 0;               ///< m
+  /// Row and column of each Jacobian nonzero (jacobian_nonzeros()); fixed for the problem.
+  virtual void jacobian_structure(IndexVec& rows, IndexVec& cols) const = 0;
+  virtual void jacobian_values(const ConstVecRef& y, VecRef values) = 0;
+  /// Lower-triangle (row >= col) pattern of the Lagrangian's Hessian.
+  virtual void hessian_structure(IndexVec& rows, IndexVec& cols) const = 0;
+  /// Values of the Hessian of  sigma f(y) + lambda^T c(y)  on hessian_structure.
+  virtual void hessian_values(const ConstVecRef& y, double sigma, const ConstVecRef& lambda,
+                              VecRef values) = 0;
+};
+
+}  // namespace hrom::collocation

@@ -1,0 +1,77 @@
+#pragma once
+/// Derivatives of a small vector function of one point z (size NZ) by forward AD:
+/// value, Jacobian (AD<NZ>, fixed-size when NZ is) and the weighted Hessian
+/// d^2 (w^T F)/dz^2 by forward-over-forward AD. The transcription calls these once
+/// per knot and once per midpoint, and composes interval blocks by the chain rule,
+/// instead of differentiating a whole interval (2nx+2nu+1 directions) at once.
+///
+/// `fun` is a generic callable `fun(const Matrix<S,NZ,1>& z, Matrix<S,NO,1>& out)`
+/// for every scalar S; `out` arrives sized (no) and zeroed.
+#include <Eigen/Core>
+
+#include "hrom/math/autodiff.hpp"
+
+namespace hrom::collocation {
+
+/// Value (no) and Jacobian (no x nz) of fun at z.
+template <int NO, int NZ, class Fun>
+void point_jacobian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen::Index no,
+                    Eigen::Matrix<double, NO, 1>& value, Eigen::Matrix<double, NO, NZ>& jacobian) {
+  using A = AD<NZ>;
+  const Eigen::Index nz = z.size();
+  Eigen::Matrix<A, NZ, 1> za(nz);
+  for (Eigen::Index i = 0; i < nz; ++i) {
+    za(i).value() = z(i);
+    za(i).derivatives() = Eigen::Matrix<double, NZ, 1>::Unit(nz, i);
+  }
+  Eigen::Matrix<A, NO, 1> out(no);
+  for (Eigen::Index k = 0; k < no; ++k) out(k) = A(0.0);
+  fun(za, out);
+  value.resize(no);
+  jacobian.setZero(no, nz);
+  for (Eigen::Index k = 0; k < no; ++k) {
+    value(k) = out(k).value();
+    // A constant output has an empty derivative vector when NZ is dynamic.
+    if (out(k).derivatives().size() == nz) jacobian.row(k) = out(k).derivatives().transpose();
+  }
+}
+
+/// Value of fun at z with doubles (no AD overhead).
+template <int NO, int NZ, class Fun>
+void point_value(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen::Index no,
+                 Eigen::Matrix<double, NO, 1>& value) {
+  value.setZero(no);
+  fun(z, value);
+}
+
+/// Hessian (nz x nz, symmetric) of w^T fun(z), w of size no, by forward-over-forward AD.
+template <int NO, int NZ, class Fun>
+void point_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+                            const Eigen::Matrix<double, NO, 1>& w,
+                            Eigen::Matrix<double, NZ, NZ>& hessian) {
+  using Inner = AD<NZ>;
+  using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, NZ, 1>>;
+  const Eigen::Index nz = z.size();
+  const Eigen::Index no = w.size();
+  const Eigen::Matrix<double, NZ, 1> zero = Eigen::Matrix<double, NZ, 1>::Zero(nz);
+  Eigen::Matrix<Outer, NZ, 1> zz(nz);
+  for (Eigen::Index i = 0; i < nz; ++i) {
+    zz(i).value() = Inner(z(i), Eigen::Matrix<double, NZ, 1>::Unit(nz, i));
+    zz(i).derivatives().resize(nz);
+    for (Eigen::Index k = 0; k < nz; ++k) zz(i).derivatives()(k) = Inner(k == i ? 1.0 : 0.0, zero);
+  }
+  Eigen::Matrix<Outer, NO, 1> out(no);
+  for (Eigen::Index k = 0; k < no; ++k) out(k) = Outer(Inner(0.0, zero));
+  fun(zz, out);
+  hessian.setZero(nz, nz);
+  for (Eigen::Index k = 0; k < no; ++k) {
+    if (w(k) == 0.0 || out(k).derivatives().size() != nz) continue;
+    for (Eigen::Index i = 0; i < nz; ++i) {
+      const auto& second = out(k).derivatives()(i).derivatives();
+      if (second.size() == nz) hessian.row(i) += w(k) * second.transpose();
+    }
+  }
+  hessian = 0.5 * (hessian + hessian.transpose()).eval();
+}
+
+}  // namespace hrom::collocation

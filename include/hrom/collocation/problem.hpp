@@ -1,0 +1,278 @@
+#pragma once
+/// Optimal-control problem description for the Hermite–Simpson transcription:
+/// dynamics, grid, final time, bounds, costs and constraints. Knows nothing of
+/// robots: every function is a scalar-templated functor so the transcription can
+/// differentiate it by forward AD (first and second order).
+///
+/// Functor interfaces (S is double or an AD scalar; write `using std::sin; sin(q)`):
+///   dynamics:  void operator()(const Matrix<S,NX,1>& x, const Matrix<S,NU,1>& u,
+///                              const S& t, Matrix<S,NX,1>& xdot) const
+///   running:   S operator()(const Matrix<S,NX,1>& x, const Matrix<S,NU,1>& u, const S& t) const
+///   terminal:  S operator()(const Matrix<S,NX,1>& x_N, const S& t_f) const
+///   path:      void operator()(const Matrix<S,NX,1>& x, const Matrix<S,NU,1>& u,
+///                              VecX<S>& g) const            // g pre-sized, g >= 0 imposed
+///   boundary:  void operator()(const Matrix<S,NX,1>& x_0, const Matrix<S,NX,1>& x_N,
+///                              const S& t_f, VecX<S>& r) const  // lower <= r <= upper
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "hrom/math/types.hpp"
+
+namespace hrom::collocation {
+
+/// How the running cost L is turned into a number.
+enum class CostQuadrature {
+  /// J = sum_{j=0..N} L(x_j, u_j, t_j): a plain sum over knots, not weighted by
+  /// the step (the paper's convention; a weight is the user's business).
+  knot_sum,
+  /// J = sum_j h_j/6 (L_j + 4 L(x_c, u_c, t_c) + L_{j+1}): Simpson's rule on each
+  /// interval with the Hermite midpoint state x_c, i.e. an approximation of the
+  /// integral of L consistent with the Hermite–Simpson defects.
+  simpson
+};
+
+inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+/// Placeholder functors for the parts a problem does not have.
+struct NoRunningCost {
+  template <class X, class U, class S>
+  S operator()(const X&, const U&, const S&) const { return S(0.0); }
+};
+struct NoTerminalCost {
+  template <class X, class S>
+  S operator()(const X&, const S&) const { return S(0.0); }
+};
+struct NoPathConstraint {
+  template <class X, class U, class G>
+  void operator()(const X&, const U&, G&) const {}
+};
+struct NoBoundaryConstraint {
+  template <class X, class S, class R>
+  void operator()(const X&, const X&, const S&, R&) const {}
+};
+
+namespace detail {
+inline std::string format_vector(const Eigen::VectorXd& v) {
+  std::ostringstream s;
+  s << "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) s << (i ? ", " : "") << v(i);
+  s << "]";
+  return s.str();
+}
+inline void require_size(const Eigen::VectorXd& v, Eigen::Index n, const char* what) {
+  if (v.size() != n) {
+    std::ostringstream s;
+    s << "collocation: " << what << " has size " << v.size() << ", expected " << n;
+    throw std::invalid_argument(s.str());
+  }
+}
+inline void require_ordered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, const char* what) {
+  for (Eigen::Index i = 0; i < lo.size(); ++i)
+    if (!(lo(i) <= hi(i))) {
+      std::ostringstream s;
+      s << "collocation: " << what << " lower bound " << lo(i) << " > upper bound " << hi(i)
+        << " at entry " << i << " (lower " << format_vector(lo) << ", upper "
+        << format_vector(hi) << ")";
+      throw std::invalid_argument(s.str());
+    }
+}
+}  // namespace detail
+
+/// Lower and upper bounds of one vector; +-kInfinity means unbounded.
+struct Bounds {
+  Eigen::VectorXd lower, upper;
+  static Bounds free(Eigen::Index n) {
+    return {Eigen::VectorXd::Constant(n, -kInfinity), Eigen::VectorXd::Constant(n, kInfinity)};
+  }
+  static Bounds fixed(const Eigen::VectorXd& v) { return {v, v}; }
+};
+
+/// Everything of a problem that does not depend on the functor types.
+struct ProblemData {
+  int nx = 0;             ///< state dimension
+  int nu = 0;             ///< control dimension
+  int num_intervals = 0;  ///< N (>= 1); N+1 knots
+  /// Knot fractions tau_0 = 0 < tau_1 < ... < tau_N = 1 (size N+1); empty = uniform.
+  /// Knot times are t_j = t0 + tau_j t_f.
+  Eigen::VectorXd tau;
+  double t0 = 0.0;
+  /// Final time (horizon length) bounds; equal bounds = fixed t_f. t_f is always
+  /// the last decision variable; when fixed, Ipopt treats it as a parameter.
+  double tf_lower = 1.0, tf_upper = 1.0;
+  Bounds state, initial_state, final_state;        ///< size nx each; state applies to interior knots
+  Bounds control, initial_control, final_control;  ///< size nu each
+  int num_path = 0;      ///< size of g(x, u) >= 0, imposed at every knot
+  int num_boundary = 0;  ///< size of r(x_0, x_N, t_f)
+  Bounds boundary;       ///< bounds on r (equal entries = equality)
+  CostQuadrature quadrature = CostQuadrature::simpson;
+
+  ProblemData() = default;
+  ProblemData(int nx_, int nu_, int N)
+      : nx(nx_), nu(nu_), num_intervals(N), state(Bounds::free(nx_)),
+        initial_state(Bounds::free(nx_)), final_state(Bounds::free(nx_)),
+        control(Bounds::free(nu_)), initial_control(Bounds::free(nu_)),
+        final_control(Bounds::free(nu_)), boundary(Bounds::free(0)) {}
+
+  /// Fixed horizon t_f.
+  void set_final_time(double tf) { tf_lower = tf_upper = tf; }
+  /// Free horizon t_f in [lo, hi].
+  void set_final_time_bounds(double lo, double hi) { tf_lower = lo; tf_upper = hi; }
+  /// Bounds on the states at every knot; also the default at the first/last knot
+  /// (call before set_initial_state / set_final_state).
+  void set_state_bounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    state = initial_state = final_state = {lo, hi};
+  }
+  void set_control_bounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    control = initial_control = final_control = {lo, hi};
+  }
+  /// x_0 = x0 exactly (as bounds).
+  void set_initial_state(const Eigen::VectorXd& x0) { initial_state = Bounds::fixed(x0); }
+  void set_final_state(const Eigen::VectorXd& xN) { final_state = Bounds::fixed(xN); }
+  /// Declare r(x_0, x_N, t_f) of size lo.size() with lo <= r <= hi.
+  void set_boundary_bounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
+    num_boundary = static_cast<int>(lo.size());
+    boundary = {lo, hi};
+  }
+
+  /// tau (size N+1): the user's fractions or the uniform grid.
+  Eigen::VectorXd knot_fractions() const {
+    if (tau.size() == 0) return Eigen::VectorXd::LinSpaced(num_intervals + 1, 0.0, 1.0);
+    return tau;
+  }
+
+  /// Throws std::invalid_argument naming the first inconsistency found.
+  void validate() const {
+    if (nx < 1 || nu < 0 || num_intervals < 1) {
+      std::ostringstream s;
+      s << "collocation: need nx >= 1, nu >= 0, N >= 1; got nx = " << nx << ", nu = " << nu
+        << ", N = " << num_intervals;
+      throw std::invalid_argument(s.str());
+    }
+    if (tau.size() != 0) {
+      detail::require_size(tau, num_intervals + 1, "tau (knot fractions, N+1)");
+      if (tau(0) != 0.0 || tau(num_intervals) != 1.0) {
+        std::ostringstream s;
+        s << "collocation: tau must start at 0 and end at 1; got tau_0 = " << tau(0)
+          << ", tau_N = " << tau(num_intervals);
+        throw std::invalid_argument(s.str());
+      }
+      for (int j = 0; j < num_intervals; ++j)
+        if (!(tau(j + 1) > tau(j))) {
+          std::ostringstream s;
+          s << "collocation: tau not strictly increasing: tau_" << j << " = " << tau(j)
+            << ", tau_" << j + 1 << " = " << tau(j + 1);
+          throw std::invalid_argument(s.str());
+        }
+    }
+    if (!(tf_lower <= tf_upper) || !(tf_lower > 0.0) || !std::isfinite(tf_lower)) {
+      std::ostringstream s;
+      s << "collocation: final time bounds must satisfy 0 < lower <= upper; got [" << tf_lower
+        << ", " << tf_upper << "]";
+      throw std::invalid_argument(s.str());
+    }
+    const std::pair<const Bounds*, const char*> xs[] = {
+        {&state, "state"}, {&initial_state, "initial state"}, {&final_state, "final state"}};
+    for (const auto& [b, name] : xs) {
+      detail::require_size(b->lower, nx, name);
+      detail::require_size(b->upper, nx, name);
+      detail::require_ordered(b->lower, b->upper, name);
+    }
+    const std::pair<const Bounds*, const char*> us[] = {{&control, "control"},
+                                                         {&initial_control, "initial control"},
+                                                         {&final_control, "final control"}};
+    for (const auto& [b, name] : us) {
+      detail::require_size(b->lower, nu, name);
+      detail::require_size(b->upper, nu, name);
+      detail::require_ordered(b->lower, b->upper, name);
+    }
+    if (num_path < 0) throw std::invalid_argument("collocation: num_path < 0");
+    detail::require_size(boundary.lower, num_boundary, "boundary lower bounds");
+    detail::require_size(boundary.upper, num_boundary, "boundary upper bounds");
+    detail::require_ordered(boundary.lower, boundary.upper, "boundary constraint");
+  }
+};
+
+/// A problem: ProblemData plus the functors. NX, NU are compile-time sizes
+/// (Eigen::Dynamic allowed) so the AD derivative vectors can be fixed-size.
+/// Build with make_problem<NX, NU>(dynamics, N) and the with_* functions.
+template <int NX, int NU, class Dynamics, class RunningCost = NoRunningCost,
+          class TerminalCost = NoTerminalCost, class PathConstraint = NoPathConstraint,
+          class BoundaryConstraint = NoBoundaryConstraint>
+struct Problem : ProblemData {
+  static constexpr int kNX = NX;
+  static constexpr int kNU = NU;
+  using DynamicsType = Dynamics;
+  using RunningCostType = RunningCost;
+  using TerminalCostType = TerminalCost;
+  using PathConstraintType = PathConstraint;
+  using BoundaryConstraintType = BoundaryConstraint;
+
+  Dynamics dynamics;
+  RunningCost running_cost;
+  TerminalCost terminal_cost;
+  PathConstraint path_constraint;
+  BoundaryConstraint boundary_constraint;
+
+  Problem() = default;
+  Problem(const ProblemData& data, Dynamics d, RunningCost l, TerminalCost phi, PathConstraint g,
+          BoundaryConstraint r)
+      : ProblemData(data), dynamics(std::move(d)), running_cost(std::move(l)),
+        terminal_cost(std::move(phi)), path_constraint(std::move(g)),
+        boundary_constraint(std::move(r)) {}
+
+  /// Same problem with running cost L and the given quadrature.
+  template <class L>
+  Problem<NX, NU, Dynamics, L, TerminalCost, PathConstraint, BoundaryConstraint> with_running_cost(
+      L l, CostQuadrature q = CostQuadrature::simpson) const {
+    ProblemData data = *this;
+    data.quadrature = q;
+    return {data, dynamics, std::move(l), terminal_cost, path_constraint, boundary_constraint};
+  }
+  /// Same problem with terminal cost phi(x_N, t_f).
+  template <class T>
+  Problem<NX, NU, Dynamics, RunningCost, T, PathConstraint, BoundaryConstraint> with_terminal_cost(
+      T phi) const {
+    return {*this, dynamics, running_cost, std::move(phi), path_constraint, boundary_constraint};
+  }
+  /// Same problem with num_path path inequalities g(x, u) >= 0 at every knot.
+  template <class G>
+  Problem<NX, NU, Dynamics, RunningCost, TerminalCost, G, BoundaryConstraint> with_path_constraint(
+      G g, int num_path_) const {
+    ProblemData data = *this;
+    data.num_path = num_path_;
+    return {data, dynamics, running_cost, terminal_cost, std::move(g), boundary_constraint};
+  }
+  /// Same problem with boundary constraint lo <= r(x_0, x_N, t_f) <= hi.
+  template <class R>
+  Problem<NX, NU, Dynamics, RunningCost, TerminalCost, PathConstraint, R> with_boundary_constraint(
+      R r, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) const {
+    ProblemData data = *this;
+    data.set_boundary_bounds(lo, hi);
+    return {data, dynamics, running_cost, terminal_cost, path_constraint, std::move(r)};
+  }
+};
+
+/// Problem with dynamics only, N intervals, free states and controls, t_f = 1
+/// (set the rest on the returned object). nx, nu are needed only when NX or NU is
+/// Eigen::Dynamic.
+template <int NX, int NU, class Dynamics>
+Problem<NX, NU, Dynamics> make_problem(Dynamics dynamics, int num_intervals, int nx = NX,
+                                       int nu = NU) {
+  static_assert(NX == Eigen::Dynamic || NX > 0, "NX must be positive or Eigen::Dynamic");
+  static_assert(NU == Eigen::Dynamic || NU > 0, "NU must be positive or Eigen::Dynamic");
+  if ((NX != Eigen::Dynamic && nx != NX) || (NU != Eigen::Dynamic && nu != NU) || nx < 1 ||
+      nu < 1) {
+    std::ostringstream s;
+    s << "collocation: make_problem sizes nx = " << nx << ", nu = " << nu
+      << " do not match the compile-time sizes NX = " << NX << ", NU = " << NU;
+    throw std::invalid_argument(s.str());
+  }
+  return {ProblemData(nx, nu, num_intervals), std::move(dynamics), {}, {}, {}, {}};
+}
+
+}  // namespace hrom::collocation

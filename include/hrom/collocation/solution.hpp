@@ -1,0 +1,111 @@
+#pragma once
+/// A solved trajectory: knot values, multipliers, Ipopt bookkeeping; continuous
+/// trajectories (cubic Hermite states, NOTES 8; linear controls) and the
+/// per-interval error estimate of the interpolant.
+#include <Eigen/Core>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "hrom/collocation/ipopt_solver.hpp"
+#include "hrom/collocation/problem.hpp"
+
+namespace hrom::collocation {
+
+struct Solution {
+  Eigen::VectorXd times;              ///< knot times t_j (N+1)
+  Eigen::MatrixXd states;             ///< x_j, nx x (N+1)
+  Eigen::MatrixXd controls;           ///< u_j, nu x (N+1)
+  Eigen::MatrixXd state_derivatives;  ///< f(x_j, u_j, t_j), nx x (N+1) (for the interpolant)
+  double final_time = 0.0;            ///< t_f (horizon length; last time is t0 + t_f)
+  double cost = 0.0;
+  Eigen::MatrixXd defect_multipliers;  ///< nx x N (costates up to scaling)
+  NlpResult nlp;                       ///< raw point, multipliers, status, iterations, timing
+
+  bool success() const { return nlp.success(); }
+  const std::string& status() const { return nlp.status_name; }
+  int iterations() const { return nlp.iterations; }
+  /// Warm start for a re-solve of the same transcription (primal and dual).
+  WarmStart warm_start() const { return {nlp.x, nlp.z_lower, nlp.z_upper, nlp.lambda}; }
+
+  int num_intervals() const { return static_cast<int>(times.size()) - 1; }
+
+  /// Interval containing t (clamped to [t_0, t_N]) and the local s in [0, 1].
+  int locate(double t, double& s) const {
+    const int N = num_intervals();
+    t = std::clamp(t, times(0), times(N));
+    const int j = std::clamp(
+        static_cast<int>(std::upper_bound(times.data(), times.data() + N + 1, t) - times.data()) -
+            1,
+        0, N - 1);
+    s = (t - times(j)) / (times(j + 1) - times(j));
+    return j;
+  }
+
+  /// State at t by the cubic Hermite interpolant of interval j (NOTES 8):
+  /// x = c0 + c1 s + c2 s^2 + c3 s^3; size nx.
+  Eigen::VectorXd state(double t) const {
+    double s = 0.0;
+    const int j = locate(t, s);
+    const double h = times(j + 1) - times(j);
+    const auto x0 = states.col(j), x1 = states.col(j + 1);
+    const auto f0 = state_derivatives.col(j), f1 = state_derivatives.col(j + 1);
+    const Eigen::VectorXd c2 = -3.0 * x0 - 2.0 * h * f0 + 3.0 * x1 - h * f1;
+    const Eigen::VectorXd c3 = 2.0 * x0 + h * f0 - 2.0 * x1 + h * f1;
+    return x0 + s * (h * f0 + s * (c2 + s * c3));
+  }
+  /// Time derivative of the interpolant at t; size nx.
+  Eigen::VectorXd state_rate(double t) const {
+    double s = 0.0;
+    const int j = locate(t, s);
+    const double h = times(j + 1) - times(j);
+    const auto x0 = states.col(j), x1 = states.col(j + 1);
+    const auto f0 = state_derivatives.col(j), f1 = state_derivatives.col(j + 1);
+    const Eigen::VectorXd c2 = -3.0 * x0 - 2.0 * h * f0 + 3.0 * x1 - h * f1;
+    const Eigen::VectorXd c3 = 2.0 * x0 + h * f0 - 2.0 * x1 + h * f1;
+    return (h * f0 + s * (2.0 * c2 + 3.0 * s * c3)) / h;
+  }
+  /// Control at t, linear between knots; size nu.
+  Eigen::VectorXd control(double t) const {
+    double s = 0.0;
+    const int j = locate(t, s);
+    return (1.0 - s) * controls.col(j) + s * controls.col(j + 1);
+  }
+};
+
+/// Per-interval error estimate (nx x N): entry (i, j) is the integral over
+/// interval j of |d/dt x~_i(t) - f_i(x~(t), u~(t), t)|, the residual of the
+/// interpolant in the dynamics. The residual vanishes at both knots and at the
+/// midpoint by construction, so each half interval is integrated by 4-point
+/// Gauss-Legendre (nodes away from those zeros). A large column says the grid is
+/// too coarse there.
+template <class P>
+Eigen::MatrixXd interval_errors(const P& problem, const Solution& solution) {
+  constexpr int NX = P::kNX, NU = P::kNU;
+  static const double node[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
+                                 0.8611363115940526};
+  static const double weight[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
+                                   0.3478548451374538};
+  const int N = solution.num_intervals();
+  Eigen::MatrixXd err = Eigen::MatrixXd::Zero(problem.nx, N);
+  Eigen::Matrix<double, NX, 1> x(problem.nx), xdot(problem.nx);
+  Eigen::Matrix<double, NU, 1> u(problem.nu);
+  for (int j = 0; j < N; ++j) {
+    const double ta = solution.times(j), tb = solution.times(j + 1);
+    for (int half = 0; half < 2; ++half) {
+      const double a = ta + 0.5 * half * (tb - ta), half_len = 0.5 * (tb - ta);
+      for (int k = 0; k < 4; ++k) {
+        // Stay strictly inside interval j so locate() picks it.
+        const double t = a + 0.5 * half_len * (node[k] + 1.0);
+        x = solution.state(t);
+        u = solution.control(t);
+        problem.dynamics(x, u, t, xdot);
+        const Eigen::VectorXd residual = solution.state_rate(t) - Eigen::VectorXd(xdot);
+        err.col(j) += 0.5 * half_len * weight[k] * residual.cwiseAbs();
+      }
+    }
+  }
+  return err;
+}
+
+}  // namespace hrom::collocation

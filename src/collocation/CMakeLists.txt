@@ -1,0 +1,2 @@
+target_sources(hrom PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_adapter.cpp)

@@ -1,0 +1,268 @@
+/// Ipopt TNLP adapter and front end: the adapter only delegates to an
+/// NlpInterface (ifopt-style) and keeps time; solve_nlp sets options, warm starts
+/// and serializes all solves behind the MUMPS lock.
+#include <IpIpoptApplication.hpp>
+#include <IpIpoptData.hpp>
+#include <IpTNLP.hpp>
+
+#include <chrono>
+#include <mutex>
+#include <sstream>
+#include <stdexcept>
+#include <type_traits>
+
+#include "hrom/collocation/ipopt_solver.hpp"
+
+namespace hrom::collocation {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Ipopt treats |bound| >= 1e19 as infinite; clamp infinities to a finite value
+/// beyond that so no inf reaches its arithmetic.
+double ipopt_bound(double b) {
+  constexpr double kBig = 1e20;
+  return b > kBig ? kBig : (b < -kBig ? -kBig : b);
+}
+
+/// Accumulates the wall time of a scope into a counter.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& counter) : counter_(counter), start_(Clock::now()) {}
+  ~ScopedTimer() { counter_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& counter_;
+  Clock::time_point start_;
+};
+
+class TnlpAdapter final : public Ipopt::TNLP {
+ public:
+  using Index = Ipopt::Index;
+  using Number = Ipopt::Number;
+
+  TnlpAdapter(NlpInterface& nlp, const WarmStart& warm, NlpResult& result)
+      : nlp_(nlp), warm_(warm), result_(result) {}
+
+  bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
+                    IndexStyleEnum& index_style) override {
+    n = nlp_.num_variables();
+    m = nlp_.num_constraints();
+    nnz_jac_g = nlp_.jacobian_nonzeros();
+    nnz_h_lag = nlp_.hessian_nonzeros();
+    index_style = C_STYLE;
+    return true;
+  }
+
+  bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l,
+                       Number* g_u) override {
+    Eigen::VectorXd xl(n), xu(n), gl(m), gu(m);
+    nlp_.bounds(xl, xu, gl, gu);
+    for (Index i = 0; i < n; ++i) {
+      x_l[i] = ipopt_bound(xl(i));
+      x_u[i] = ipopt_bound(xu(i));
+    }
+    for (Index i = 0; i < m; ++i) {
+      g_l[i] = ipopt_bound(gl(i));
+      g_u[i] = ipopt_bound(gu(i));
+    }
+    return true;
+  }
+
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* z_L, Number* z_U,
+                          Index m, bool init_lambda, Number* lambda) override {
+    const bool warm = warm_.x.size() == n;
+    if (init_x) {
+      const Eigen::VectorXd x0 = warm ? warm_.x : nlp_.start_point();
+      Eigen::Map<Eigen::VectorXd>(x, n) = x0;
+    }
+    if (init_z) {
+      if (!warm) return false;
+      Eigen::Map<Eigen::VectorXd>(z_L, n) = warm_.z_lower;
+      Eigen::Map<Eigen::VectorXd>(z_U, n) = warm_.z_upper;
+    }
+    if (init_lambda) {
+      if (!warm) return false;
+      Eigen::Map<Eigen::VectorXd>(lambda, m) = warm_.lambda;
+    }
+    return true;
+  }
+
+  bool eval_f(Index n, const Number* x, bool, Number& obj_value) override {
+    ScopedTimer t(result_.function_seconds);
+    obj_value = nlp_.objective(Eigen::Map<const Eigen::VectorXd>(x, n));
+    return true;
+  }
+
+  bool eval_grad_f(Index n, const Number* x, bool, Number* grad_f) override {
+    ScopedTimer t(result_.derivative_seconds);
+    Eigen::Map<Eigen::VectorXd> g(grad_f, n);
+    nlp_.objective_gradient(Eigen::Map<const Eigen::VectorXd>(x, n), g);
+    return true;
+  }
+
+  bool eval_g(Index n, const Number* x, bool, Index m, Number* g) override {
+    ScopedTimer t(result_.function_seconds);
+    Eigen::Map<Eigen::VectorXd> c(g, m);
+    nlp_.constraints(Eigen::Map<const Eigen::VectorXd>(x, n), c);
+    return true;
+  }
+
+  bool eval_jac_g(Index n, const Number* x, bool, Index, Index nele_jac, Index* iRow, Index* jCol,
+                  Number* values) override {
+    ScopedTimer t(result_.derivative_seconds);
+    if (values == nullptr) {
+      IndexVec rows, cols;
+      nlp_.jacobian_structure(rows, cols);
+      for (Index e = 0; e < nele_jac; ++e) {
+        iRow[e] = rows(e);
+        jCol[e] = cols(e);
+      }
+      return true;
+    }
+    Eigen::Map<Eigen::VectorXd> v(values, nele_jac);
+    nlp_.jacobian_values(Eigen::Map<const Eigen::VectorXd>(x, n), v);
+    return true;
+  }
+
+  bool eval_h(Index n, const Number* x, bool, Number obj_factor, Index m, const Number* lambda,
+              bool, Index nele_hess, Index* iRow, Index* jCol, Number* values) override {
+    ScopedTimer t(result_.derivative_seconds);
+    if (values == nullptr) {
+      IndexVec rows, cols;
+      nlp_.hessian_structure(rows, cols);
+      for (Index e = 0; e < nele_hess; ++e) {
+        iRow[e] = rows(e);
+        jCol[e] = cols(e);
+      }
+      return true;
+    }
+    Eigen::Map<Eigen::VectorXd> v(values, nele_hess);
+    nlp_.hessian_values(Eigen::Map<const Eigen::VectorXd>(x, n), obj_factor,
+                        Eigen::Map<const Eigen::VectorXd>(lambda, m), v);
+    return true;
+  }
+
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* z_L,
+                         const Number* z_U, Index m, const Number*, const Number* lambda,
+                         Number obj_value, const Ipopt::IpoptData* ip_data,
+                         Ipopt::IpoptCalculatedQuantities*) override {
+    result_.x = Eigen::Map<const Eigen::VectorXd>(x, n);
+    result_.z_lower = Eigen::Map<const Eigen::VectorXd>(z_L, n);
+    result_.z_upper = Eigen::Map<const Eigen::VectorXd>(z_U, n);
+    result_.lambda = Eigen::Map<const Eigen::VectorXd>(lambda, m);
+    result_.objective = obj_value;
+    if (ip_data != nullptr) result_.iterations = ip_data->iter_count();
+  }
+
+ private:
+  NlpInterface& nlp_;
+  const WarmStart& warm_;
+  NlpResult& result_;
+};
+
+/// The MUMPS lock: Debian's sequential MUMPS is not thread-safe (global state),
+/// so at most one Ipopt solve runs in the process at a time.
+std::mutex& mumps_lock() {
+  static std::mutex lock;
+  return lock;
+}
+
+void set_option(Ipopt::OptionsList& options, const std::string& name, const IpoptOption& value) {
+  bool ok = false;
+  if (const auto* s = std::get_if<std::string>(&value)) ok = options.SetStringValue(name, *s);
+  if (const auto* i = std::get_if<int>(&value)) ok = options.SetIntegerValue(name, *i);
+  if (const auto* d = std::get_if<double>(&value)) ok = options.SetNumericValue(name, *d);
+  if (!ok) {
+    std::ostringstream s;
+    s << "collocation: Ipopt rejected option '" << name << "' (unknown name, wrong type or value)";
+    throw std::invalid_argument(s.str());
+  }
+}
+
+}  // namespace
+
+std::string status_name(Ipopt::ApplicationReturnStatus status) {
+  switch (status) {
+    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
+    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
+    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
+    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
+    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
+    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
+    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
+    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
+    case Ipopt::Restoration_Failed: return "Restoration_Failed";
+    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
+    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
+    case Ipopt::Invalid_Option: return "Invalid_Option";
+    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
+    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
+    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
+    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
+    case Ipopt::Internal_Error: return "Internal_Error";
+  }
+  return "Unknown_Status_" + std::to_string(static_cast<int>(status));
+}
+
+NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options) {
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  const WarmStart& warm = options.warm_start;
+  const bool warm_starting = warm.x.size() != 0;
+  if (warm_starting && (warm.x.size() != n || warm.z_lower.size() != n ||
+                        warm.z_upper.size() != n || warm.lambda.size() != m)) {
+    std::ostringstream s;
+    s << "collocation: warm start sizes x " << warm.x.size() << ", z_lower " << warm.z_lower.size()
+      << ", z_upper " << warm.z_upper.size() << ", lambda " << warm.lambda.size()
+      << " do not match the NLP (n = " << n << ", m = " << m << ")";
+    throw std::invalid_argument(s.str());
+  }
+
+  std::lock_guard<std::mutex> guard(mumps_lock());
+  NlpResult result;
+  const auto start = Clock::now();
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  Ipopt::OptionsList& opts = *app->Options();
+  set_option(opts, "print_level", 0);
+  set_option(opts, "sb", std::string("yes"));
+  set_option(opts, "tol", 1e-8);
+  set_option(opts, "mumps_mem_percent", 10);
+  set_option(opts, "hessian_approximation", std::string(options.hessian == HessianMode::exact
+                                                            ? "exact"
+                                                            : "limited-memory"));
+  if (warm_starting) {
+    set_option(opts, "warm_start_init_point", std::string("yes"));
+    set_option(opts, "warm_start_bound_push", 1e-9);
+    set_option(opts, "warm_start_bound_frac", 1e-9);
+    set_option(opts, "warm_start_slack_bound_push", 1e-9);
+    set_option(opts, "warm_start_slack_bound_frac", 1e-9);
+    set_option(opts, "warm_start_mult_bound_push", 1e-9);
+    set_option(opts, "mu_init", 1e-6);
+  }
+  for (const auto& [name, value] : options.ipopt) set_option(opts, name, value);
+
+  // Options go in before Initialize: that is where output_file is opened.
+  Ipopt::ApplicationReturnStatus status = app->Initialize();
+  if (status == Ipopt::Solve_Succeeded) {
+    Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new TnlpAdapter(nlp, warm, result);
+    status = app->OptimizeTNLP(tnlp);
+  }
+  result.status = status;
+  result.status_name = status_name(status);
+  result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  if (result.x.size() == 0) {
+    // Ipopt stopped before finalize_solution: keep the sizes consistent.
+    result.x = nlp.start_point();
+    result.z_lower = Eigen::VectorXd::Zero(n);
+    result.z_upper = Eigen::VectorXd::Zero(n);
+    result.lambda = Eigen::VectorXd::Zero(m);
+  }
+  return result;
+}
+
+}  // namespace hrom::collocation

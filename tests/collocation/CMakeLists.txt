@@ -1,0 +1,4 @@
+hrom_add_test(test_collocation
+  test_known_answers.cpp
+  test_derivatives.cpp
+  test_interface.cpp)

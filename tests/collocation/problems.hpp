@@ -1,0 +1,84 @@
+#pragma once
+/// Test problems with known answers, shared by the collocation tests.
+#include <cmath>
+
+#include "hrom/collocation/collocation.hpp"
+
+namespace hrom::collocation::test {
+
+/// Double integrator: x = (position, velocity), u = force on a unit mass.
+struct DoubleIntegrator {
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
+                  Eigen::Matrix<S, 2, 1>& xdot) const {
+    xdot(0) = x(1);
+    xdot(1) = u(0);
+  }
+};
+
+/// L = u^2.
+struct ControlEffort {
+  template <class X, class U, class S>
+  S operator()(const X&, const U& u, const S&) const {
+    return S(u.squaredNorm());
+  }
+};
+
+/// phi = t_f (minimum time).
+struct FinalTime {
+  template <class X, class S>
+  S operator()(const X&, const S& tf) const { return tf; }
+};
+
+/// Kelly (2017) cart-pole: x = (cart position, pole angle, their rates), u = force.
+struct CartPole {
+  double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
+                  Eigen::Matrix<S, 4, 1>& xdot) const {
+    using std::cos;
+    using std::sin;
+    const S q = x(1), dq = x(3);
+    const S c = cos(q), s = sin(q);
+    xdot(0) = x(2);
+    xdot(1) = dq;
+    xdot(2) = (l * m2 * s * dq * dq + u(0) + m2 * g * c * s) / (m1 + m2 * (1.0 - c * c));
+    xdot(3) = -(l * m2 * c * s * dq * dq + u(0) * c + (m1 + m2) * g * s) /
+              (l * m1 + l * m2 * (1.0 - c * c));
+  }
+};
+
+/// Block move: 0 -> 1 rest to rest in 1 s, min Simpson-integral of u^2.
+inline auto block_move_problem(int N) {
+  auto p = make_problem<2, 1>(DoubleIntegrator{}, N).with_running_cost(ControlEffort{},
+                                                                        CostQuadrature::simpson);
+  p.set_final_time(1.0);
+  p.set_initial_state(Eigen::Vector2d(0.0, 0.0));
+  p.set_final_state(Eigen::Vector2d(1.0, 0.0));
+  return p;
+}
+
+/// Minimum-time double integrator, |u| <= 1, rest to rest over distance 1 (t_f = 2).
+inline auto min_time_problem(int N) {
+  auto p = make_problem<2, 1>(DoubleIntegrator{}, N).with_terminal_cost(FinalTime{});
+  p.set_final_time_bounds(0.5, 10.0);
+  p.set_control_bounds(Eigen::VectorXd::Constant(1, -1.0), Eigen::VectorXd::Constant(1, 1.0));
+  p.set_initial_state(Eigen::Vector2d(0.0, 0.0));
+  p.set_final_state(Eigen::Vector2d(1.0, 0.0));
+  return p;
+}
+
+/// Kelly's cart-pole swing-up: T = 2 s, (0,0) -> (1, pi) at rest, |u| <= 20, |x| <= 2.
+inline auto cart_pole_problem(int N) {
+  auto p = make_problem<4, 1>(CartPole{}, N).with_running_cost(ControlEffort{},
+                                                                CostQuadrature::simpson);
+  p.set_final_time(2.0);
+  const double inf = kInfinity;
+  p.set_state_bounds(Eigen::Vector4d(-2.0, -inf, -inf, -inf), Eigen::Vector4d(2.0, inf, inf, inf));
+  p.set_control_bounds(Eigen::VectorXd::Constant(1, -20.0), Eigen::VectorXd::Constant(1, 20.0));
+  p.set_initial_state(Eigen::Vector4d::Zero());
+  p.set_final_state(Eigen::Vector4d(1.0, 3.14159265358979323846, 0.0, 0.0));
+  return p;
+}
+
+}  // namespace hrom::collocation::test

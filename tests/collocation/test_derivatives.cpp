@@ -1,0 +1,233 @@
+/// Derivative tests: constraint Jacobian and Lagrangian Hessian against central
+/// differences (the shared harness), and Ipopt's own derivative checker.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "collocation/problems.hpp"
+#include "support/derivative_check.hpp"
+
+using namespace hrom::collocation;
+using namespace hrom::collocation::test;
+
+namespace {
+
+/// Nonlinear, time-varying dynamics touching every column type (x, u, t).
+struct Wobbly {
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u, const S& t,
+                  Eigen::Matrix<S, 3, 1>& xdot) const {
+    using std::cos;
+    using std::exp;
+    using std::sin;
+    xdot(0) = x(1) * cos(x(2)) + u(0) * t;
+    xdot(1) = sin(x(0) * x(2)) - 0.3 * x(1) * x(1) + u(1) * u(0);
+    xdot(2) = exp(0.2 * x(0)) * u(1) + sin(t) * x(2);
+  }
+};
+struct WobblyCost {
+  template <class X, class U, class S>
+  S operator()(const X& x, const U& u, const S& t) const {
+    using std::sin;
+    return S(u(0) * u(0) + 0.5 * u(1) * u(1) * x(0) + sin(x(1) * t) + x(2) * x(2) * x(0));
+  }
+};
+struct WobblyTerminal {
+  template <class X, class S>
+  S operator()(const X& x, const S& tf) const {
+    return S(x(0) * x(0) * tf + x(1) * x(2));
+  }
+};
+struct WobblyPath {
+  template <class X, class U, class G>
+  void operator()(const X& x, const U& u, G& g) const {
+    g(0) = 4.0 - x(0) * x(0) - u(0) * u(1);
+    g(1) = x(1) * u(1) + x(2);
+  }
+};
+struct WobblyBoundary {
+  template <class X, class S, class R>
+  void operator()(const X& x0, const X& xN, const S& tf, R& r) const {
+    using std::cos;
+    r(0) = x0(0) * xN(1) - tf;
+    r(1) = cos(xN(2)) * tf * tf + x0(2);
+  }
+};
+
+template <class P>
+void check_derivatives_at_random_points(Transcription<P>& tr, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> uni(-1.0, 1.0);
+  const int n = tr.num_variables(), m = tr.num_constraints();
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd y(n);
+    for (int i = 0; i < n; ++i) y(i) = uni(rng);
+    y(tr.layout().tf_index()) = 1.5 + 0.5 * uni(rng);
+    Eigen::VectorXd lambda(m);
+    for (int i = 0; i < m; ++i) lambda(i) = uni(rng);
+    const double sigma = 0.7 + 0.2 * uni(rng);
+
+    // Constraint Jacobian (sparse triplets -> dense).
+    IndexVec rows, cols;
+    tr.jacobian_structure(rows, cols);
+    Eigen::VectorXd vals(rows.size());
+    tr.jacobian_values(y, vals);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
+    for (Eigen::Index e = 0; e < rows.size(); ++e) J(rows(e), cols(e)) += vals(e);
+    auto constraints = [&](const Eigen::VectorXd& yy, Eigen::VectorXd& c) {
+      c.resize(m);
+      tr.constraints(yy, c);
+    };
+    hrom::test::check_jacobian(constraints, y, J, 1e-6, "constraint Jacobian");
+
+    // Objective gradient.
+    Eigen::VectorXd grad(n);
+    tr.objective_gradient(y, grad);
+    auto objective = [&](const Eigen::VectorXd& yy, Eigen::VectorXd& f) {
+      f.resize(1);
+      f(0) = tr.objective(yy);
+    };
+    hrom::test::check_jacobian(objective, y, grad.transpose(), 1e-6, "objective gradient");
+
+    // Hessian of the Lagrangian vs central differences of its exact gradient.
+    tr.hessian_structure(rows, cols);
+    for (Eigen::Index e = 0; e < rows.size(); ++e) REQUIRE(rows(e) >= cols(e));
+    Eigen::VectorXd hv(rows.size());
+    tr.hessian_values(y, sigma, lambda, hv);
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+    for (Eigen::Index e = 0; e < rows.size(); ++e) {
+      H(rows(e), cols(e)) += hv(e);
+      if (rows(e) != cols(e)) H(cols(e), rows(e)) += hv(e);
+    }
+    auto lagrangian_gradient = [&](const Eigen::VectorXd& yy, Eigen::VectorXd& g) {
+      Eigen::VectorXd gf(n), jv(vals.size());
+      tr.objective_gradient(yy, gf);
+      tr.jacobian_values(yy, jv);
+      g = sigma * gf;
+      IndexVec jr, jc;
+      tr.jacobian_structure(jr, jc);
+      for (Eigen::Index e = 0; e < jr.size(); ++e) g(jc(e)) += lambda(jr(e)) * jv(e);
+    };
+    hrom::test::check_jacobian(lagrangian_gradient, y, H, 1e-6, "Lagrangian Hessian");
+  }
+}
+
+auto wobbly_problem(int N, CostQuadrature q) {
+  auto p = make_problem<3, 2>(Wobbly{}, N)
+               .with_running_cost(WobblyCost{}, q)
+               .with_terminal_cost(WobblyTerminal{})
+               .with_path_constraint(WobblyPath{}, 2)
+               .with_boundary_constraint(WobblyBoundary{}, Eigen::Vector2d(0.0, -1.0),
+                                         Eigen::Vector2d(0.0, 1.0));
+  p.set_final_time_bounds(0.5, 3.0);
+  p.t0 = 0.25;
+  Eigen::VectorXd tau(N + 1);
+  for (int j = 0; j <= N; ++j) tau(j) = std::pow(static_cast<double>(j) / N, 1.3);
+  p.tau = tau;
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("Jacobian and Hessian match central differences (Simpson cost, free t_f)",
+          "[collocation][derivatives]") {
+  Transcription tr(wobbly_problem(4, CostQuadrature::simpson));
+  check_derivatives_at_random_points(tr, 1u);
+}
+
+TEST_CASE("Jacobian and Hessian match central differences (knot-sum cost, free t_f)",
+          "[collocation][derivatives]") {
+  Transcription tr(wobbly_problem(3, CostQuadrature::knot_sum));
+  check_derivatives_at_random_points(tr, 2u);
+}
+
+TEST_CASE("Jacobian and Hessian match central differences (cart-pole, fixed t_f)",
+          "[collocation][derivatives]") {
+  Transcription tr(cart_pole_problem(5));
+  check_derivatives_at_random_points(tr, 3u);
+}
+
+TEST_CASE("finite-difference Jacobian mode agrees with AD", "[collocation][derivatives]") {
+  Transcription tr(wobbly_problem(3, CostQuadrature::simpson));
+  const int n = tr.num_variables();
+  Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(n, -0.8, 0.9);
+  y(tr.layout().tf_index()) = 1.7;
+  Eigen::VectorXd ad(tr.jacobian_nonzeros()), fd(tr.jacobian_nonzeros()), gad(n), gfd(n);
+  tr.jacobian_values(y, ad);
+  tr.objective_gradient(y, gad);
+  tr.set_jacobian_mode(JacobianMode::central_differences);
+  tr.jacobian_values(y, fd);
+  tr.objective_gradient(y, gfd);
+  CHECK((ad - fd).cwiseAbs().maxCoeff() < 1e-6 * std::max(1.0, ad.cwiseAbs().maxCoeff()));
+  CHECK((gad - gfd).cwiseAbs().maxCoeff() < 1e-6 * std::max(1.0, gad.cwiseAbs().maxCoeff()));
+}
+
+TEST_CASE("Ipopt's second-order derivative checker reports no errors",
+          "[collocation][derivatives]") {
+  const auto problem = wobbly_problem(4, CostQuadrature::simpson);
+  Transcription tr(problem);
+  // A start point away from zero so every derivative term is exercised.
+  Eigen::VectorXd y = 0.3 * Eigen::VectorXd::LinSpaced(tr.num_variables(), -1.0, 1.0);
+  y(tr.layout().tf_index()) = 1.4;
+  tr.set_start(y);
+  const std::string file = "collocation_derivative_check.txt";
+  std::remove(file.c_str());
+  SolveOptions options;
+  options.ipopt["derivative_test"] = std::string("second-order");
+  options.ipopt["derivative_test_tol"] = 1e-5;
+  options.ipopt["max_iter"] = 0;
+  options.ipopt["output_file"] = file;
+  options.ipopt["file_print_level"] = 5;
+  solve_nlp(tr, options);
+  std::ifstream in(file);
+  REQUIRE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string log = text.str();
+  INFO(log.substr(0, 4000));
+  CHECK(log.find("Starting derivative checker for second derivatives") != std::string::npos);
+  CHECK(log.find("No errors detected by derivative checker") != std::string::npos);
+  CHECK(log.find("Derivative checker detected") == std::string::npos);
+}
+
+TEST_CASE("the derivative checker does catch a wrong derivative", "[collocation][derivatives]") {
+  // Guards the test above: a deliberately wrong Jacobian must be reported.
+  struct Wrong : NlpInterface {
+    int num_variables() const override { return 1; }
+    int num_constraints() const override { return 1; }
+    int jacobian_nonzeros() const override { return 1; }
+    int hessian_nonzeros() const override { return 1; }
+    void bounds(VecRef yl, VecRef yu, VecRef cl, VecRef cu) const override {
+      yl(0) = -10; yu(0) = 10; cl(0) = -kInfinity; cu(0) = 5;
+    }
+    Eigen::VectorXd start_point() const override { return Eigen::VectorXd::Constant(1, 0.7); }
+    double objective(const ConstVecRef& y) override { return y(0) * y(0); }
+    void objective_gradient(const ConstVecRef& y, VecRef g) override { g(0) = 2 * y(0); }
+    void constraints(const ConstVecRef& y, VecRef c) override { c(0) = y(0) * y(0) * y(0); }
+    void jacobian_structure(IndexVec& r, IndexVec& c) const override {
+      r = IndexVec::Zero(1); c = IndexVec::Zero(1);
+    }
+    void jacobian_values(const ConstVecRef& y, VecRef v) override { v(0) = 2 * y(0) * y(0); }
+    void hessian_structure(IndexVec& r, IndexVec& c) const override {
+      r = IndexVec::Zero(1); c = IndexVec::Zero(1);
+    }
+    void hessian_values(const ConstVecRef& y, double s, const ConstVecRef& l, VecRef v) override {
+      v(0) = 2 * s + 6 * l(0) * y(0);
+    }
+  } wrong;
+  const std::string file = "collocation_derivative_check_wrong.txt";
+  std::remove(file.c_str());
+  SolveOptions options;
+  options.ipopt["derivative_test"] = std::string("second-order");
+  options.ipopt["max_iter"] = 0;
+  options.ipopt["output_file"] = file;
+  options.ipopt["file_print_level"] = 5;
+  solve_nlp(wrong, options);
+  std::ifstream in(file);
+  std::stringstream text;
+  text << in.rdbuf();
+  CHECK(text.str().find("No errors detected by derivative checker") == std::string::npos);
+  CHECK(text.str().find("Derivative checker detected") != std::string::npos);
+}

@@ -1,0 +1,151 @@
+/// Interface tests: input validation, warm start, guesses, Hessian options,
+/// interpolation and the error estimate, concurrent solves.
+#include <catch2/catch.hpp>
+#include <thread>
+
+#include "collocation/problems.hpp"
+
+using namespace hrom::collocation;
+using namespace hrom::collocation::test;
+
+TEST_CASE("bad input throws std::invalid_argument naming the problem", "[collocation]") {
+  auto p = block_move_problem(4);
+  {
+    auto q = p;
+    q.tau = Eigen::VectorXd(5);
+    q.tau << 0.0, 0.5, 0.4, 0.8, 1.0;
+    CHECK_THROWS_WITH(Transcription(q), Catch::Contains("not strictly increasing"));
+  }
+  {
+    auto q = p;
+    q.tau = Eigen::VectorXd::LinSpaced(3, 0.0, 1.0);
+    CHECK_THROWS_WITH(Transcription(q), Catch::Contains("tau"));
+  }
+  {
+    auto q = p;
+    q.set_control_bounds(Eigen::VectorXd::Constant(1, 2.0), Eigen::VectorXd::Constant(1, 1.0));
+    CHECK_THROWS_WITH(Transcription(q), Catch::Contains("control lower bound 2 > upper bound 1"));
+  }
+  {
+    auto q = p;
+    q.set_initial_state(Eigen::VectorXd::Zero(3));
+    CHECK_THROWS_WITH(Transcription(q), Catch::Contains("initial state has size 3, expected 2"));
+  }
+  {
+    auto q = p;
+    q.set_final_time_bounds(2.0, 1.0);
+    CHECK_THROWS_AS(Transcription(q), std::invalid_argument);
+  }
+  CHECK_THROWS_AS(linear_guess(p, Eigen::VectorXd::Zero(3), Eigen::VectorXd::Zero(2), 1.0),
+                  std::invalid_argument);
+  Transcription tr(p);
+  Guess bad;
+  bad.states = Eigen::MatrixXd::Zero(2, 3);
+  bad.controls = Eigen::MatrixXd::Zero(1, 3);
+  CHECK_THROWS_AS(tr.set_guess(bad), std::invalid_argument);
+  SolveOptions options;
+  options.warm_start.x = Eigen::VectorXd::Zero(3);
+  CHECK_THROWS_AS(solve(tr, options), std::invalid_argument);
+  SolveOptions bad_option;
+  bad_option.ipopt["no_such_option"] = 1;
+  CHECK_THROWS_AS(solve(tr, bad_option), std::invalid_argument);
+}
+
+TEST_CASE("warm start from the solution re-converges in very few iterations", "[collocation]") {
+  const auto problem = cart_pole_problem(25);
+  Transcription tr(problem);
+  tr.set_guess(linear_guess(problem, Eigen::Vector4d::Zero(),
+                            Eigen::Vector4d(1.0, 3.14159265358979323846, 0, 0), 2.0));
+  const Solution cold = solve(tr);
+  REQUIRE(cold.success());
+  SolveOptions warm;
+  warm.warm_start = cold.warm_start();
+  const Solution again = solve(tr, warm);
+  INFO("cold " << cold.iterations() << " iterations, warm " << again.iterations());
+  REQUIRE(again.success());
+  CHECK(again.iterations() <= 3);
+  CHECK(cold.iterations() > again.iterations());
+  CHECK(again.cost == Approx(cold.cost).epsilon(1e-7));
+}
+
+TEST_CASE("limited-memory Hessian solves the block move too", "[collocation]") {
+  const auto problem = block_move_problem(10);
+  SolveOptions options;
+  options.hessian = HessianMode::limited_memory;
+  const Solution sol =
+      solve(problem, linear_guess(problem, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), 1.0),
+            options);
+  REQUIRE(sol.success());
+  CHECK(sol.cost == Approx(12.0).epsilon(1e-6));
+  CHECK(sol.nlp.derivative_seconds > 0.0);
+  CHECK(sol.nlp.total_seconds >= sol.nlp.derivative_seconds + sol.nlp.function_seconds);
+}
+
+TEST_CASE("guess from a trajectory is resampled onto the knots", "[collocation]") {
+  auto problem = block_move_problem(4);
+  problem.tau = Eigen::VectorXd(5);
+  problem.tau << 0.0, 0.1, 0.5, 0.75, 1.0;
+  Eigen::VectorXd times(3);
+  times << 0.0, 1.0, 2.0;
+  Eigen::MatrixXd states(2, 3), controls(1, 3);
+  states << 0, 2, 4, 1, 1, 1;
+  controls << 0, 10, 20;
+  const Guess g = resample_guess(problem, times, states, controls, 2.0);
+  // Knot times 0, 0.2, 1.0, 1.5, 2.0.
+  CHECK(g.states(0, 1) == Approx(0.4));
+  CHECK(g.states(0, 3) == Approx(3.0));
+  CHECK(g.controls(0, 2) == Approx(10.0));
+  CHECK(g.controls(0, 4) == Approx(20.0));
+  CHECK(g.final_time == 2.0);
+  CHECK_THROWS_AS(resample_guess(problem, times, states.leftCols(2), controls, 2.0),
+                  std::invalid_argument);
+}
+
+TEST_CASE("error estimate shrinks where the grid is refined", "[collocation]") {
+  const auto coarse_problem = cart_pole_problem(15), fine_problem = cart_pole_problem(30);
+  const Eigen::Vector4d xN(1.0, 3.14159265358979323846, 0, 0);
+  const Solution coarse = solve(
+      coarse_problem, linear_guess(coarse_problem, Eigen::Vector4d::Zero(), xN, 2.0));
+  const Solution fine =
+      solve(fine_problem, linear_guess(fine_problem, Eigen::Vector4d::Zero(), xN, 2.0));
+  REQUIRE(coarse.success());
+  REQUIRE(fine.success());
+  const double e_coarse = interval_errors(coarse_problem, coarse).sum();
+  const double e_fine = interval_errors(fine_problem, fine).sum();
+  INFO("total error estimate N=15 " << e_coarse << ", N=30 " << e_fine);
+  CHECK(e_coarse > 0.0);
+  CHECK(e_fine < 0.25 * e_coarse);
+  // The interpolant passes through the knots.
+  for (int j = 0; j <= 30; ++j)
+    CHECK((fine.state(fine.times(j)) - fine.states.col(j)).norm() < 1e-12);
+}
+
+TEST_CASE("solves from several threads are serialized and all succeed", "[collocation]") {
+  std::vector<double> costs(4, 0.0);
+  std::vector<std::thread> threads;
+  for (int k = 0; k < 4; ++k)
+    threads.emplace_back([k, &costs] {
+      const auto problem = block_move_problem(8 + 2 * k);
+      const Solution sol = solve(
+          problem, linear_guess(problem, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), 1.0));
+      costs[k] = sol.success() ? sol.cost : -1.0;
+    });
+  for (auto& t : threads) t.join();
+  for (double c : costs) CHECK(c == Approx(12.0).epsilon(1e-6));
+}
+
+TEST_CASE("status names follow Ipopt's enum", "[collocation]") {
+  CHECK(status_name(Ipopt::Solve_Succeeded) == "Solve_Succeeded");
+  CHECK(status_name(Ipopt::Solved_To_Acceptable_Level) == "Solved_To_Acceptable_Level");
+  CHECK(status_name(Ipopt::Maximum_Iterations_Exceeded) == "Maximum_Iterations_Exceeded");
+  const auto problem = cart_pole_problem(20);
+  SolveOptions options;
+  options.ipopt["max_iter"] = 2;
+  const Solution sol = solve(
+      problem,
+      linear_guess(problem, Eigen::Vector4d::Zero(), Eigen::Vector4d(1, 3.14159265358979323846, 0, 0), 2.0),
+      options);
+  CHECK(sol.nlp.status == Ipopt::Maximum_Iterations_Exceeded);
+  CHECK(sol.status() == "Maximum_Iterations_Exceeded");
+  CHECK(sol.iterations() == 2);
+}

@@ -1,0 +1,126 @@
+/// Known-answer tests: each problem has an exact solution the transcription must hit.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "collocation/problems.hpp"
+
+using namespace hrom::collocation;
+using namespace hrom::collocation::test;
+
+TEST_CASE("block move reproduces u = 6 - 12 t and cost 12", "[collocation]") {
+  const int N = 10;
+  const auto problem = block_move_problem(N);
+  const Guess guess = linear_guess(problem, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), 1.0);
+  const Solution sol = solve(problem, guess);
+  INFO("status " << sol.status());
+  REQUIRE(sol.success());
+  CHECK(sol.cost == Approx(12.0).epsilon(1e-7));
+  for (int j = 0; j <= N; ++j) {
+    const double t = sol.times(j);
+    CHECK(sol.controls(0, j) == Approx(6.0 - 12.0 * t).margin(1e-6));
+    // The exact state is the cubic 3 t^2 - 2 t^3: the interpolant reproduces it.
+    CHECK(sol.states(0, j) == Approx(3 * t * t - 2 * t * t * t).margin(1e-7));
+  }
+  for (double t : {0.05, 0.33, 0.71}) {
+    CHECK(sol.state(t)(0) == Approx(3 * t * t - 2 * t * t * t).margin(1e-7));
+    CHECK(sol.control(t)(0) == Approx(6.0 - 12.0 * t).margin(1e-6));
+  }
+}
+
+// With controls linear between knots the switch at t = 1 (knot N/2) is smeared
+// over two intervals; the discrete optimum is exactly t_f = 2 / sqrt(1 - 4/(3 N^2))
+// (u = +-1 except u_{N/2} = 0), within 1e-4 of 2 for even N >= 116.
+TEST_CASE("minimum-time double integrator: t_f = 2, bang-bang", "[collocation]") {
+  for (const int N : {20, 160}) {
+  const auto problem = min_time_problem(N);
+  const Guess guess = linear_guess(problem, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), 1.0);
+  const Solution sol = solve(problem, guess);
+  INFO("N " << N << ", status " << sol.status() << ", t_f " << sol.final_time);
+  REQUIRE(sol.success());
+  const double discrete_optimum = 2.0 / std::sqrt(1.0 - 4.0 / (3.0 * N * N));
+  CHECK(sol.final_time == Approx(discrete_optimum).margin(1e-7));
+  if (N >= 116) CHECK(sol.final_time == Approx(2.0).margin(1e-4));
+  CHECK(sol.cost == Approx(sol.final_time).margin(1e-12));
+  // Full thrust away from the switch at t = 1 (the two knots next to it may blend).
+  int saturated = 0;
+  for (int j = 0; j <= N; ++j) {
+    const double t = sol.times(j), u = sol.controls(0, j);
+    if (std::abs(t - 1.0) < 1.5 * sol.final_time / N) continue;
+    CHECK(u == Approx(t < 1.0 ? 1.0 : -1.0).margin(1e-5));
+    ++saturated;
+  }
+  CHECK(saturated >= N - 4);
+  CHECK(sol.controls(0, N / 2) == Approx(0.0).margin(1e-5));
+  }
+}
+
+TEST_CASE("cart-pole swing-up converges from a naive guess", "[collocation]") {
+  const int N = 30;
+  const auto problem = cart_pole_problem(N);
+  const Guess guess = linear_guess(problem, Eigen::Vector4d::Zero(),
+                                   Eigen::Vector4d(1.0, 3.14159265358979323846, 0, 0), 2.0);
+  const Solution sol = solve(problem, guess);
+  INFO("status " << sol.status() << ", cost " << sol.cost << ", iterations " << sol.iterations());
+  REQUIRE(sol.success());
+  CHECK(sol.states(1, N) == Approx(3.14159265358979323846).margin(1e-8));
+  CHECK(sol.states.row(0).cwiseAbs().maxCoeff() <= 2.0 + 1e-8);
+  CHECK(sol.controls.cwiseAbs().maxCoeff() <= 20.0 + 1e-8);
+  // Kelly's optimum is about 58.8 (N = 100); a coarser grid lands nearby.
+  CHECK(sol.cost == Approx(58.8).epsilon(0.03));
+  // The interpolant tracks the dynamics: the error estimate is small.
+  const Eigen::MatrixXd err = interval_errors(problem, sol);
+  CHECK(err.maxCoeff() < 5e-2);
+}
+
+/// x' = u, x(0) = 1, x(1) = 0, min 1/2 int (x^2 + u^2): x = sinh(1 - t) / sinh(1).
+struct HalfQuadratic {
+  template <class X, class U, class S>
+  S operator()(const X& x, const U& u, const S&) const {
+    return S(0.5 * (x.squaredNorm() + u.squaredNorm()));
+  }
+};
+struct Integrator {
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 1, 1>&, const Eigen::Matrix<S, 1, 1>& u, const S&,
+                  Eigen::Matrix<S, 1, 1>& xdot) const {
+    xdot(0) = u(0);
+  }
+};
+
+static double sinh_problem_state_error(int N) {
+  auto problem = make_problem<1, 1>(Integrator{}, N).with_running_cost(HalfQuadratic{});
+  problem.set_final_time(1.0);
+  problem.set_initial_state(Eigen::VectorXd::Constant(1, 1.0));
+  problem.set_final_state(Eigen::VectorXd::Constant(1, 0.0));
+  const Guess guess = linear_guess(problem, Eigen::VectorXd::Constant(1, 1.0),
+                                   Eigen::VectorXd::Constant(1, 0.0), 1.0);
+  SolveOptions options;
+  options.ipopt["tol"] = 1e-12;
+  const Solution sol = solve(problem, guess, options);
+  REQUIRE(sol.success());
+  double err = 0.0;
+  for (int j = 0; j <= N; ++j) {
+    const double t = sol.times(j);
+    err = std::max(err, std::abs(sol.states(0, j) - std::sinh(1.0 - t) / std::sinh(1.0)));
+  }
+  double ierr = 0.0;
+  for (int k = 0; k <= 200; ++k) {
+    const double t = k / 200.0;
+    ierr = std::max(ierr, std::abs(sol.state(t)(0) - std::sinh(1.0 - t) / std::sinh(1.0)));
+  }
+  // The interpolant between knots converges one order lower (its slopes use the
+  // second-order controls); reported, not asserted.
+  WARN("N = " << N << ": knot state error " << err << ", interpolant error " << ierr);
+  return err;
+}
+
+TEST_CASE("state error falls at least 10x when N doubles", "[collocation]") {
+  const double e8 = sinh_problem_state_error(8), e16 = sinh_problem_state_error(16);
+  const double e32 = sinh_problem_state_error(32);
+  INFO("max state error: N=8 " << e8 << ", N=16 " << e16 << ", N=32 " << e32
+                               << "; ratios " << e8 / e16 << ", " << e16 / e32);
+  CHECK(e8 / e16 >= 10.0);
+  CHECK(e16 / e32 >= 10.0);
+  CHECK(e32 < 1e-6);
+  WARN("convergence ratios: " << e8 / e16 << ", " << e16 / e32);
+}
