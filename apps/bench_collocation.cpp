@@ -1,0 +1,189 @@
+/// hrom-bench-collocation: Kelly's (2017) cart-pole swing-up, stated exactly as
+/// in the literature so the figures compare, solved three ways in one run:
+/// exact AD Jacobian + exact Hessian, AD Jacobian + limited-memory Hessian, and
+/// a dense central-difference Jacobian + limited-memory Hessian (fmincon's
+/// default). Also times one Jacobian evaluation for several N (linear in N).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "hrom/collocation/collocation.hpp"
+
+namespace {
+
+using namespace hrom::collocation;
+
+constexpr double kPi = 3.14159265358979323846;
+
+/// Kelly's cart-pole: x = (cart position, pole angle, their rates), u = cart force.
+struct CartPole {
+  double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
+                  Eigen::Matrix<S, 4, 1>& xdot) const {
+    using std::cos;
+    using std::sin;
+    const S q = x(1), dq = x(3);
+    const S c = cos(q), s = sin(q);
+    xdot(0) = x(2);
+    xdot(1) = dq;
+    xdot(2) = (l * m2 * s * dq * dq + u(0) + m2 * g * c * s) / (m1 + m2 * (1.0 - c * c));
+    xdot(3) = -(l * m2 * c * s * dq * dq + u(0) * c + (m1 + m2) * g * s) /
+              (l * m1 + l * m2 * (1.0 - c * c));
+  }
+};
+
+struct ForceSquared {
+  template <class X, class U, class S>
+  S operator()(const X&, const U& u, const S&) const { return S(u(0) * u(0)); }
+};
+
+auto cart_pole(int N) {
+  auto p = make_problem<4, 1>(CartPole{}, N).with_running_cost(ForceSquared{},
+                                                                CostQuadrature::simpson);
+  p.set_final_time(2.0);
+  p.set_state_bounds(Eigen::Vector4d(-2.0, -kInfinity, -kInfinity, -kInfinity),
+                     Eigen::Vector4d(2.0, kInfinity, kInfinity, kInfinity));
+  p.set_control_bounds(Eigen::VectorXd::Constant(1, -20.0), Eigen::VectorXd::Constant(1, 20.0));
+  p.set_initial_state(Eigen::Vector4d::Zero());
+  p.set_final_state(Eigen::Vector4d(1.0, kPi, 0.0, 0.0));
+  return p;
+}
+using CartPoleProblem = decltype(cart_pole(1));
+
+struct Row {
+  int N = 0;
+  std::string variant;
+  int repeats = 0;
+  int iterations = 0;
+  double solve_ms = 0.0, derivative_ms = 0.0, cost = 0.0;
+  std::string status;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Row run(int N, const std::string& variant, int repeats, int mumps_mem_percent = 10) {
+  const auto problem = cart_pole(N);
+  Transcription<CartPoleProblem> tr(problem);
+  tr.set_guess(linear_guess(problem, Eigen::Vector4d::Zero(), Eigen::Vector4d(1.0, kPi, 0, 0),
+                            2.0));
+  SolveOptions options;
+  options.ipopt["tol"] = 1e-8;
+  options.ipopt["mumps_mem_percent"] = mumps_mem_percent;
+  if (variant != "exact") options.hessian = HessianMode::limited_memory;
+  if (variant == "fd-jacobian") tr.set_jacobian_mode(JacobianMode::central_differences);
+  std::vector<double> solve_ms, derivative_ms;
+  Row row;
+  row.N = N;
+  row.variant = variant;
+  row.repeats = repeats;
+  for (int r = 0; r < repeats; ++r) {
+    const Solution sol = solve(tr, options);
+    solve_ms.push_back(1e3 * sol.nlp.total_seconds);
+    derivative_ms.push_back(1e3 * sol.nlp.derivative_seconds);
+    row.iterations = sol.iterations();
+    row.cost = sol.cost;
+    row.status = sol.status();
+  }
+  row.solve_ms = median(solve_ms);
+  row.derivative_ms = median(derivative_ms);
+  return row;
+}
+
+/// Median time of one AD Jacobian evaluation (microseconds) at a fresh point.
+double jacobian_microseconds(int N, int evaluations) {
+  Transcription<CartPoleProblem> tr(cart_pole(N));
+  Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(tr.num_variables(), -1.0, 1.0);
+  y(tr.layout().tf_index()) = 2.0;
+  Eigen::VectorXd values(tr.jacobian_nonzeros());
+  std::vector<double> us;
+  for (int k = 0; k < evaluations; ++k) {
+    y(0) += 1e-9;  // a new point each time, so no cache hides the work
+    const auto t0 = std::chrono::steady_clock::now();
+    tr.jacobian_values(y, values);
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return median(us);
+}
+
+void print_json(const Row& r) {
+  std::printf(
+      "{\"problem\": \"cart-pole-swing-up\", \"N\": %d, \"variant\": \"%s\", \"iterations\": %d, "
+      "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
+      r.N, r.variant.c_str(), r.iterations, r.solve_ms, r.derivative_ms, r.cost, r.status.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Hermite-Simpson + Ipopt benchmark: Kelly's cart-pole swing-up"};
+  bool json = false;
+  int repeats = 5;
+  int fd_repeats = 3;
+  bool skip_fd = false;
+  app.add_flag("--json", json, "one JSON object per line instead of the table");
+  app.add_option("--repeats", repeats, "repeats per exact / limited-memory solve (median)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--fd-repeats", fd_repeats,
+                 "repeats per finite-difference solve (slow: O(N^2) per Jacobian)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--skip-fd", skip_fd, "leave out the finite-difference variant");
+  CLI11_PARSE(app, argc, argv);
+
+  std::vector<Row> rows;
+  for (const int N : {100, 400}) {
+    rows.push_back(run(N, "exact", repeats));
+    rows.push_back(run(N, "limited-memory", repeats));
+    if (!skip_fd) rows.push_back(run(N, "fd-jacobian", fd_repeats));
+  }
+  // mumps_mem_percent: Ipopt's default 1000 against hrom's default 10.
+  std::vector<Row> mumps_rows;
+  for (const int N : {100, 400}) {
+    Row r = run(N, "exact", repeats, 1000);
+    r.variant = "exact/mumps_mem_percent=1000";
+    mumps_rows.push_back(r);
+  }
+
+  if (json) {
+    for (const Row& r : rows) print_json(r);
+    for (const Row& r : mumps_rows) print_json(r);
+    return 0;
+  }
+
+  std::printf("Cart-pole swing-up (Kelly 2017): T = 2 s, |u| <= 20, |x| <= 2, Simpson cost of u^2,\n"
+              "Ipopt tol 1e-8, MUMPS, mumps_mem_percent 10 unless stated; times are medians.\n\n");
+  std::printf("%5s  %-30s %7s %6s %11s %14s %12s  %s\n", "N", "variant", "repeats", "iter",
+              "solve [ms]", "derivs [ms]", "cost", "status");
+  auto print_row = [](const Row& r) {
+    std::printf("%5d  %-30s %7d %6d %11.2f %14.2f %12.6f  %s\n", r.N, r.variant.c_str(),
+                r.repeats, r.iterations, r.solve_ms, r.derivative_ms, r.cost, r.status.c_str());
+  };
+  for (const Row& r : rows) print_row(r);
+  for (const Row& r : mumps_rows) print_row(r);
+  if (!skip_fd) {
+    double exact = 0.0, fd = 0.0;
+    for (const Row& r : rows)
+      if (r.N == 400) {
+        if (r.variant == "exact") exact = r.solve_ms;
+        if (r.variant == "fd-jacobian") fd = r.solve_ms;
+      }
+    std::printf("\nN = 400: finite-difference solve / exact solve = %.1fx\n", fd / exact);
+  }
+  std::printf("\nOne AD Jacobian evaluation (median of 50):\n%6s %12s %14s\n", "N", "time [us]",
+              "per interval");
+  for (const int N : {50, 100, 200, 400, 800}) {
+    const double us = jacobian_microseconds(N, 50);
+    std::printf("%6d %12.1f %14.3f\n", N, us, us / N);
+  }
+  return 0;
+}
