@@ -1,0 +1,79 @@
+#pragma once
+/// Loading the walk's parameters: one YAML tree of named values with units, any key
+/// overridable by `key=value` strings (dotted keys, YAML values), validated into the
+/// typed options each module takes. Errors name the key, the value and what is allowed.
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "hrom/control/control_options.hpp"
+#include "hrom/core/model.hpp"
+#include "hrom/gait/gait_options.hpp"
+#include "hrom/sim/sim_options.hpp"
+
+namespace hrom {
+
+/// Everything a walk needs, as typed values.
+struct Config {
+  Model model;
+  InitialState init;
+  GaitOptions gait;
+  JointTrackingOptions joints;
+  PdThrustOptions pd;
+  SimOptions sim;
+  FallLimits fall;
+};
+
+/// A configuration error: `key` (dotted) and a message saying what is wrong.
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string key, const std::string& message)
+      : std::runtime_error(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+/// Load the YAML file `path`, apply `overrides` ("key=value", applied in order),
+/// and validate. Throws ConfigError on any problem (unreadable file, unknown key,
+/// wrong type or length, value out of range).
+Config load_config(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Same, from YAML text (for tests and programs that build their config in memory).
+Config load_config_from_string(const std::string& yaml_text,
+                               const std::vector<std::string>& overrides = {});
+
+/// Same, with `source_name` as the name errors give the text (e.g. "<stdin>");
+/// the two-argument form calls it "<string>".
+Config load_config_from_string(const std::string& yaml_text, const std::vector<std::string>& overrides,
+                               const std::string& source_name);
+
+/// Check a Config built in code by the same rules the loader applies (ranges of every
+/// key, then the rules between keys). Errors name `source_name` as the source.
+/// Throws ConfigError.
+void validate_config(const Config& config, const std::string& source_name = "config");
+
+/// The config as YAML text with every key (sections in the order of config_keys()),
+/// numbers in shortest round-trip form: load_config_from_string(config_to_yaml(c))
+/// gives back c exactly. For writing the effective config next to a run's outputs.
+std::string config_to_yaml(const Config& config);
+
+/// Largest RK4 step [s] the compliant ground allows for `model`:
+///   dt_max = 0.2 * min(sqrt(m / (4 k)), m / (4 d))
+/// with m the body mass, k and d the ground stiffness and damping; the body standing
+/// on four feet is a mass on four springs and dampers, whose period 2 pi sqrt(m/(4k))
+/// and damping time m/(4d) an explicit step must resolve. +inf when k = d = 0.
+double max_stable_dt(const Model& model);
+
+/// The shipped default config file: $HROM_CONFIG_DIR, then the source tree's
+/// config/, then the installed share/hrom/config/, whichever has husky_carbon.yaml.
+std::string default_config_path();
+
+/// Every key the config understands, with its unit and meaning, for help and docs.
+struct ConfigKeyInfo {
+  std::string key, unit, description;
+};
+const std::vector<ConfigKeyInfo>& config_keys();
+
+}  // namespace hrom

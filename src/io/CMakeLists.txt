@@ -1,0 +1,9 @@
+# The io layer: config schema, loading and validation; safe output writers.
+target_sources(hrom PRIVATE
+  config.cpp
+  config_schema.cpp
+  config_value.cpp
+  config_rules.cpp
+  key_suggestion.cpp
+  format.cpp
+  output.cpp)

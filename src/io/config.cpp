@@ -1,0 +1,250 @@
+/// Loading a config: YAML file or text, then `key=value` overrides in order, then
+/// validation of every key and of the rules between keys. Every error is a
+/// ConfigError naming the source (file path or "--set <arg>") and the dotted key.
+#include "hrom/io/config.hpp"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <map>
+#include <memory>
+#include <set>
+
+#include <yaml-cpp/yaml.h>
+
+#include "config_rules.hpp"
+#include "config_schema.hpp"
+#include "config_value.hpp"
+#include "key_suggestion.hpp"
+#include "os_error.hpp"
+
+namespace hrom {
+namespace {
+
+using namespace io_detail;
+
+/// Where a key's current value came from. rank: 0 built-in default, 1 the file (or
+/// text), 2 + i the i-th override; rules between keys blame the highest rank.
+struct Origin {
+  int rank = 0;
+  std::string source = "built-in default";
+};
+
+std::string join(const std::vector<std::string>& items, const std::string& prefix = "") {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) s += (i ? ", " : "") + prefix + items[i];
+  return s;
+}
+
+/// Per-key ranges in schema order, then the rules between keys.
+void validate(const Config& c, const std::function<Origin(const std::string&)>& origin_of) {
+  for (const KeySpec& spec : schema().keys)
+    if (auto p = check_value(spec, spec.get(c)))
+      throw value_error(origin_of(spec.key).source, spec.key, p->value, p->allowed, spec.unit);
+  if (auto v = check_rules_between_keys(c)) {
+    std::size_t blamed = 0;  // the key set last; on a tie the rule's main key (listed first)
+    for (std::size_t i = 1; i < v->keys.size(); ++i)
+      if (origin_of(v->keys[i].first).rank > origin_of(v->keys[blamed].first).rank) blamed = i;
+    const std::string& key = v->keys[blamed].first;
+    const KeySpec* spec = schema().find(key);
+    throw value_error(origin_of(key).source, key, format_value(*spec, spec->get(c)), v->keys[blamed].second,
+                      spec->unit);
+  }
+}
+
+/// Applies YAML trees to a Config, one source after another, recording each key's origin.
+class Loader {
+ public:
+  /// The whole tree `root` of the file or text called `source`.
+  void apply_document(const YAML::Node& root, const std::string& source) {
+    seen_.clear();
+    apply_node(root, "", Origin{1, source}, true);
+  }
+
+  /// One "key=value" argument; `index` counts the overrides from 0.
+  void apply_override(const std::string& arg, int index) {
+    const std::string source = "--set " + arg;
+    const std::size_t eq = arg.find('=');
+    if (eq == std::string::npos)
+      throw ConfigError("", source + ": expected key=value, e.g. --set ground.stiffness=6000");
+    const std::string key = trim(arg.substr(0, eq));
+    if (key.empty()) throw ConfigError("", source + ": the key before '=' is empty (expected key=value)");
+    YAML::Node value;
+    try {
+      value = YAML::Load(arg.substr(eq + 1));
+    } catch (const YAML::ParserException& e) {
+      throw ConfigError(key, source + ": YAML syntax error in the value at column " +
+                                 std::to_string(e.mark.column + 1 - 0) + ": " + e.msg);
+    }
+    seen_.clear();
+    apply_node(value, key, Origin{2 + index, source}, false);
+  }
+
+  Config finish() const {
+    validate(config_, [this](const std::string& key) {
+      auto it = origins_.find(key);
+      return it == origins_.end() ? Origin{} : it->second;
+    });
+    return config_;
+  }
+
+ private:
+  static std::string trim(const std::string& s) {
+    const std::size_t b = s.find_first_not_of(" \t");
+    if (b == std::string::npos) return "";
+    return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+  }
+
+  static ConfigError unknown_key(const std::string& path, const std::string& source) {
+    const std::string near = nearest_key(path);
+    std::string msg = source + ": unknown key '" + path + "'";
+    if (!near.empty())
+      msg += " (did you mean '" + near + "'?)";
+    else
+      msg += " (the sections are " + join(schema().sections.at("")) + ")";
+    return ConfigError(path, msg);
+  }
+
+  /// `node` found at dotted `path` ("" is the top level): a key's value, a section to
+  /// descend into, or an error.
+  void apply_node(const YAML::Node& node, const std::string& path, const Origin& origin, bool empty_section_ok) {
+    const Schema& s = schema();
+    if (const KeySpec* spec = s.find(path)) {
+      if (!seen_.insert(path).second)
+        throw ConfigError(path, origin.source + ": key '" + path + "' is given twice");
+      spec->set(config_, parse_value(*spec, node, origin.source));
+      origins_[path] = origin;
+      return;
+    }
+    const bool section = s.is_section(path);
+    if (node.IsMap() && (section || node.size() > 0)) {
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+          throw ConfigError(path, origin.source + ": " + (path.empty() ? "the top level" : "key '" + path + "'") +
+                                      ": " + describe_node(kv.first) + " is not allowed as a key: must be a name");
+        apply_node(kv.second, path.empty() ? kv.first.Scalar() : path + "." + kv.first.Scalar(), origin, true);
+      }
+      return;
+    }
+    if (!section) throw unknown_key(path, origin.source);
+    if ((node.IsNull() || !node.IsDefined()) && empty_section_ok) return;  // "ground:" with nothing under it
+    if (path.empty())
+      throw ConfigError("", origin.source + ": the config must be a map of sections (" +
+                                join(s.sections.at("")) + "), not " + describe_node(node));
+    throw value_error(origin.source, path, describe_node(node),
+                      "a section: a map of " + join(s.sections.at(path), path + "."), "");
+  }
+
+  Config config_;
+  std::map<std::string, Origin> origins_;
+  std::set<std::string> seen_;  // keys given by the current source, to catch duplicates
+};
+
+/// The YAML documents of `text` (from `source`); syntax errors name line and column.
+YAML::Node parse_document(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> docs;
+  try {
+    docs = YAML::LoadAll(text);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError("", source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
+                              std::to_string(e.mark.column + 1) + ": " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw ConfigError("", source + ": cannot read YAML: " + e.what());
+  }
+  if (docs.size() > 1)
+    throw ConfigError("", source + ": holds " + std::to_string(docs.size()) + " YAML documents; a config is one");
+  return docs.empty() ? YAML::Node() : docs.front();
+}
+
+Config load(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  Loader loader;
+  loader.apply_document(parse_document(text, source), source);
+  for (std::size_t i = 0; i < overrides.size(); ++i) loader.apply_override(overrides[i], static_cast<int>(i));
+  return loader.finish();
+}
+
+std::string read_file(const std::string& path) {
+  const std::string what = path + ": cannot read the config file: ";
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0) throw ConfigError("", what + os_error(errno));
+  if (S_ISDIR(st.st_mode)) throw ConfigError("", what + "it is a folder");
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) throw ConfigError("", what + os_error(errno));
+  std::string text;
+  char buf[1 << 14];
+  std::size_t n;
+  while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) text.append(buf, n);
+  if (std::ferror(f.get())) throw ConfigError("", what + os_error(errno));
+  return text;
+}
+
+bool is_regular_file(const std::string& path) {
+  struct stat st;
+  return ::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode);
+}
+
+}  // namespace
+
+Config load_config(const std::string& path, const std::vector<std::string>& overrides) {
+  return load(read_file(path), path, overrides);
+}
+
+Config load_config_from_string(const std::string& yaml_text, const std::vector<std::string>& overrides) {
+  return load(yaml_text, "<string>", overrides);
+}
+
+Config load_config_from_string(const std::string& yaml_text, const std::vector<std::string>& overrides,
+                               const std::string& source_name) {
+  return load(yaml_text, source_name, overrides);
+}
+
+void validate_config(const Config& config, const std::string& source_name) {
+  validate(config, [&](const std::string&) { return Origin{0, source_name}; });
+}
+
+std::string default_config_path() {
+  const std::string file = "/husky_carbon.yaml";
+  std::vector<std::string> tried;
+  if (const char* env = std::getenv("HROM_CONFIG_DIR"); env && *env) tried.push_back(env + file);
+#ifdef HROM_SOURCE_CONFIG_DIR
+  tried.push_back(HROM_SOURCE_CONFIG_DIR + file);
+#endif
+#ifdef HROM_INSTALL_CONFIG_DIR
+  tried.push_back(HROM_INSTALL_CONFIG_DIR + file);
+#endif
+  for (const auto& p : tried)
+    if (is_regular_file(p)) return p;
+  throw ConfigError("", "no default config file: tried " + join(tried) +
+                            " (set HROM_CONFIG_DIR to the folder that holds husky_carbon.yaml)");
+}
+
+const std::vector<ConfigKeyInfo>& config_keys() {
+  static const std::vector<ConfigKeyInfo> keys = [] {
+    std::vector<ConfigKeyInfo> out;
+    for (const KeySpec& s : schema().keys) out.push_back({s.key, s.unit, s.description});
+    return out;
+  }();
+  return keys;
+}
+
+std::string config_to_yaml(const Config& config) {
+  std::string out = "# hrom config: every key, SI units and radians (unit in each comment)\n";
+  std::string section;
+  for (const KeySpec& s : schema().keys) {
+    const std::size_t dot = s.key.find('.');
+    const std::string sec = s.key.substr(0, dot);
+    if (sec != section) {
+      out += sec + ":\n";
+      section = sec;
+    }
+    out += "  " + s.key.substr(dot + 1) + ": " + format_value(s, s.get(config));
+    if (!s.unit.empty()) out += "  # " + s.unit;
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace hrom

@@ -1,0 +1,98 @@
+/// Rules between keys and the ground's stable step (see config_rules.hpp).
+#include "config_rules.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "hrom/io/output.hpp"
+
+namespace hrom {
+
+namespace {
+constexpr double kDtSafety = 0.2;  // share of the contact's time scale one RK4 step may take
+}
+
+double max_stable_dt(const Model& model) {
+  const double m = model.mass, k = model.ground.stiffness, d = model.ground.damping;
+  const double inf = std::numeric_limits<double>::infinity();
+  const double spring = k > 0.0 ? std::sqrt(m / (4.0 * k)) : inf;  // 1/omega of the 4-foot stance
+  const double damper = d > 0.0 ? m / (4.0 * d) : inf;              // its damping time
+  return kDtSafety * std::min(spring, damper);
+}
+
+namespace io_detail {
+namespace {
+
+/// A value the user gave, exactly.
+std::string num(double v) { return format_double(v); }
+/// A limit we computed, to 6 digits (its last bits are rounding noise).
+std::string limit(double v) { return format_double(v, 6); }
+
+std::optional<RuleViolation> step_rule(const Config& c) {
+  const double dt = c.sim.dt, dt_max = max_stable_dt(c.model);
+  if (dt <= dt_max) return std::nullopt;
+  const double m = c.model.mass, k = c.model.ground.stiffness, d = c.model.ground.damping;
+  RuleViolation v;
+  v.keys.push_back({"sim.dt", "<= " + limit(dt_max) +
+                                  " = 0.2 min(sqrt(m/(4k)), m/(4d)) with body.mass m = " + num(m) +
+                                  " kg, ground.stiffness k = " + num(k) + " N/m, ground.damping d = " + num(d) +
+                                  " N s/m, so that RK4 resolves the feet's contact dynamics"});
+  const double s = dt / kDtSafety;  // the contact time scale the step needs
+  const bool spring_too_fast = k > 0.0 && kDtSafety * std::sqrt(m / (4.0 * k)) < dt;
+  const bool damper_too_fast = d > 0.0 && kDtSafety * m / (4.0 * d) < dt;
+  if (spring_too_fast)
+    v.keys.push_back({"ground.stiffness", "<= " + limit(m / (4.0 * s * s)) + " for sim.dt = " + num(dt) +
+                                              " s and body.mass = " + num(m) +
+                                              " kg (dt <= 0.2 sqrt(m/(4k)) resolves the contact spring)"});
+  if (damper_too_fast)
+    v.keys.push_back({"ground.damping", "<= " + limit(m / (4.0 * s)) + " for sim.dt = " + num(dt) +
+                                            " s and body.mass = " + num(m) +
+                                            " kg (dt <= 0.2 m/(4d) resolves the contact damping)"});
+  const double m_min = std::max(spring_too_fast ? 4.0 * k * s * s : 0.0, damper_too_fast ? 4.0 * d * s : 0.0);
+  v.keys.push_back({"body.mass", ">= " + limit(m_min) + " for sim.dt = " + num(dt) + " s with ground.stiffness = " +
+                                     num(k) + " N/m and ground.damping = " + num(d) +
+                                     " N s/m (so that RK4 resolves the contact)"});
+  return v;
+}
+
+/// rate <= 1/dt, with a relative tolerance so that e.g. 10000 Hz at 1e-4 s passes.
+std::optional<RuleViolation> rate_rule(const char* rate_key, double rate, double dt, const char* what) {
+  if (rate * dt <= 1.0 + 1e-9) return std::nullopt;
+  RuleViolation v;
+  v.keys.push_back({rate_key, "<= 1/sim.dt = " + limit(1.0 / dt) + " (" + what + " at most once per RK4 step)"});
+  v.keys.push_back({"sim.dt", std::string("<= 1/") + rate_key + " = " + limit(1.0 / rate) + " (" + what +
+                                  " at most once per RK4 step)"});
+  return v;
+}
+
+}  // namespace
+
+std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
+  const LegLimits& L = c.model.leg_limits;
+  if (!(L.length_min < L.length_max))
+    return RuleViolation{{{"legs.length_min", "< legs.length_max = " + num(L.length_max)},
+                          {"legs.length_max", "> legs.length_min = " + num(L.length_min)}}};
+  const double l0 = c.model.nominal_leg_length;
+  const std::string interval = "in [legs.length_min, legs.length_max] = [" + num(L.length_min) + ", " +
+                               num(L.length_max) + "]";
+  if (l0 < L.length_min)
+    return RuleViolation{{{"legs.nominal_length", interval},
+                          {"legs.length_min", "<= legs.nominal_length = " + num(l0)}}};
+  if (l0 > L.length_max)
+    return RuleViolation{{{"legs.nominal_length", interval},
+                          {"legs.length_max", ">= legs.nominal_length = " + num(l0)}}};
+
+  const Ground& g = c.model.ground;
+  if (g.mu_static < g.mu_coulomb)
+    return RuleViolation{{{"ground.mu_static", ">= ground.mu_coulomb = " + num(g.mu_coulomb)},
+                          {"ground.mu_coulomb", "<= ground.mu_static = " + num(g.mu_static)}}};
+
+  if (auto v = step_rule(c)) return v;
+  if (auto v = rate_rule("sim.control_rate", c.sim.control_rate, c.sim.dt, "the controller runs")) return v;
+  if (auto v = rate_rule("sim.output_rate", c.sim.output_rate, c.sim.dt, "a row is written")) return v;
+  return std::nullopt;
+}
+
+}  // namespace io_detail
+}  // namespace hrom

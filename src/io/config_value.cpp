@@ -1,0 +1,244 @@
+/// Parsing and checking the value of one config key (see config_value.hpp).
+#include "config_value.hpp"
+
+#include <cctype>
+#include <charconv>
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+
+#include "hrom/io/output.hpp"
+#include "hrom/math/types.hpp"
+
+namespace hrom::io_detail {
+namespace {
+
+enum class NumberText { ok, not_a_number, not_finite };
+
+/// Read a whole YAML scalar as a double with std::from_chars (never locale-dependent,
+/// unlike iostreams and strtod). Accepts a leading '+' (YAML does); "inf", ".inf",
+/// "nan", ".nan" and overflowing literals are recognized as numbers that are not finite.
+NumberText read_number(const std::string& text, double& out) {
+  std::string t = text;
+  std::string lower;
+  for (char c : t) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  for (const char* special : {".inf", "+.inf", "-.inf", ".nan"})
+    if (lower == special) return NumberText::not_finite;
+  const char* first = t.data();
+  const char* last = t.data() + t.size();
+  if (first != last && *first == '+') ++first;
+  if (first == last || *first == '+' || *first == ' ') return NumberText::not_a_number;
+  const std::from_chars_result r = std::from_chars(first, last, out, std::chars_format::general);
+  if (r.ptr != last) return NumberText::not_a_number;
+  if (r.ec == std::errc::result_out_of_range) return NumberText::not_finite;
+  if (r.ec != std::errc()) return NumberText::not_a_number;
+  return std::isfinite(out) ? NumberText::ok : NumberText::not_finite;
+}
+
+std::string shape_phrase(const KeySpec& spec) {
+  switch (spec.kind) {
+    case Kind::scalar: return "a number";
+    case Kind::vec3: return "a list of 3 numbers";
+    case Kind::list7: return "a list of 7 numbers";
+    case Kind::spin4: return "a list of 4 numbers, each +1 or -1";
+    case Kind::vec3x4: return "a list of 4 lists of 3 numbers (FR, HR, FL, HL)";
+    case Kind::inertia: return "a list of 3 diagonal values or a 3x3 list of numbers";
+    case Kind::choice: {
+      std::string s = "one of ";
+      for (std::size_t i = 0; i < spec.choices.size(); ++i) s += (i ? ", " : "") + spec.choices[i];
+      return s;
+    }
+  }
+  return "?";
+}
+
+/// Appends the numbers of a flat list of `n` scalars; throws for anything else.
+/// `where` prefixes element indices in messages ("" or "[2]").
+void read_list(const KeySpec& spec, const YAML::Node& node, std::size_t n, const std::string& where,
+               const std::string& source, const std::string& allowed, std::vector<double>& out) {
+  if (!node.IsSequence() || node.size() != n)
+    throw value_error(source, spec.key, (where.empty() ? "" : where + " = ") + describe_node(node), allowed, spec.unit);
+  for (std::size_t i = 0; i < n; ++i) {
+    const YAML::Node e = node[i];
+    const std::string at = where + "[" + std::to_string(i) + "] = ";
+    if (!e.IsScalar()) throw value_error(source, spec.key, at + describe_node(e), "a number", spec.unit);
+    double v = 0.0;
+    switch (read_number(e.Scalar(), v)) {
+      case NumberText::ok: out.push_back(v); break;
+      case NumberText::not_a_number: throw value_error(source, spec.key, at + describe_node(e), "a number", spec.unit);
+      case NumberText::not_finite:
+        throw value_error(source, spec.key, at + describe_node(e), "a finite number", spec.unit);
+    }
+  }
+}
+
+/// Element name for messages: "", "[i]" or "[i][j]" by the kind's shape.
+std::string element_name(const KeySpec& spec, std::size_t i) {
+  switch (spec.kind) {
+    case Kind::scalar:
+    case Kind::choice: return "";
+    case Kind::vec3x4: return "[" + std::to_string(i / 3) + "][" + std::to_string(i % 3) + "]";
+    case Kind::inertia: return "[" + std::to_string(i / 3) + "][" + std::to_string(i % 3) + "]";
+    default: return "[" + std::to_string(i) + "]";
+  }
+}
+
+std::string join_numbers(const double* v, std::size_t n) {
+  std::string s = "[";
+  for (std::size_t i = 0; i < n; ++i) s += (i ? ", " : "") + format_double(v[i]);
+  return s + "]";
+}
+
+}  // namespace
+
+ConfigError value_error(const std::string& source, const std::string& key, const std::string& value,
+                        const std::string& allowed, const std::string& unit) {
+  std::string msg = source + ": key '" + key + "': " + value + " is not allowed: must be " + allowed;
+  if (!unit.empty()) msg += " [" + unit + "]";
+  return ConfigError(key, msg);
+}
+
+std::string Range::describe() const {
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  const std::string hi_text = hi_name.empty() ? format_double(hi) : hi_name + " = " + format_double(hi);
+  if (has_lo && has_hi)
+    return std::string("in ") + (lo_open ? "(" : "[") + format_double(lo) + ", " + hi_text + (hi_open ? ")" : "]");
+  if (has_lo) return (lo_open ? "> " : ">= ") + format_double(lo);
+  if (has_hi) return (hi_open ? "< " : "<= ") + hi_text;
+  return "any finite number";
+}
+
+std::string describe_node(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "an empty value";
+  if (node.IsMap()) return "a map";
+  if (node.IsScalar()) {
+    double v;
+    if (read_number(node.Scalar(), v) != NumberText::not_a_number) return node.Scalar();
+    return "'" + node.Scalar() + "'";
+  }
+  YAML::Emitter e;
+  e << YAML::Flow << node;
+  std::string s = e.good() ? e.c_str() : "a list";
+  if (s.size() > 80) s = s.substr(0, 77) + "...";
+  return s;
+}
+
+Value parse_value(const KeySpec& spec, const YAML::Node& node, const std::string& source) {
+  const std::string shape = shape_phrase(spec);
+  Value v;
+  switch (spec.kind) {
+    case Kind::scalar: {
+      if (!node.IsScalar()) throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
+      double x = 0.0;
+      const NumberText r = read_number(node.Scalar(), x);
+      if (r != NumberText::ok)
+        throw value_error(source, spec.key, describe_node(node),
+                          r == NumberText::not_finite ? "a finite number" : "a number", spec.unit);
+      v.numbers.push_back(x);
+      break;
+    }
+    case Kind::vec3: read_list(spec, node, 3, "", source, shape, v.numbers); break;
+    case Kind::list7: read_list(spec, node, 7, "", source, shape, v.numbers); break;
+    case Kind::spin4: read_list(spec, node, 4, "", source, shape, v.numbers); break;
+    case Kind::vec3x4:
+      if (!node.IsSequence() || node.size() != 4)
+        throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
+      for (std::size_t i = 0; i < 4; ++i)
+        read_list(spec, node[i], 3, "[" + std::to_string(i) + "]", source, "a list of 3 numbers", v.numbers);
+      break;
+    case Kind::inertia: {
+      if (!node.IsSequence() || node.size() != 3)
+        throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
+      if (node[0].IsSequence()) {  // 3x3
+        for (std::size_t i = 0; i < 3; ++i)
+          read_list(spec, node[i], 3, "[" + std::to_string(i) + "]", source, "a list of 3 numbers (a row)", v.numbers);
+      } else {  // diagonal
+        std::vector<double> d;
+        read_list(spec, node, 3, "", source, shape, d);
+        v.numbers = {d[0], 0.0, 0.0, 0.0, d[1], 0.0, 0.0, 0.0, d[2]};
+      }
+      break;
+    }
+    case Kind::choice: {
+      bool known = false;
+      if (node.IsScalar())
+        for (const auto& c : spec.choices) known = known || c == node.Scalar();
+      if (!known) throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
+      v.text = node.Scalar();
+      break;
+    }
+  }
+  return v;
+}
+
+std::optional<Problem> check_value(const KeySpec& spec, const Value& value) {
+  const auto& x = value.numbers;
+  const auto at = [&](std::size_t i) {
+    const std::string e = element_name(spec, i);
+    return (e.empty() ? "" : e + " = ") + format_double(x[i]);
+  };
+  for (std::size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i])) return Problem{at(i), "a finite number"};
+  switch (spec.kind) {
+    case Kind::spin4:
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (x[i] != 1.0 && x[i] != -1.0) return Problem{at(i), "+1 or -1"};
+      break;
+    case Kind::inertia: {
+      Mat3<double> I;
+      for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) I(r, c) = x.at(static_cast<std::size_t>(3 * r + c));
+      for (std::size_t d : {0u, 4u, 8u})
+        if (!(x[d] > 0.0)) return Problem{at(d), "> 0 (a diagonal entry)"};
+      const double scale = I.cwiseAbs().maxCoeff();
+      for (int r = 0; r < 3; ++r)
+        for (int c = r + 1; c < 3; ++c)
+          if (std::abs(I(r, c) - I(c, r)) > 1e-12 * scale)
+            return Problem{format_value(spec, value),
+                           "symmetric (entry [" + std::to_string(r) + "][" + std::to_string(c) + "] = " +
+                               format_double(I(r, c)) + " but [" + std::to_string(c) + "][" + std::to_string(r) +
+                               "] = " + format_double(I(c, r)) + ")"};
+      const Eigen::SelfAdjointEigenSolver<Mat3<double>> eig(I, Eigen::EigenvaluesOnly);
+      const Vec3<double> ev = eig.eigenvalues();
+      if (!(ev.minCoeff() > 0.0))
+        return Problem{format_value(spec, value),
+                       "positive definite (its eigenvalues are " + join_numbers(ev.data(), 3) + ")"};
+      break;
+    }
+    case Kind::choice: {
+      for (const auto& c : spec.choices)
+        if (c == value.text) return std::nullopt;
+      return Problem{"'" + value.text + "'", shape_phrase(spec)};
+    }
+    default:
+      for (std::size_t i = 0; i < x.size(); ++i)
+        if (!spec.range.contains(x[i])) return Problem{at(i), spec.range.describe()};
+  }
+  return std::nullopt;
+}
+
+std::string format_value(const KeySpec& spec, const Value& value) {
+  const auto& x = value.numbers;
+  switch (spec.kind) {
+    case Kind::choice: return value.text;
+    case Kind::scalar: return format_double(x.at(0));
+    case Kind::vec3x4: {
+      std::string s = "[";
+      for (std::size_t i = 0; i < 4; ++i) s += (i ? ", " : "") + join_numbers(x.data() + 3 * i, 3);
+      return s + "]";
+    }
+    case Kind::inertia: {
+      const bool diagonal = x[1] == 0 && x[2] == 0 && x[3] == 0 && x[5] == 0 && x[6] == 0 && x[7] == 0;
+      if (diagonal) {
+        const double d[3] = {x[0], x[4], x[8]};
+        return join_numbers(d, 3);
+      }
+      std::string s = "[";
+      for (std::size_t i = 0; i < 3; ++i) s += (i ? ", " : "") + join_numbers(x.data() + 3 * i, 3);
+      return s + "]";
+    }
+    default: return join_numbers(x.data(), x.size());
+  }
+}
+
+}  // namespace hrom::io_detail

@@ -1,0 +1,184 @@
+/// AtomicFile: write beside the target, rename into place (see output.hpp).
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+#include <streambuf>
+#include <vector>
+
+#include "hrom/io/output.hpp"
+#include "os_error.hpp"
+
+namespace hrom {
+namespace {
+
+using io_detail::os_error;
+
+[[noreturn]] void fail(const std::string& path, const std::string& what, int err) {
+  throw std::runtime_error("cannot write '" + path + "': " + what + (err ? ": " + os_error(err) : std::string()));
+}
+
+/// The folder part of `path` ("." when it has none), and the name part.
+std::pair<std::string, std::string> split_path(const std::string& path) {
+  const std::size_t slash = path.find_last_of('/');
+  if (slash == std::string::npos) return {".", path};
+  return {slash == 0 ? "/" : path.substr(0, slash), path.substr(slash + 1)};
+}
+
+/// The process umask, read without changing it (umask(2) can only set it, which would
+/// race with other threads creating files). Linux >= 4.7 shows it in /proc; else 022.
+mode_t current_umask() {
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line)) {
+    if (line.rfind("Umask:", 0) == 0) {
+      try {
+        return static_cast<mode_t>(std::stoul(line.substr(6), nullptr, 8) & 0777u);
+      } catch (const std::exception&) {
+        break;
+      }
+    }
+  }
+  return 022;
+}
+
+}  // namespace
+
+/// A plain write(2)-backed output buffer, so the stream goes to the mkstemp descriptor
+/// (std::ofstream cannot adopt a descriptor). Write errors set badbit via sync/overflow.
+class AtomicFile::Buffer : public std::streambuf {
+ public:
+  explicit Buffer(int fd) : fd_(fd) { setp(data_, data_ + sizeof data_); }
+  int error() const { return error_; }
+
+ protected:
+  int_type overflow(int_type ch) override {
+    if (!drain()) return traits_type::eof();
+    if (!traits_type::eq_int_type(ch, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(ch);
+      pbump(1);
+    }
+    return traits_type::not_eof(ch);
+  }
+  int sync() override { return drain() ? 0 : -1; }
+
+ private:
+  bool drain() {
+    const char* p = pbase();
+    while (p < pptr()) {
+      const ssize_t n = ::write(fd_, p, static_cast<std::size_t>(pptr() - p));
+      if (n < 0) {
+        if (errno == EINTR) continue;
+        error_ = errno;
+        return false;
+      }
+      p += n;
+    }
+    setp(data_, data_ + sizeof data_);
+    return true;
+  }
+
+  int fd_;
+  int error_ = 0;
+  char data_[1 << 16];
+};
+
+AtomicFile::AtomicFile(std::string path, bool sync_to_disk) : path_(std::move(path)), sync_(sync_to_disk) {
+  if (path_ == "-") return;
+  if (path_.empty()) fail(path_, "empty path", 0);
+  const auto [dir, name] = split_path(path_);
+  if (name.empty()) fail(path_, "the path names a folder, not a file", 0);
+  std::string templ = (dir == "/" ? "" : dir) + "/." + name + ".tmp.XXXXXX";
+  std::vector<char> buf(templ.begin(), templ.end());
+  buf.push_back('\0');
+  fd_ = ::mkostemp(buf.data(), O_CLOEXEC);
+  if (fd_ < 0) fail(path_, "cannot create a temporary file in '" + dir + "'", errno);
+  temp_path_.assign(buf.data());
+  // mkstemp makes 0600; give the file the mode a plain open() would, or the old file's.
+  struct stat st;
+  const mode_t mode = ::stat(path_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~current_umask());
+  if (::fchmod(fd_, mode) != 0) {
+    const int err = errno;
+    discard();
+    fail(path_, "cannot set the mode of '" + temp_path_ + "'", err);
+  }
+  buffer_ = std::make_unique<Buffer>(fd_);
+  stream_ = std::make_unique<std::ostream>(buffer_.get());
+}
+
+AtomicFile::~AtomicFile() { discard(); }
+
+std::ostream& AtomicFile::stream() { return path_ == "-" ? std::cout : *stream_; }
+
+void AtomicFile::discard() noexcept {
+  if (committed_ || path_ == "-") return;
+  if (fd_ >= 0) {
+    ::close(fd_);
+    fd_ = -1;
+  }
+  if (!temp_path_.empty()) {
+    ::unlink(temp_path_.c_str());
+    temp_path_.clear();
+  }
+}
+
+void AtomicFile::commit() {
+  if (committed_) throw std::logic_error("AtomicFile::commit: '" + path_ + "' already committed");
+  if (path_ == "-") {
+    std::cout.flush();
+    if (!std::cout) throw std::runtime_error("cannot write to standard output");
+    committed_ = true;
+    return;
+  }
+  if (fd_ < 0) throw std::logic_error("AtomicFile::commit: '" + path_ + "' was discarded");
+  stream_->flush();
+  if (!*stream_) {
+    const int err = buffer_->error();
+    discard();
+    fail(path_, "writing '" + temp_path_ + "' failed", err);
+  }
+  if (sync_ && ::fsync(fd_) != 0) {
+    const int err = errno;
+    discard();
+    fail(path_, "fsync failed", err);
+  }
+  const int rc = ::close(fd_);  // NFS and full disks may only report here
+  fd_ = -1;
+  if (rc != 0) {
+    const int err = errno;
+    discard();
+    fail(path_, "closing the temporary file failed", err);
+  }
+  if (::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    const int err = errno;
+    discard();
+    fail(path_, "renaming the temporary file into place failed", err);
+  }
+  temp_path_.clear();
+  committed_ = true;
+}
+
+void AtomicFile::check_writable(const std::string& path) {
+  if (path == "-") return;
+  if (path.empty()) fail(path, "empty path", 0);
+  const auto [dir, name] = split_path(path);
+  if (name.empty()) fail(path, "the path names a folder, not a file", 0);
+  struct stat st;
+  if (::stat(dir.c_str(), &st) != 0) fail(path, "folder '" + dir + "'", errno);
+  if (!S_ISDIR(st.st_mode)) fail(path, "'" + dir + "' is not a folder", 0);
+  // The temporary is created in the folder and renamed there: both need w and x.
+  if (::access(dir.c_str(), W_OK | X_OK) != 0) fail(path, "folder '" + dir + "'", errno);
+  if (::stat(path.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) fail(path, "it is a folder", 0);
+    if (!S_ISREG(st.st_mode)) fail(path, "it exists and is not a regular file", 0);
+    // rename() could replace a read-only file, but the user protected it on purpose.
+    if (::access(path.c_str(), W_OK) != 0) fail(path, "the existing file", errno);
+  }
+}
+
+}  // namespace hrom

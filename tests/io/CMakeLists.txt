@@ -1,0 +1,4 @@
+hrom_add_test(test_io
+  test_config_load.cpp
+  test_config_errors.cpp
+  test_output.cpp)

@@ -1,0 +1,225 @@
+// Loading configs: the shipped files, partial files, overrides, inertia forms, and
+// the dump / reload round trip.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include "hrom/io/config.hpp"
+
+using namespace hrom;
+
+namespace {
+
+const std::string kConfigDir = HROM_SOURCE_CONFIG_DIR;
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+/// Dotted keys of a two-level YAML file like config/husky_carbon.yaml, by its lines.
+std::set<std::string> keys_in_file(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, section;
+  std::set<std::string> keys;
+  const std::regex section_re(R"(^([a-z_]+):\s*(#.*)?$)"), leaf_re(R"(^\s+([a-z_]+):.*$)");
+  std::smatch m;
+  while (std::getline(in, line)) {
+    if (std::regex_match(line, m, section_re))
+      section = m[1];
+    else if (std::regex_match(line, m, leaf_re))
+      keys.insert(section + "." + std::string(m[1]));
+  }
+  return keys;
+}
+
+}  // namespace
+
+TEST_CASE("the schema has exactly the keys of config/husky_carbon.yaml") {
+  const std::set<std::string> expected = {
+      "body.mass", "body.inertia", "body.gravity",
+      "legs.hip_positions", "legs.nominal_length", "legs.length_min", "legs.length_max", "legs.phi_max",
+      "legs.gamma_max",
+      "ground.stiffness", "ground.damping", "ground.mu_coulomb", "ground.mu_static", "ground.mu_viscous",
+      "ground.stribeck_velocity", "ground.smoothing",
+      "terrain.type", "terrain.width", "terrain.height",
+      "thrusters.positions", "thrusters.max_force", "thrusters.torque_coefficient", "thrusters.spin",
+      "init.position", "init.euler", "init.velocity", "init.omega", "init.legs",
+      "gait.velocity", "gait.swing_time", "gait.pause_time", "gait.step_height", "gait.lateral_clearance",
+      "gait.stance_width", "gait.swing_forward", "gait.swing_lateral", "gait.swing_vertical",
+      "joints.kp", "joints.kd", "pd.kp", "pd.kd", "pd.lift_share",
+      "sim.dt", "sim.duration", "sim.control_rate", "sim.output_rate",
+      "fall.min_height", "fall.max_roll", "fall.max_pitch"};
+  std::set<std::string> schema_keys;
+  for (const auto& k : config_keys()) {
+    schema_keys.insert(k.key);
+    CHECK_FALSE(k.description.empty());
+  }
+  CHECK(config_keys().size() == expected.size());  // no key listed twice
+  CHECK(schema_keys == expected);
+  CHECK(keys_in_file(kConfigDir + "/husky_carbon.yaml") == expected);
+}
+
+TEST_CASE("the shipped config equals the built-in defaults") {
+  const Config c = load_config(kConfigDir + "/husky_carbon.yaml");
+  const Config d;
+  // Every key, exactly: the dump prints each value in shortest round-trip form.
+  CHECK(config_to_yaml(c) == config_to_yaml(d));
+  // And a few by hand, in case the dump itself were wrong.
+  CHECK(c.model.mass == d.model.mass);
+  CHECK(c.model.inertia_B() == d.model.inertia_B());
+  CHECK(c.model.gravity_W == d.model.gravity_W);
+  CHECK(c.model.hip_B == d.model.hip_B);
+  CHECK(c.model.ground.stiffness == d.model.ground.stiffness);
+  CHECK(c.model.ground.smoothing == d.model.ground.smoothing);
+  CHECK(c.model.terrain.type == d.model.terrain.type);
+  CHECK(c.model.thrusters.position_B == d.model.thrusters.position_B);
+  CHECK(c.model.thrusters.spin == d.model.thrusters.spin);
+  CHECK(c.init.position_W == d.init.position_W);
+  CHECK(c.init.legs == d.init.legs);
+  CHECK(c.gait.swing_vertical == d.gait.swing_vertical);
+  CHECK(c.pd.kd == d.pd.kd);
+  CHECK(c.sim.dt == d.sim.dt);
+  CHECK(c.fall.max_pitch == d.fall.max_pitch);
+}
+
+TEST_CASE("the lab-inertia config loads with its inertia and step") {
+  const Config c = load_config(kConfigDir + "/husky_carbon_lab_inertia.yaml");
+  CHECK(c.model.inertia_B()(0, 0) == 0.0031);
+  CHECK(c.model.inertia_B()(1, 1) == 0.0047);
+  CHECK(c.model.inertia_B()(2, 2) == 0.0035);
+  CHECK(c.model.inertia_B()(0, 1) == 0.0);
+  CHECK(c.sim.dt == 1e-5);
+  CHECK(c.model.mass == Config().model.mass);
+}
+
+TEST_CASE("a partial config keeps the defaults for every key it leaves out") {
+  const Config c = load_config_from_string("ground:\n  stiffness: 6000\nterrain: {type: flat}\ngait:\n");
+  Config expected;
+  expected.model.ground.stiffness = 6000;
+  expected.model.terrain.type = TerrainType::flat;
+  CHECK(c.model.ground.stiffness == 6000.0);
+  CHECK(config_to_yaml(c) == config_to_yaml(expected));
+  CHECK(config_to_yaml(load_config_from_string("")) == config_to_yaml(Config()));
+  CHECK(config_to_yaml(load_config_from_string("# only a comment\n")) == config_to_yaml(Config()));
+}
+
+TEST_CASE("overrides set scalars, vectors, lists of lists and choices") {
+  const Config c = load_config_from_string(
+      "", {"ground.stiffness=6000", "pd.kp=[1, 2, 3]", "thrusters.positions=[[0.3,-0.1,0],[-0.3,-0.1,0],[0.3,0.1,0],[-0.3,0.1,0.01]]",
+           "terrain.type=flat", "body.gravity=1.62", "gait.swing_forward=[0, 0.1, 0.2, 0.5, 0.8, 0.9, 1]",
+           "thrusters.spin=[-1, 1, 1, -1]", " sim.duration = 2"});
+  CHECK(c.model.ground.stiffness == 6000.0);
+  CHECK(c.pd.kp == Vec3<double>(1, 2, 3));
+  CHECK(c.model.thrusters.position_B[0] == Vec3<double>(0.3, -0.1, 0));
+  CHECK(c.model.thrusters.position_B[3] == Vec3<double>(-0.3, 0.1, 0.01));
+  CHECK(c.model.terrain.type == TerrainType::flat);
+  CHECK(c.model.gravity_W == Vec3<double>(0, 0, -1.62));
+  CHECK(c.gait.swing_forward[1] == 0.1);
+  CHECK(c.model.thrusters.spin == Vec4<double>(-1, 1, 1, -1));
+  CHECK(c.sim.duration == 2.0);
+}
+
+TEST_CASE("a section can be overridden as a map, and dotted keys work inside a file") {
+  const Config c = load_config_from_string("ground.damping: 100\n", {"ground={stiffness: 7000, mu_static: 0.7}"});
+  CHECK(c.model.ground.damping == 100.0);
+  CHECK(c.model.ground.stiffness == 7000.0);
+  CHECK(c.model.ground.mu_static == 0.7);
+}
+
+TEST_CASE("overrides apply after the file, in order") {
+  const std::string file = "ground:\n  stiffness: 5000\n  damping: 200\n";
+  const Config c = load_config_from_string(file, {"ground.stiffness=6000", "ground.stiffness=7000"});
+  CHECK(c.model.ground.stiffness == 7000.0);
+  CHECK(c.model.ground.damping == 200.0);
+  // An override may mend a value the file got wrong: ranges are checked at the end.
+  const Config m = load_config_from_string("body: {mass: -1}", {"body.mass=3"});
+  CHECK(m.model.mass == 3.0);
+}
+
+TEST_CASE("inertia as three diagonal values or as a symmetric 3x3 list") {
+  const Config diag = load_config_from_string("body: {inertia: [0.1, 0.2, 0.3]}");
+  CHECK(diag.model.inertia_B() == Mat3<double>(Vec3<double>(0.1, 0.2, 0.3).asDiagonal()));
+  const Config full =
+      load_config_from_string("body:\n  inertia: [[0.1, 0.01, 0], [0.01, 0.2, -0.02], [0, -0.02, 0.3]]\n");
+  Mat3<double> I;
+  I << 0.1, 0.01, 0, 0.01, 0.2, -0.02, 0, -0.02, 0.3;
+  CHECK(full.model.inertia_B() == I);
+  CHECK((full.model.inertia_inv_B() * I - Mat3<double>::Identity()).norm() < 1e-12);
+  // The dump writes the full matrix back and it reloads exactly.
+  CHECK(load_config_from_string(config_to_yaml(full)).model.inertia_B() == I);
+}
+
+TEST_CASE("config_to_yaml round-trips a changed config exactly") {
+  Config c;
+  c.model.mass = 13.0 / 3.0;
+  c.model.ground.stiffness = 12345.678901234567;
+  c.model.terrain.type = TerrainType::none;
+  c.init.euler = Vec3<double>(0.1, -0.2, 1e-17);
+  c.gait.swing_lateral[3] = 0.7;
+  c.model.gravity_W = Vec3<double>(0, 0, 0);
+  const Config r = load_config_from_string(config_to_yaml(c));
+  CHECK(r.model.mass == c.model.mass);
+  CHECK(r.model.ground.stiffness == c.model.ground.stiffness);
+  CHECK(r.model.terrain.type == TerrainType::none);
+  CHECK(r.init.euler == c.init.euler);
+  CHECK(r.gait.swing_lateral[3] == 0.7);
+  CHECK(r.model.gravity_W == Vec3<double>(0, 0, 0));
+  CHECK(config_to_yaml(r) == config_to_yaml(c));
+}
+
+TEST_CASE("max_stable_dt follows 0.2 min(sqrt(m/(4k)), m/(4d))") {
+  Model m;  // 4.4 kg, 8000 N/m, 250 N s/m: the damping term binds
+  CHECK(max_stable_dt(m) == Approx(0.2 * 4.4 / 1000.0).epsilon(1e-14));
+  m.ground.damping = 0.0;
+  CHECK(max_stable_dt(m) == Approx(0.2 * std::sqrt(4.4 / 32000.0)).epsilon(1e-14));
+  m.ground.stiffness = 0.0;
+  CHECK(std::isinf(max_stable_dt(m)));
+  // The shipped step is within the limit, and a step just above the limit is refused.
+  CHECK(Config().sim.dt <= max_stable_dt(Config().model));
+  CHECK_NOTHROW(load_config_from_string("", {"sim.dt=0.00087", "sim.control_rate=1000"}));
+  CHECK_THROWS_AS(load_config_from_string("", {"sim.dt=0.00089"}), ConfigError);
+}
+
+TEST_CASE("validate_config checks a config built in code") {
+  Config c;
+  CHECK_NOTHROW(validate_config(c));
+  c.model.ground.mu_static = 0.1;
+  try {
+    validate_config(c, "sweep #3");
+    FAIL("no error");
+  } catch (const ConfigError& e) {
+    CHECK(e.key() == "ground.mu_static");
+    CHECK(std::string(e.what()) == "sweep #3: key 'ground.mu_static': 0.1 is not allowed: must be >= "
+                                   "ground.mu_coulomb = 0.5 [-]");
+  }
+  c = Config();
+  c.init.omega_B(1) = std::nan("");
+  CHECK_THROWS_WITH(validate_config(c), Catch::Contains("key 'init.omega': [1] = nan is not allowed: must be a finite number"));
+}
+
+TEST_CASE("default_config_path prefers $HROM_CONFIG_DIR, then the source tree") {
+  const char* old = std::getenv("HROM_CONFIG_DIR");
+  const std::string saved = old ? old : "";
+  ::unsetenv("HROM_CONFIG_DIR");
+  CHECK(default_config_path() == kConfigDir + "/husky_carbon.yaml");
+  // A folder without the file is skipped.
+  ::setenv("HROM_CONFIG_DIR", "/nonexistent-hrom-dir", 1);
+  CHECK(default_config_path() == kConfigDir + "/husky_carbon.yaml");
+  // A folder with it wins.
+  const std::string dir = std::string(HROM_SOURCE_CONFIG_DIR) + "/.";
+  ::setenv("HROM_CONFIG_DIR", dir.c_str(), 1);
+  CHECK(default_config_path() == dir + "/husky_carbon.yaml");
+  if (old)
+    ::setenv("HROM_CONFIG_DIR", saved.c_str(), 1);
+  else
+    ::unsetenv("HROM_CONFIG_DIR");
+  CHECK_FALSE(read_text(default_config_path()).empty());
+}
