@@ -116,10 +116,13 @@ std::string describe_node(const YAML::Node& node) {
     if (read_number(node.Scalar(), v) != NumberText::not_a_number) return node.Scalar();
     return "'" + node.Scalar() + "'";
   }
-  YAML::Emitter e;
-  e << YAML::Flow << node;
-  std::string s = e.good() ? e.c_str() : "a list";
-  if (s.size() > 80) s = s.substr(0, 77) + "...";
+  std::string s = "[";
+  for (std::size_t i = 0; i < node.size() && s.size() <= 80; ++i) {
+    const YAML::Node e = node[i];
+    s += (i ? ", " : "") + (e.IsMap() ? std::string("{...}") : e.IsNull() ? std::string("null") : describe_node(e));
+  }
+  s += "]";
+  if (s.size() > 80) s = s.substr(0, 76) + "...]";  // a message, not a dump
   return s;
 }
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "hrom/io/config.hpp"
+#include "io/comma_locale.hpp"
 
 using namespace hrom;
 
@@ -222,4 +223,13 @@ TEST_CASE("default_config_path prefers $HROM_CONFIG_DIR, then the source tree") 
   else
     ::unsetenv("HROM_CONFIG_DIR");
   CHECK_FALSE(read_text(default_config_path()).empty());
+}
+
+TEST_CASE("numbers are read and written the same under a decimal-comma locale") {
+  const hrom_test::CommaLocaleScope comma;
+  const Config c = load_config_from_string("ground: {stiffness: 6000.5}", {"pd.kp=[1.5, 2, 0.25]"});
+  CHECK(c.model.ground.stiffness == 6000.5);
+  CHECK(c.pd.kp == Vec3<double>(1.5, 2, 0.25));
+  CHECK(config_to_yaml(c).find("stiffness: 6000.5  # N/m") != std::string::npos);
+  CHECK_THROWS_WITH(load_config_from_string("", {"ground.damping=-0.5"}), Catch::Contains("-0.5 is not allowed"));
 }

@@ -12,11 +12,14 @@
 #include <fstream>
 #include <iostream>
 #include <limits>
+#include <locale>
 #include <sstream>
 
 #include "hrom/io/output.hpp"
+#include "io/comma_locale.hpp"
 
 using namespace hrom;
+using hrom_test::CommaLocaleScope;
 namespace fs = std::filesystem;
 
 namespace {
@@ -111,6 +114,19 @@ TEST_CASE("AtomicFile: without commit the old target stays byte-identical and no
     CHECK_THROWS_AS(f.commit(), std::logic_error);
   }
   CHECK(slurp(target) == old);
+  CHECK(dir.entries() == 1);
+}
+
+TEST_CASE("AtomicFile: a failed stream makes commit throw and keeps the old target") {
+  TempDir dir;
+  const fs::path target = dir.path / "walk.csv";
+  write_plain(target, "old contents\n");
+  AtomicFile f(target.string());
+  f.stream() << "partial";
+  f.stream().setstate(std::ios::badbit);  // as after a failed write
+  CHECK_THROWS_WITH(f.commit(), Catch::StartsWith("cannot write '" + target.string() + "': writing '"));
+  CHECK_FALSE(f.committed());
+  CHECK(slurp(target) == "old contents\n");
   CHECK(dir.entries() == 1);
 }
 
@@ -226,4 +242,16 @@ TEST_CASE("CsvFormatter: 9 significant digits by default, exact with 0") {
   CHECK(line == "0.46865,8000");
   CHECK(CsvFormatter(0).row({1.0 / 3.0}) == "0.3333333333333333");
   CHECK_THROWS_AS(CsvFormatter(20), std::invalid_argument);
+}
+
+
+TEST_CASE("a global locale with a decimal comma changes no output text") {
+  const CommaLocaleScope comma;
+  std::ostringstream probe;  // the locale is in force for streams
+  probe << 1234.5;
+  CHECK(probe.str() == "1.234,5");
+  CHECK(format_double(1234.5) == "1234.5");
+  CHECK(format_double(1234.5, 9) == "1234.5");
+  CHECK(CsvFormatter().row({0.5, 1234.5}) == "0.5,1234.5");
+  CHECK(JsonLine().add("x", 0.25).str() == R"({"x":0.25})");
 }

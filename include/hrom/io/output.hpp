@@ -25,7 +25,8 @@ std::string format_double(double v, int significant_digits = 0);
 /// temporary is removed and an existing target is untouched. A process that is killed
 /// mid-write leaves only a hidden temporary `.<name>.tmp.XXXXXX` beside the target.
 /// The path "-" writes to std::cout (no temporary; commit() flushes it).
-/// A new file gets mode 0666 minus the umask; a replaced file keeps its mode.
+/// A new file gets mode 0666 minus the umask; a replaced file keeps its mode. A target
+/// that is a symbolic link is replaced by the file (the link's target is not written).
 class AtomicFile {
  public:
   /// Create the temporary beside `path`. `sync_to_disk`: commit() fsyncs the data
