@@ -230,6 +230,15 @@ const std::vector<ConfigKeyInfo>& config_keys() {
   return keys;
 }
 
+std::string config_value_text(const Config& config, const std::string& key) {
+  const KeySpec* spec = schema().find(key);
+  if (!spec) {
+    const std::string near = nearest_key(key);
+    throw ConfigError(key, "unknown key '" + key + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+  }
+  return format_value(*spec, spec->get(config));
+}
+
 std::string config_to_yaml(const Config& config) {
   std::string out = "# hrom config: every key, SI units and radians (unit in each comment)\n";
   std::string section;

@@ -233,3 +233,12 @@ TEST_CASE("numbers are read and written the same under a decimal-comma locale") 
   CHECK(config_to_yaml(c).find("stiffness: 6000.5  # N/m") != std::string::npos);
   CHECK_THROWS_WITH(load_config_from_string("", {"ground.damping=-0.5"}), Catch::Contains("-0.5 is not allowed"));
 }
+
+TEST_CASE("config_value_text gives one key's value") {
+  const Config c = load_config_from_string("", {"pd.kp=[40, 20, 0.5]", "terrain.type=none"});
+  CHECK(config_value_text(c, "pd.kp") == "[40, 20, 0.5]");
+  CHECK(config_value_text(c, "terrain.type") == "none");
+  CHECK(config_value_text(c, "body.gravity") == "9.81");
+  CHECK(config_value_text(c, "body.inertia") == "[0.029, 0.073, 0.073]");
+  CHECK_THROWS_WITH(config_value_text(c, "pd.kpp"), "unknown key 'pd.kpp' (did you mean 'pd.kp'?)");
+}

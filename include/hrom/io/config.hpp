@@ -59,6 +59,11 @@ void validate_config(const Config& config, const std::string& source_name = "con
 /// gives back c exactly. For writing the effective config next to a run's outputs.
 std::string config_to_yaml(const Config& config);
 
+/// The value of one dotted key in `config` as YAML flow text ("8000", "[50, 20, 0.5]",
+/// "beam"), for help texts and logs. Throws ConfigError for an unknown key (with the
+/// nearest valid key suggested).
+std::string config_value_text(const Config& config, const std::string& key);
+
 /// Largest RK4 step [s] the compliant ground allows for `model`:
 ///   dt_max = 0.2 * min(sqrt(m / (4 k)), m / (4 d))
 /// with m the body mass, k and d the ground stiffness and damping; the body standing
