@@ -76,8 +76,11 @@ class Loader {
     try {
       value = YAML::Load(arg.substr(eq + 1));
     } catch (const YAML::ParserException& e) {
+      // Columns count from the start of the value, which is what YAML saw.
       throw ConfigError(key, source + ": YAML syntax error in the value at column " +
-                                 std::to_string(e.mark.column + 1 - 0) + ": " + e.msg);
+                                 std::to_string(e.mark.column + 1) + ": " + e.msg);
+    } catch (const YAML::Exception& e) {
+      throw ConfigError(key, source + ": cannot read the value as YAML: " + e.what());
     }
     seen_.clear();
     apply_node(value, key, Origin{2 + index, source}, false);

@@ -2,7 +2,10 @@
 // and what is allowed.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -155,7 +158,9 @@ TEST_CASE("file errors name the path and the reason") {
   CHECK_THROWS_WITH(load_config("/nonexistent/hrom.yaml"),
                     "/nonexistent/hrom.yaml: cannot read the config file: No such file or directory");
   CHECK_THROWS_WITH(load_config("/tmp"), "/tmp: cannot read the config file: it is a folder");
-  const std::string path = "test_io_bad_syntax.yaml";
+  // A file of our own in the temp folder (several test runs may share a build folder).
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("hrom_test_io_" + std::to_string(::getpid()) + ".yaml")).string();
   {
     std::ofstream f(path);
     f << "body:\n  mass: 4.4\n  inertia: [1, 2\n";
