@@ -5,6 +5,8 @@
 namespace hrom {
 template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
                                const ThrustVec<double>&, StateVec<double>&, DynamicsData*);
+template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
+                               const ThrustVec<double>&, StateVec<double>&, DynamicsData*, const StateTrig&);
 template FootContact<double> ground_force<double>(const Ground&, const Terrain&, const Vec3<double>&,
                                                   const Vec3<double>&);
 template struct ModelTpl<double>;

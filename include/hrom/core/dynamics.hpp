@@ -13,6 +13,7 @@
 #include "hrom/core/model.hpp"
 #include "hrom/core/rotations.hpp"
 #include "hrom/core/state.hpp"
+#include "hrom/core/state_trig.hpp"
 #include "hrom/core/thrusters.hpp"
 
 namespace hrom {
@@ -35,21 +36,25 @@ void rigid_body_acceleration(const ModelTpl<S>& model, const Vec3<S>& w_B, const
   w_dot_B = model.inertia_inv_B() * (m_B - w_B.cross(model.inertia_B() * w_B));
 }
 
-/// x_dot (36) for state x (36), joint accelerations u_L (12) and EDF forces T (4) [N].
-/// Works for any scalar S (double, AutoDiffScalar); `data`, when given, receives
-/// the feet, ground forces and thrust wrench of this evaluation.
+/// x_dot (36) for state x (36), joint accelerations u_L (12) and EDF forces T (4) [N],
+/// given the sines and cosines `sc` of x's angles (state_trig.hpp). `data`, when
+/// given, receives the feet, ground forces and thrust wrench of this evaluation.
 template <class S>
 void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<S>& u_L,
-              const ThrustVec<S>& T, StateVec<S>& xdot, DynamicsDataTpl<S>* data = nullptr) {
-  const EulerTrig<S> trig(euler(x));
+              const ThrustVec<S>& T, StateVec<S>& xdot, DynamicsDataTpl<S>* data,
+              const StateTrigTpl<S>& sc) {
+  const auto& a = sc.sc;
+  const EulerTrig<S> trig(a[0].s, a[0].c, a[1].s, a[1].c, a[2].s, a[2].c);
   const Mat3<S> R = trig.rotation();
   const Vec3<S> p = pos(x), v = vel(x), w = omega(x);
 
   Vec3<S> f_W = Vec3<S>::Zero();  // external force, world axes
   Vec3<S> m_B = Vec3<S>::Zero();  // external torque about the CoM, body axes
   for (int i = 0; i < kNumLegs; ++i) {
-    const FootKinematics<S> foot =
-        foot_kinematics<S>(model, i, p, R, v, w, leg(x, i), leg_dot(x, i));
+    Vec3<S> p_H;
+    Mat3<S> J;
+    leg_kinematics<S>(leg(x, i)(2), a[3 + 2 * i].s, a[3 + 2 * i].c, a[4 + 2 * i].s, a[4 + 2 * i].c, p_H, J);
+    const FootKinematics<S> foot = foot_kinematics<S>(model, i, p, R, v, w, p_H, J, leg_dot(x, i));
     const FootContact<S> c = ground_force(model.ground, model.terrain, foot.p_W, foot.v_W);
     if (c.in_contact) {
       f_W += c.force_W;
@@ -79,6 +84,15 @@ void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<
   }
 }
 
+/// x_dot (36) for state x (36), joint accelerations u_L (12) and EDF forces T (4) [N].
+/// Works for any scalar S (double, AutoDiffScalar); `data`, when given, receives
+/// the feet, ground forces and thrust wrench of this evaluation.
+template <class S>
+void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<S>& u_L,
+              const ThrustVec<S>& T, StateVec<S>& xdot, DynamicsDataTpl<S>* data = nullptr) {
+  dynamics<S>(model, x, u_L, T, xdot, data, StateTrigTpl<S>::exact(x));
+}
+
 /// The HROM as a generic dynamics functor, x_dot = f(x, u, t) with
 /// u = (u_L (12), T (4)): the interface the integrators and the collocation use.
 struct HromDynamics {
@@ -104,4 +118,7 @@ namespace hrom {
 // Compiled once in src/core/instantiate.cpp.
 extern template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
                                       const ThrustVec<double>&, StateVec<double>&, DynamicsData*);
+extern template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
+                                      const ThrustVec<double>&, StateVec<double>&, DynamicsData*,
+                                      const StateTrig&);
 }  // namespace hrom

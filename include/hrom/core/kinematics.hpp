@@ -22,15 +22,21 @@ template <class S> Vec3<S> leg_forward_kinematics(const Vec3<S>& q) {
   return Vec3<S>(-q(2) * sphi * cgam, q(2) * sgam, -q(2) * cphi * cgam);
 }
 
-/// Foot position in hip axes and its Jacobian d p_H / d q (3x3), sharing the trig.
-template <class S> void leg_kinematics(const Vec3<S>& q, Vec3<S>& p_H, Mat3<S>& J) {
-  using std::cos; using std::sin;
-  const S cphi = cos(q(0)), sphi = sin(q(0)), cgam = cos(q(1)), sgam = sin(q(1));
-  const S l = q(2);
+/// Foot position in hip axes and its Jacobian d p_H / d q (3x3) from the leg length l
+/// and the sines and cosines of phi and gamma.
+template <class S>
+void leg_kinematics(const S& l, const S& sphi, const S& cphi, const S& sgam, const S& cgam, Vec3<S>& p_H,
+                    Mat3<S>& J) {
   p_H << -l * sphi * cgam, l * sgam, -l * cphi * cgam;
   J << -l * cphi * cgam, l * sphi * sgam, -sphi * cgam,
        S(0),             l * cgam,        sgam,
        l * sphi * cgam,  l * cphi * sgam, -cphi * cgam;
+}
+
+/// Foot position in hip axes and its Jacobian d p_H / d q (3x3) for q = (phi, gamma, l).
+template <class S> void leg_kinematics(const Vec3<S>& q, Vec3<S>& p_H, Mat3<S>& J) {
+  using std::cos; using std::sin;
+  leg_kinematics<S>(q(2), sin(q(0)), cos(q(0)), sin(q(1)), cos(q(1)), p_H, J);
 }
 
 /// Why an inverse-kinematics query failed (or `ok`).
@@ -78,13 +84,11 @@ template <class S> struct FootKinematics {
 /// World position and velocity of foot `i` for body pose (p_W, R_WB), body velocity
 /// (v_W, w_B) and the leg's joints q, q_dot:
 ///   v_F = v_W + R_WB (w_B x r_B + J(q) q_dot).
+/// `p_H`, `J` are the leg's foot position in hip axes and its Jacobian (leg_kinematics).
 template <class S>
 FootKinematics<S> foot_kinematics(const ModelTpl<S>& model, int i, const Vec3<S>& p_W,
                                   const Mat3<S>& R_WB, const Vec3<S>& v_W, const Vec3<S>& w_B,
-                                  const Vec3<S>& q, const Vec3<S>& q_dot) {
-  Vec3<S> p_H;
-  Mat3<S> J;
-  leg_kinematics(q, p_H, J);
+                                  const Vec3<S>& p_H, const Mat3<S>& J, const Vec3<S>& q_dot) {
   FootKinematics<S> f;
   f.r_B = model.hip_B[i] + p_H;
   f.p_W = p_W + R_WB * f.r_B;
@@ -95,9 +99,11 @@ FootKinematics<S> foot_kinematics(const ModelTpl<S>& model, int i, const Vec3<S>
 /// Foot kinematics of leg i straight from a 36-state x (see state.hpp).
 template <class S>
 FootKinematics<S> foot_kinematics(const ModelTpl<S>& model, const StateVec<S>& x, int i) {
-  const Vec3<S> Phi = euler(x);
-  const Mat3<S> R = rotation_zyx(Phi);
-  return foot_kinematics<S>(model, i, pos(x), R, vel(x), omega(x), leg(x, i), leg_dot(x, i));
+  const Mat3<S> R = rotation_zyx<S>(euler(x));
+  Vec3<S> p_H;
+  Mat3<S> J;
+  leg_kinematics<S>(leg(x, i), p_H, J);
+  return foot_kinematics<S>(model, i, pos(x), R, vel(x), omega(x), p_H, J, leg_dot(x, i));
 }
 
 }  // namespace hrom

@@ -41,6 +41,10 @@ template <class S> struct EulerTrig {
     cp = cos(Phi(1)); sp = sin(Phi(1));
     cr = cos(Phi(2)); sr = sin(Phi(2));
   }
+  /// From sines and cosines computed elsewhere (yaw, pitch, roll).
+  EulerTrig(const S& sin_yaw, const S& cos_yaw, const S& sin_pitch, const S& cos_pitch, const S& sin_roll,
+            const S& cos_roll)
+      : cy(cos_yaw), sy(sin_yaw), cp(cos_pitch), sp(sin_pitch), cr(cos_roll), sr(sin_roll) {}
   /// R_WB = Rz(yaw) Ry(pitch) Rx(roll): body axes to world axes.
   Mat3<S> rotation() const {
     Mat3<S> R;

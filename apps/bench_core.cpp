@@ -1,0 +1,127 @@
+// hrom-bench-core: what the physics core costs. Prints one table of medians over
+// repeated batches, all measured in this run: one dynamics evaluation, one RK4 step,
+// the 36 x 52 Jacobian of f by forward AD and by central finite differences (and
+// their ratio), and the real-time factor of the default 3.5 s PD walk.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hrom/control/pd_thrust.hpp"
+#include "hrom/core/dynamics.hpp"
+#include "hrom/integrators/rk4.hpp"
+#include "hrom/io/config.hpp"
+#include "hrom/math/autodiff.hpp"
+#include "hrom/math/finite_differences.hpp"
+#include "hrom/sim/walk.hpp"
+
+using namespace hrom;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+volatile double g_sink = 0.0;  // keeps the optimizer from removing measured work
+
+/// Median over `batches` of the time per call of `fn` [s], each batch `n` calls.
+double median_time(const std::function<void()>& fn, long n, int batches) {
+  std::vector<double> t;
+  for (int b = 0; b < batches; ++b) {
+    const auto t0 = Clock::now();
+    for (long i = 0; i < n; ++i) fn();
+    t.push_back(std::chrono::duration<double>(Clock::now() - t0).count() / n);
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+/// A mid-walk state: two feet on the ground, moving.
+State sample_state(const Config& cfg) {
+  State x = initial_state(cfg);
+  vel(x) = Vec3<double>(0.1, 0.01, -0.02);
+  omega(x) = Vec3<double>(0.05, -0.03, 0.01);
+  legs_dot(x).setConstant(0.2);
+  x(2) -= 0.001;
+  leg(x, FR)(2) -= 0.02;  // one diagonal pair lifted
+  leg(x, HL)(2) -= 0.02;
+  return x;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int batches = 15;
+  for (int i = 1; i < argc; ++i)
+    if (!std::strcmp(argv[i], "--batches") && i + 1 < argc) batches = std::max(3, std::atoi(argv[++i]));
+
+  Config cfg = load_config(default_config_path());
+  const Model& model = cfg.model;
+  const State x = sample_state(cfg);
+  const LegInputVec<double> uL = LegInputVec<double>::Constant(0.5);
+  const ThrustVec<double> T = ThrustVec<double>::Constant(2.7);
+  State xd;
+
+  const double t_dyn = median_time([&] { dynamics(model, x, uL, T, xd); g_sink = xd(20); }, 20000, batches);
+
+  State xs = x;
+  auto f = [&](double, const State& s, State& sd) { dynamics(model, s, uL, T, sd); };
+  const double t_rk4 = median_time([&] { xs = x; rk4_step(f, 0.0, cfg.sim.dt, xs); g_sink = xs(2); }, 5000, batches);
+
+  // Jacobian of f(x, u) with u = (u_L, T): 36 x 52.
+  HromDynamics dyn;
+  dyn.model = model;
+  constexpr int nx = HromDynamics::nx, nu = HromDynamics::nu, nz = nx + nu;
+  using ADS = AD<nz>;
+  Eigen::Matrix<double, nu, 1> u;
+  u << uL, T;
+  const ModelTpl<ADS> model_ad = model.cast<ADS>();
+  Eigen::MatrixXd J_ad(nx, nz);
+  const double t_ad = median_time(
+      [&] {
+        StateVec<ADS> x_ad, xd_ad;
+        LegInputVec<ADS> uL_ad;
+        ThrustVec<ADS> T_ad;
+        for (int i = 0; i < nx; ++i) x_ad(i) = ADS(x(i), nz, i);
+        for (int i = 0; i < 12; ++i) uL_ad(i) = ADS(uL(i), nz, nx + i);
+        for (int i = 0; i < 4; ++i) T_ad(i) = ADS(T(i), nz, nx + 12 + i);
+        dynamics(model_ad, x_ad, uL_ad, T_ad, xd_ad);
+        for (int i = 0; i < nx; ++i) J_ad.row(i) = xd_ad(i).derivatives().transpose();
+        g_sink = J_ad(20, 2);
+      },
+      500, batches);
+  Eigen::VectorXd z(nz);
+  z << x, u;
+  auto f_z = [&](const Eigen::VectorXd& zz, Eigen::VectorXd& y) {
+    State xx = zz.head(nx), yy;
+    dynamics<double>(model, xx, zz.segment<12>(nx), zz.tail<4>(), yy);
+    y = yy;
+  };
+  Eigen::MatrixXd J_fd;
+  const double t_fd = median_time([&] { J_fd = central_jacobian(f_z, z, nx); g_sink = J_fd(20, 2); }, 500, batches);
+  const double jac_diff = (J_ad - J_fd).cwiseAbs().maxCoeff();
+
+  // The default walk, PD controller, no output: real-time factor (median of a few runs).
+  std::vector<double> rtf;
+  WalkResult res;
+  for (int b = 0; b < std::max(3, batches / 3); ++b) {
+    PdThrust pd(cfg.model, cfg.pd);
+    res = run_walk(cfg, pd);
+    rtf.push_back(res.realtime_factor);
+  }
+  std::sort(rtf.begin(), rtf.end());
+
+  std::printf("hrom-bench-core: medians of %d batches, this machine, this run\n", batches);
+  std::printf("%-44s %14s\n", "what", "time");
+  std::printf("%-44s %11.3f us\n", "dynamics f(x, u_L, T), double", t_dyn * 1e6);
+  std::printf("%-44s %11.3f us\n", "RK4 step (4 evaluations)", t_rk4 * 1e6);
+  std::printf("%-44s %11.3f us\n", "Jacobian 36x52, forward AD (AD<52>)", t_ad * 1e6);
+  std::printf("%-44s %11.3f us\n", "Jacobian 36x52, central differences", t_fd * 1e6);
+  std::printf("%-44s %11.2f x\n", "ratio FD / AD", t_fd / t_ad);
+  std::printf("%-44s %11.2e\n", "max |J_AD - J_FD|", jac_diff);
+  std::printf("%-44s %11.1f x  (%.3f s wall for %.2f s, dt = %g s, %ld steps)\n",
+              "3.5 s PD walk, real-time factor", rtf[rtf.size() / 2], res.wall_time_s, res.duration_s, cfg.sim.dt,
+              res.steps);
+  return 0;
+}

@@ -1,0 +1,115 @@
+// hrom-walk: the 3.5 s narrow-path walk as one command. Thin by design: parse the
+// arguments, load the config, run sim/, write the CSV and the summary.
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hrom/control/pd_thrust.hpp"
+#include "hrom/io/config.hpp"
+#include "hrom/io/output.hpp"
+#include "hrom/io/walk_output.hpp"
+#include "hrom/sim/walk.hpp"
+
+namespace {
+
+// Exit codes (documented in the README).
+constexpr int kExitOk = 0;
+constexpr int kExitFailure = 1;   // could not finish: I/O error, internal error
+constexpr int kExitBadInput = 2;  // bad arguments or config; nothing was written
+constexpr int kExitFell = 3;      // the robot fell; the CSV holds the walk up to the fall
+
+struct BadInput : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::unique_ptr<hrom::ThrustController> make_controller(const std::string& name, const hrom::Config& cfg) {
+  if (name == "none") return std::make_unique<hrom::NoThrust>();
+  if (name == "pd") return std::make_unique<hrom::PdThrust>(cfg.model, cfg.pd);
+  throw BadInput("--controller: '" + name + "' is not one of none, pd");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"hrom-walk: thrust-assisted trot of the Husky Carbon reduced-order model on a narrow path.\n"
+               "Writes the walk as CSV (SI units, radians) and, with --summary, one JSON line of metrics."};
+  std::string config_path, controller_name = "pd", output = "walk.csv";
+  std::vector<std::string> sets;
+  double duration = 3.5, rate = 200.0;
+  bool summary = false, quiet = false;
+  app.add_option("--config", config_path, "YAML parameter file (default: the shipped config/husky_carbon.yaml)");
+  app.add_option("--set", sets, "Override any config key, KEY=VALUE (repeatable), e.g. --set terrain.width=0.05")
+      ->type_size(1)
+      ->allow_extra_args(false);
+  app.add_option("--controller", controller_name, "Thrust controller: none | pd")->capture_default_str();
+  app.add_option("--duration", duration, "Walk duration [s]")->capture_default_str();
+  app.add_option("--output,-o", output, "CSV file, '-' for stdout")->capture_default_str();
+  app.add_option("--rate", rate, "CSV rows per second [Hz]")->capture_default_str();
+  app.add_flag("--summary", summary, "Print one JSON line of metrics (stdout, or stderr when the CSV goes to stdout)");
+  app.add_flag("--quiet,-q", quiet, "No messages on stderr except errors");
+  app.set_version_flag("--version", std::string("hrom-walk ") + HROM_VERSION);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    std::cerr << "hrom-walk: error: " << e.what() << "\nRun with --help for usage.\n";
+    return kExitBadInput;
+  }
+
+  hrom::Config cfg;
+  std::unique_ptr<hrom::ThrustController> controller;
+  try {
+    if (!std::isfinite(duration) || duration <= 0.0)
+      throw BadInput("--duration: " + std::to_string(duration) + " is not allowed: must be a number > 0 [s]");
+    if (!std::isfinite(rate) || rate <= 0.0)
+      throw BadInput("--rate: " + std::to_string(rate) + " is not allowed: must be a number > 0 [Hz]");
+    if (config_path.empty()) config_path = hrom::default_config_path();
+    // --duration and --rate go in as the first overrides, so --set sim.duration wins over them.
+    std::vector<std::string> overrides = {"sim.duration=" + std::to_string(duration),
+                                          "sim.output_rate=" + std::to_string(rate)};
+    overrides.insert(overrides.end(), sets.begin(), sets.end());
+    cfg = hrom::load_config(config_path, overrides);
+    controller = make_controller(controller_name, cfg);
+    (void)hrom::make_gait(cfg);  // reachability of the whole gait, before anything is written
+    hrom::AtomicFile::check_writable(output);
+  } catch (const hrom::ConfigError& e) {
+    std::cerr << "hrom-walk: error: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "hrom-walk: error: " << e.what() << "\n";
+    return kExitBadInput;
+  }
+
+  try {
+    hrom::AtomicFile csv(output);
+    std::ostream& os = csv.stream();
+    const hrom::CsvFormatter fmt;
+    os << fmt.header(hrom::walk_csv_columns()) << '\n';
+    std::vector<double> values;
+    std::string line;
+    const hrom::WalkResult r = hrom::run_walk(cfg, *controller, [&](const hrom::WalkSample& s) {
+      hrom::walk_csv_values(s, values);
+      fmt.row(line, values.data(), values.size());
+      os << line << '\n';
+    });
+    csv.commit();
+    if (summary) (output == "-" ? std::cerr : std::cout) << hrom::walk_summary(r, controller->name()).str() << std::endl;
+    if (r.fell) {
+      std::cerr << "hrom-walk: fell at t = " << r.fall_time_s << " s: " << r.fall_message << " (CSV up to the fall in "
+                << output << ")\n";
+      return kExitFell;
+    }
+    if (!quiet)
+      std::cerr << "hrom-walk: " << controller->name() << ": walked " << r.distance_m << " m in " << r.duration_s
+                << " s, max |roll| " << r.max_abs_roll_deg << " deg, peak EDF force " << r.thrust_max_N << " N, "
+                << r.realtime_factor << "x real time" << (output == "-" ? "" : ", wrote " + output) << "\n";
+    return kExitOk;
+  } catch (const std::exception& e) {
+    std::cerr << "hrom-walk: error: " << e.what() << "\n";
+    return kExitFailure;
+  }
+}

@@ -1,0 +1,28 @@
+#pragma once
+/// The paper's thrust controller (Results section): the attitude error from the
+/// rotation matrix, a PD law to a wanted roll/pitch/yaw torque in body axes, plus a
+/// share of the weight as lift, allocated to the four EDFs within [0, max_force].
+#include "hrom/control/control_options.hpp"
+#include "hrom/control/thrust_controller.hpp"
+#include "hrom/core/model.hpp"
+
+namespace hrom {
+
+class PdThrust final : public ThrustController {
+ public:
+  /// `R_ref` is the wanted attitude (level, yaw 0 by default).
+  PdThrust(const Model& model, const PdThrustOptions& options,
+           const Mat3<double>& R_ref = Mat3<double>::Identity());
+  std::string name() const override { return "pd"; }
+  ThrustCommand compute(const State& x, double t) override;
+  /// The wanted (f_z, m_x, m_y, m_z) for state x, before allocation.
+  Vec4<double> wanted_wrench(const State& x) const;
+
+ private:
+  Thrusters thrusters_;
+  PdThrustOptions options_;
+  Mat3<double> R_ref_;
+  double weight_N_;
+};
+
+}  // namespace hrom

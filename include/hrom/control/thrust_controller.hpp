@@ -1,0 +1,33 @@
+#pragma once
+/// The thrust controller interface: one for none, PD, optimal and MPC. Each control
+/// period the walk hands it the measured state and time and gets four EDF forces.
+#include <string>
+
+#include "hrom/core/state.hpp"
+#include "hrom/math/types.hpp"
+
+namespace hrom {
+
+struct ThrustCommand {
+  Vec4<double> forces_N = Vec4<double>::Zero();  ///< EDF forces FR, HR, FL, HL, each in [0, max_force]
+  Vec4<double> wanted = Vec4<double>::Zero();    ///< the wrench asked for (f_z, m_x, m_y, m_z), body axes
+  bool saturated = false;  ///< the wish was beyond what the EDFs can make
+};
+
+class ThrustController {
+ public:
+  virtual ~ThrustController() = default;
+  /// Name as given to `--controller`.
+  virtual std::string name() const = 0;
+  /// Command for state x at time t [s]; called once per control period, in time order.
+  virtual ThrustCommand compute(const State& x, double t) = 0;
+};
+
+/// EDFs off.
+class NoThrust final : public ThrustController {
+ public:
+  std::string name() const override { return "none"; }
+  ThrustCommand compute(const State&, double) override { return {}; }
+};
+
+}  // namespace hrom

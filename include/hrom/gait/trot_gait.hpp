@@ -1,0 +1,85 @@
+#pragma once
+/// The narrow-path trot of the paper (Results section; NOTES "two readings of the
+/// gait"): diagonal pairs FR+HL and FL+HR in phase, the pairs out of phase, each
+/// swing followed by a pause with all four feet down. Every foot's first swing
+/// carries it from its neutral spot to the path's centre line; after that the swing
+/// foot lifts, goes *outward* around the stance foot and comes back *inward* onto
+/// the centre line. The body reference moves forward at a steady `velocity` all the
+/// time (also through the pauses), stance feet stay fixed on the ground.
+///
+/// Timeline, with T_sw = swing_time and T_p = pause_time, cycle T_c = 2 (T_sw + T_p):
+///   pair A (FR, HL) swings in [k T_c, k T_c + T_sw]
+///   pair B (FL, HR) swings in [k T_c + T_sw + T_p, (k + 1) T_c - T_p]
+/// Each stance lasts T_st = T_sw + 2 T_p and is centred under the hip.
+///
+/// Curves are degree-6 Bezier curves (7 control points), in *body axes relative to
+/// the CoM* of a body that follows the reference (level, at its initial height,
+/// x advancing at `velocity`). A stance foot is fixed on the ground, so in body axes
+/// it moves back along a straight line; a swing foot follows the user's normalized
+/// profiles (GaitOptions) between its ground lift-off and touch-down points.
+#include <array>
+#include <vector>
+
+#include "hrom/core/kinematics.hpp"
+#include "hrom/core/model.hpp"
+#include "hrom/gait/bezier.hpp"
+#include "hrom/gait/gait_options.hpp"
+
+namespace hrom {
+
+/// One piece of a foot's reference: a swing or a stance over [t_begin, t_end].
+struct GaitSegment {
+  double t_begin = 0.0, t_end = 0.0;
+  bool stance = true;
+  Bezier7 curve;  ///< in body axes relative to the CoM [m], parameter s = (t - t_begin) / duration
+};
+
+/// Foot reference at one time: body axes relative to the CoM.
+struct FootReference {
+  Vec3<double> p_B = Vec3<double>::Zero();  ///< [m]
+  Vec3<double> v_B = Vec3<double>::Zero();  ///< [m/s]
+  Vec3<double> a_B = Vec3<double>::Zero();  ///< [m/s^2]
+  bool stance = true;
+};
+
+/// Joint reference of one leg: (phi, gamma, l) and its first two time derivatives.
+struct JointReference {
+  Vec3<double> q = Vec3<double>::Zero();
+  Vec3<double> q_dot = Vec3<double>::Zero();
+  Vec3<double> q_ddot = Vec3<double>::Zero();
+  IkStatus status = IkStatus::ok;
+};
+
+class TrotGait {
+ public:
+  /// Builds the foot curves for [0, horizon] s. `feet0_B` are the feet at t = 0 in
+  /// body axes relative to the CoM (from the initial leg joints); the stance feet's
+  /// height in body axes is theirs. Throws std::invalid_argument for bad options.
+  TrotGait(const GaitOptions& options, const Model& model, const std::array<Vec3<double>, 4>& feet0_B,
+           double horizon);
+
+  /// Foot reference of `leg` at time t [s] (held at the last segment's end past the horizon).
+  FootReference foot(int leg, double t) const;
+  /// Joint reference of `leg` at t by the inverse kinematics: q from the foot position,
+  /// q_dot = J^-1 v, q_ddot = J^-1 (a - J_dot q_dot).
+  JointReference joints(int leg, double t) const;
+  /// Reference body position at t in the frame of the initial body pose [m].
+  Vec3<double> body_position(double t) const { return Vec3<double>(options_.velocity * t, 0.0, 0.0); }
+
+  const std::vector<GaitSegment>& segments(int leg) const { return segments_[leg]; }
+  const GaitOptions& options() const { return options_; }
+  double cycle_time() const { return 2.0 * (options_.swing_time + options_.pause_time); }
+  /// Time of the first touch-down of `leg` on the centre line (end of its first swing).
+  double first_touchdown(int leg) const;
+
+ private:
+  GaitOptions options_;
+  std::array<Vec3<double>, 4> hip_B_;
+  LegLimits limits_;
+  std::array<std::vector<GaitSegment>, 4> segments_;
+};
+
+/// Is leg i in diagonal pair A (FR, HL), which swings first?
+inline bool in_first_pair(int leg) { return leg == FR || leg == HL; }
+
+}  // namespace hrom

@@ -1,0 +1,140 @@
+#include "hrom/gait/trot_gait.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "hrom/math/autodiff.hpp"
+
+namespace hrom {
+namespace {
+
+/// Which way is "outward" for a leg: -1 for the right legs (y < 0), +1 for the left.
+double side(int leg) { return (leg == FR || leg == HR) ? -1.0 : 1.0; }
+
+/// Control points in body axes of a curve given in ground-fixed coordinates g_k,
+/// for a body whose x advances at v: subtract the body's (linear) motion over
+/// [t0, t0 + T], which a degree-6 Bezier represents exactly (equally spaced points).
+Bezier7 to_body_axes(const std::array<Vec3<double>, 7>& g, double v, double t0, double T) {
+  Bezier7 b;
+  for (int k = 0; k < 7; ++k) b.control[k] = g[k] - Vec3<double>(v * (t0 + T * k / 6.0), 0.0, 0.0);
+  return b;
+}
+
+}  // namespace
+
+TrotGait::TrotGait(const GaitOptions& o, const Model& model, const std::array<Vec3<double>, 4>& feet0_B,
+                   double horizon)
+    : options_(o), limits_(model.leg_limits) {
+  if (!(o.swing_time > 0.0)) throw std::invalid_argument("gait.swing_time must be > 0");
+  if (!(o.pause_time >= 0.0)) throw std::invalid_argument("gait.pause_time must be >= 0");
+  if (!(o.velocity >= 0.0)) throw std::invalid_argument("gait.velocity must be >= 0");
+  for (int i = 0; i < 4; ++i) hip_B_[i] = model.hip_B[i];
+  const double v = o.velocity, T_sw = o.swing_time, T_p = o.pause_time;
+  const double T_c = cycle_time(), T_st = T_sw + 2.0 * T_p;
+
+  for (int leg = 0; leg < 4; ++leg) {
+    std::vector<GaitSegment>& segs = segments_[leg];
+    // Ground-fixed coordinates: the initial body frame; the body reference is at (v t, 0, 0).
+    Vec3<double> g = feet0_B[leg];  // where the foot stands now
+    const double z_stance = feet0_B[leg](2);
+    double t = 0.0;
+    const double first_lift = in_first_pair(leg) ? 0.0 : T_sw + T_p;
+    if (first_lift > 0.0) {
+      GaitSegment s;
+      s.t_begin = 0.0;
+      s.t_end = first_lift;
+      s.stance = true;
+      std::array<Vec3<double>, 7> pts;
+      pts.fill(g);
+      s.curve = to_body_axes(pts, v, s.t_begin, s.t_end - s.t_begin);
+      segs.push_back(s);
+      t = first_lift;
+    }
+    while (t < horizon + T_c) {
+      // Swing: from g to the touch-down point that centres the next stance under the hip.
+      const double t_td = t + T_sw;
+      const Vec3<double> g_td(v * t_td + hip_B_[leg](0) + 0.5 * v * T_st,
+                              side(leg) * 0.5 * o.stance_width, z_stance);
+      std::array<Vec3<double>, 7> pts;
+      for (int k = 0; k < 7; ++k) {
+        const double a = o.swing_forward[k];
+        pts[k] = g + a * (g_td - g);
+        pts[k](1) += side(leg) * o.lateral_clearance * o.swing_lateral[k];
+        pts[k](2) += o.step_height * o.swing_vertical[k];
+      }
+      GaitSegment sw;
+      sw.t_begin = t;
+      sw.t_end = t_td;
+      sw.stance = false;
+      sw.curve = to_body_axes(pts, v, t, T_sw);
+      segs.push_back(sw);
+      // Stance until the next lift-off, one cycle after this one.
+      g = g_td;
+      GaitSegment st;
+      st.t_begin = t_td;
+      st.t_end = t + T_c;
+      st.stance = true;
+      pts.fill(g);
+      st.curve = to_body_axes(pts, v, st.t_begin, T_st);
+      segs.push_back(st);
+      t += T_c;
+    }
+  }
+}
+
+double TrotGait::first_touchdown(int leg) const {
+  for (const GaitSegment& s : segments_[leg])
+    if (!s.stance) return s.t_end;
+  return 0.0;
+}
+
+FootReference TrotGait::foot(int leg, double t) const {
+  const std::vector<GaitSegment>& segs = segments_[leg];
+  // Segments are contiguous and sorted: find the one holding t.
+  auto it = std::upper_bound(segs.begin(), segs.end(), t,
+                             [](double tt, const GaitSegment& s) { return tt < s.t_end; });
+  FootReference r;
+  if (it == segs.end()) {
+    const GaitSegment& last = segs.back();
+    r.p_B = last.curve.evaluate(1.0).p;
+    r.stance = last.stance;
+    return r;
+  }
+  const double T = it->t_end - it->t_begin;
+  const double s = std::clamp((t - it->t_begin) / T, 0.0, 1.0);
+  const CurvePoint c = it->curve.evaluate(s);
+  r.p_B = c.p;
+  r.v_B = c.dp / T;
+  r.a_B = c.ddp / (T * T);
+  r.stance = it->stance;
+  return r;
+}
+
+JointReference TrotGait::joints(int leg, double t) const {
+  const FootReference f = foot(leg, t);
+  JointReference j;
+  const IkResult ik = leg_inverse_kinematics(f.p_B - hip_B_[leg], limits_);
+  j.q = ik.q;
+  j.status = ik.status;
+  Vec3<double> p_H;
+  Mat3<double> J;
+  leg_kinematics(ik.q, p_H, J);
+  const Eigen::PartialPivLU<Mat3<double>> lu(J);
+  j.q_dot = lu.solve(f.v_B);
+  // J_dot q_dot by forward AD along q_dot: J(q + s q_dot) differentiated in s.
+  using AD1 = AD<1>;
+  Vec3<AD1> q_ad;
+  for (int k = 0; k < 3; ++k) q_ad(k) = AD1(ik.q(k), Eigen::Matrix<double, 1, 1>(j.q_dot(k)));
+  Vec3<AD1> p_ad;
+  Mat3<AD1> J_ad;
+  leg_kinematics(q_ad, p_ad, J_ad);
+  Mat3<double> J_dot;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) J_dot(r, c) = J_ad(r, c).derivatives()(0);
+  j.q_ddot = lu.solve(f.a_B - J_dot * j.q_dot);
+  return j;
+}
+
+}  // namespace hrom

@@ -1,0 +1,1 @@
+target_sources(hrom PRIVATE walk.cpp)

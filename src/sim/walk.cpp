@@ -1,0 +1,218 @@
+#include "hrom/sim/walk.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "hrom/control/joint_tracking.hpp"
+#include "hrom/integrators/rk4.hpp"
+
+namespace hrom {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+/// Pitch where E(Phi) is numerically singular: within 1e-3 rad of +-90 deg (pitch is
+/// integrated continuously, so it reaches this band before it could wrap).
+constexpr double kSingularPitch = 0.5 * M_PI - 1e-3;
+
+/// Number of RK4 steps in one period of a rate [Hz], at least one.
+long steps_per_period(double rate_hz, double dt) {
+  return std::max(1L, std::lround(1.0 / (rate_hz * dt)));
+}
+
+/// Why the state counts as fallen, or FallReason::none.
+FallReason check_fall(const Config& cfg, const State& x, std::string& msg) {
+  if (x.allFinite() && std::abs(x(4)) < kSingularPitch && x(2) - cfg.model.terrain.height >= cfg.fall.min_height &&
+      std::abs(x(5)) <= cfg.fall.max_roll && std::abs(x(4)) <= cfg.fall.max_pitch)
+    return FallReason::none;  // the common case, without building any message
+  std::ostringstream os;
+  if (!x.allFinite()) {
+    msg = "the state is not finite (NaN or Inf)";
+    return FallReason::not_finite;
+  }
+  const double pitch = x(4), roll = x(5);
+  if (std::abs(pitch) >= kSingularPitch) {
+    os << "pitch " << pitch * kRadToDeg << " deg is at the Z-Y-X Euler singularity (+-90 deg)";
+    msg = os.str();
+    return FallReason::euler_singularity;
+  }
+  const double height = x(2) - cfg.model.terrain.height;
+  if (height < cfg.fall.min_height) {
+    os << "CoM height " << height << " m above the surface is below fall.min_height " << cfg.fall.min_height
+       << " m";
+    msg = os.str();
+    return FallReason::height;
+  }
+  if (std::abs(roll) > cfg.fall.max_roll) {
+    os << "|roll| " << std::abs(roll) * kRadToDeg << " deg passed fall.max_roll "
+       << cfg.fall.max_roll * kRadToDeg << " deg";
+    msg = os.str();
+    return FallReason::roll;
+  }
+  if (std::abs(pitch) > cfg.fall.max_pitch) {
+    os << "|pitch| " << std::abs(pitch) * kRadToDeg << " deg passed fall.max_pitch "
+       << cfg.fall.max_pitch * kRadToDeg << " deg";
+    msg = os.str();
+    return FallReason::pitch;
+  }
+  return FallReason::none;
+}
+
+}  // namespace
+
+const char* to_string(FallReason r) {
+  switch (r) {
+    case FallReason::none: return "none";
+    case FallReason::height: return "height";
+    case FallReason::roll: return "roll";
+    case FallReason::pitch: return "pitch";
+    case FallReason::not_finite: return "not_finite";
+    case FallReason::euler_singularity: return "euler_singularity";
+  }
+  return "?";
+}
+
+State initial_state(const Config& cfg) {
+  State x = State::Zero();
+  pos(x) = cfg.init.position_W;
+  euler(x) = cfg.init.euler;
+  vel(x) = cfg.init.velocity_W;
+  omega(x) = cfg.init.omega_B;
+  for (int i = 0; i < 4; ++i) leg(x, i) = cfg.init.legs[i];
+  return x;
+}
+
+TrotGait make_gait(const Config& cfg) {
+  std::array<Vec3<double>, 4> feet0_B;
+  for (int i = 0; i < 4; ++i) feet0_B[i] = cfg.model.hip_B[i] + leg_forward_kinematics(cfg.init.legs[i]);
+  TrotGait gait(cfg.gait, cfg.model, feet0_B, cfg.sim.duration);
+  // Every foot reference must be reachable: sample the whole walk every millisecond.
+  const long n = std::lround(cfg.sim.duration / 1e-3);
+  for (long k = 0; k <= n; ++k) {
+    const double t = k * 1e-3;
+    for (int i = 0; i < 4; ++i) {
+      const JointReference r = gait.joints(i, t);
+      if (r.status != IkStatus::ok) {
+        std::ostringstream os;
+        os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t
+           << " s needs (phi, gamma, l) = (" << r.q(0) << ", " << r.q(1) << ", " << r.q(2)
+           << "): " << to_string(r.status) << " (legs.* limits)";
+        throw ConfigError("gait", os.str());
+      }
+    }
+  }
+  return gait;
+}
+
+WalkResult run_walk(const Config& cfg, ThrustController& controller,
+                    const std::function<void(const WalkSample&)>& on_sample) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const Model& model = cfg.model;
+  const TrotGait gait = make_gait(cfg);
+  const double dt = cfg.sim.dt;
+  const long n_steps = std::lround(cfg.sim.duration / dt);
+  const long control_every = steps_per_period(cfg.sim.control_rate, dt);
+  const long output_every = steps_per_period(cfg.sim.output_rate, dt);
+
+  State x = initial_state(cfg);
+  const double x0 = x(0);
+  JointReferenceWindow refs;
+  ThrustCommand cmd;
+  JointVec<double> q_ref, qd_ref, qdd_ref;
+  const ThrustVec<double>* thrust = &cmd.forces_N;
+
+  StageTrigCache trig;
+  auto f = [&](double t, const State& s, State& sd) {
+    refs.at(t, q_ref, qd_ref, qdd_ref);
+    const LegInputVec<double> u_L = joint_accelerations(cfg.joints, s, q_ref, qd_ref, qdd_ref);
+    dynamics<double>(model, s, u_L, *thrust, sd, nullptr, trig.get(s));
+  };
+
+  WalkResult res;
+  double sum_err2 = 0.0;
+  long n_control = 0, n_saturated = 0;
+  res.thrust_min_N = std::numeric_limits<double>::infinity();
+  // Per leg: index of the reference segment last seen, and whether it was flagged off the path.
+  std::array<const GaitSegment*, 4> seg_seen{};
+  std::array<bool, 4> seg_flagged{};
+
+  auto emit = [&](double t) {
+    WalkSample s;
+    s.t = t;
+    s.x = x;
+    JointVec<double> qd, qdd;
+    refs.at(t, s.q_ref, qd, qdd);
+    State xd;
+    const LegInputVec<double> u_L = joint_accelerations(cfg.joints, x, s.q_ref, qd, qdd);
+    dynamics(model, x, u_L, cmd.forces_N, xd, &s.data);
+    s.thrust_N = cmd.forces_N;
+    // Stance feet with no surface under them, once per stance phase.
+    for (int i = 0; i < 4; ++i) {
+      const FootReference fr = gait.foot(i, t);
+      if (!fr.stance) continue;
+      const auto& segs = gait.segments(i);
+      const GaitSegment* seg = nullptr;
+      for (const GaitSegment& g : segs)
+        if (t >= g.t_begin && t < g.t_end) { seg = &g; break; }
+      if (seg != seg_seen[i]) { seg_seen[i] = seg; seg_flagged[i] = false; }
+      const Vec3<double>& p = s.data.feet[i].p_W;
+      if (!seg_flagged[i] && !model.terrain.has_surface(p(0), p(1)) &&
+          model.terrain.type != TerrainType::none) {
+        seg_flagged[i] = true;
+        ++res.feet_off_path;
+      }
+    }
+    if (on_sample) on_sample(s);
+  };
+
+  long k = 0;
+  for (; k < n_steps; ++k) {
+    const double t = k * dt;
+    if (k % control_every == 0) {
+      refs.update(gait, t);
+      cmd = controller.compute(x, t);
+      ++n_control;
+      if (cmd.saturated) ++n_saturated;
+      res.thrust_max_N = std::max(res.thrust_max_N, cmd.forces_N.maxCoeff());
+      res.thrust_min_N = std::min(res.thrust_min_N, cmd.forces_N.minCoeff());
+      const Mat3<double> R = rotation_zyx<double>(euler(x));
+      const double c = std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0);
+      const double angle = std::acos(c);
+      sum_err2 += angle * angle;
+    }
+    if (k % output_every == 0) emit(t);
+    res.max_abs_roll_deg = std::max(res.max_abs_roll_deg, std::abs(x(5)) * kRadToDeg);
+    res.max_abs_pitch_deg = std::max(res.max_abs_pitch_deg, std::abs(x(4)) * kRadToDeg);
+
+    trig.new_step();
+    rk4_step(f, t, dt, x);
+
+    std::string msg;
+    const FallReason why = check_fall(cfg, x, msg);
+    if (why != FallReason::none) {
+      res.fell = true;
+      res.fall_reason = why;
+      res.fall_time_s = (k + 1) * dt;
+      res.fall_message = msg;
+      ++k;
+      break;
+    }
+  }
+  const double t_end = k * dt;
+  if (x.allFinite()) emit(t_end);
+  res.steps = k;
+  res.duration_s = t_end;
+  res.distance_m = x(0) - x0;
+  res.avg_speed_mps = t_end > 0 ? res.distance_m / t_end : 0.0;
+  res.lateral_drift_m = std::abs(x(1));
+  res.max_abs_roll_deg = std::max(res.max_abs_roll_deg, std::abs(x(5)) * kRadToDeg);
+  res.max_abs_pitch_deg = std::max(res.max_abs_pitch_deg, std::abs(x(4)) * kRadToDeg);
+  res.rms_attitude_error_deg = n_control ? std::sqrt(sum_err2 / n_control) * kRadToDeg : 0.0;
+  res.thrust_saturated_fraction = n_control ? double(n_saturated) / n_control : 0.0;
+  if (!std::isfinite(res.thrust_min_N)) res.thrust_min_N = 0.0;
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  res.realtime_factor = res.wall_time_s > 0 ? t_end / res.wall_time_s : 0.0;
+  return res;
+}
+
+}  // namespace hrom

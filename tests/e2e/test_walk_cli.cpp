@@ -1,0 +1,183 @@
+// End-to-end: run the hrom-walk program as a user would and check what it writes,
+// from the CSV and the summary only.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdio>
+
+#include "support/run_command.hpp"
+
+using namespace hrom::test;
+
+namespace {
+
+const std::string kExe = HROM_WALK_EXE;
+std::string tmp(const std::string& name) { return std::string(HROM_TEST_TMP) + "/" + name; }
+
+/// The default walk, run once and shared by the checks below.
+struct DefaultWalk {
+  CommandResult run;
+  std::map<std::string, std::string> summary;
+  Csv csv;
+  std::string csv_text;
+  DefaultWalk() {
+    const std::string out = tmp("default_walk.csv");
+    std::remove(out.c_str());
+    run = run_command(kExe + " --quiet --summary --output " + out);
+    summary = parse_flat_json(run.out);
+    csv_text = read_file(out);
+    csv = parse_csv(csv_text);
+  }
+  static const DefaultWalk& get() {
+    static const DefaultWalk w;
+    return w;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("default walk: pd on the 0.10 m beam walks 0.25-0.40 m in 3.5 s without falling", "[e2e][walk]") {
+  const auto& w = DefaultWalk::get();
+  INFO(w.run.out);
+  REQUIRE(w.run.exit_code == 0);
+  CHECK(w.summary.at("controller") == "pd");
+  CHECK(w.summary.at("fell") == "false");
+  CHECK(std::stod(w.summary.at("duration_s")) == Approx(3.5));
+  const double d = std::stod(w.summary.at("distance_m"));
+  CHECK(d >= 0.25);
+  CHECK(d <= 0.40);
+  CHECK(std::stod(w.summary.at("avg_speed_mps")) == Approx(d / 3.5).epsilon(1e-6));
+  // From the CSV: progress, attitude, EDF forces, feet.
+  const Csv& c = w.csv;
+  REQUIRE(c.rows.size() >= 700);
+  CHECK(c.rows.back()[c.col("t")] == Approx(3.5));
+  CHECK(c.rows.back()[c.col("base_x")] - c.rows.front()[c.col("base_x")] == Approx(d).margin(1e-6));
+  double max_roll = 0, max_pitch = 0;
+  for (const auto& r : c.rows) {
+    max_roll = std::max(max_roll, std::abs(r[c.col("roll")]));
+    max_pitch = std::max(max_pitch, std::abs(r[c.col("pitch")]));
+  }
+  CHECK(max_roll * 180 / M_PI < 5.0);
+  CHECK(max_pitch * 180 / M_PI < 5.0);
+}
+
+TEST_CASE("default walk: every EDF force within 0..max_force and never saturated", "[e2e][walk]") {
+  const auto& w = DefaultWalk::get();
+  REQUIRE(w.run.exit_code == 0);
+  const Csv& c = w.csv;
+  const double max_force = 19.6;  // thrusters.max_force of the shipped config
+  for (const char* leg : {"FR", "HR", "FL", "HL"}) {
+    const int k = c.col(std::string("thrust_") + leg);
+    for (const auto& r : c.rows) {
+      CHECK(r[k] >= 0.0);
+      CHECK(r[k] <= max_force);
+    }
+  }
+  CHECK(std::stod(w.summary.at("thrust_saturated_fraction")) == 0.0);
+  CHECK(std::stod(w.summary.at("thrust_max_N")) <= max_force);
+}
+
+TEST_CASE("default walk: every foot in contact stands on the beam", "[e2e][walk]") {
+  const auto& w = DefaultWalk::get();
+  REQUIRE(w.run.exit_code == 0);
+  const Csv& c = w.csv;
+  const double half_width = 0.05;
+  long contacts = 0;
+  for (const char* leg : {"FR", "HR", "FL", "HL"}) {
+    const int kc = c.col(std::string(leg) + "_contact"), ky = c.col(std::string(leg) + "_foot_y");
+    for (const auto& r : c.rows)
+      if (r[kc] > 0.5) {
+        ++contacts;
+        CHECK(std::abs(r[ky]) <= half_width);
+      }
+  }
+  CHECK(contacts > 1000);
+  CHECK(w.summary.at("feet_off_path") == "0");
+}
+
+TEST_CASE("CSV header: the documented columns in order", "[e2e][csv]") {
+  const auto& w = DefaultWalk::get();
+  const Csv& c = w.csv;
+  const std::vector<std::string> head = {"t", "base_x", "base_y", "base_z", "yaw", "pitch", "roll",
+                                         "base_vx", "base_vy", "base_vz", "omega_x", "omega_y", "omega_z",
+                                         "FR_phi", "FR_gamma", "FR_l"};
+  REQUIRE(c.columns.size() == 13 + 4 * 19 + 4 + 6);
+  for (size_t k = 0; k < head.size(); ++k) CHECK(c.columns[k] == head[k]);
+  CHECK(c.columns[13 + 18] == "FR_contact");
+  CHECK(c.columns[13 + 19] == "HR_phi");
+  CHECK(c.columns[13 + 76] == "thrust_FR");
+  CHECK(c.columns.back() == "wrench_mz");
+  for (const auto& r : c.rows) REQUIRE(r.size() == c.columns.size());
+}
+
+TEST_CASE("the same config gives a byte-identical CSV", "[e2e][determinism]") {
+  const auto& w = DefaultWalk::get();
+  const std::string out = tmp("again.csv");
+  const CommandResult r = run_command(kExe + " --quiet --output " + out);
+  REQUIRE(r.exit_code == 0);
+  CHECK(read_file(out) == w.csv_text);
+}
+
+TEST_CASE("without thrust the walk falls or rolls past 20 degrees, and the summary says so", "[e2e][walk]") {
+  const std::string out = tmp("none.csv");
+  const CommandResult r = run_command(kExe + " --quiet --summary --controller none --output " + out + " 2>/dev/null");
+  const auto s = parse_flat_json(r.out);
+  CHECK(s.at("controller") == "none");
+  const bool fell = s.at("fell") == "true";
+  CHECK((fell || std::stod(s.at("max_abs_roll_deg")) > 20.0));
+  if (fell) {
+    CHECK(r.exit_code == 3);
+    CHECK(s.at("fall_reason") != "null");
+    CHECK(std::stod(s.at("fall_time_s")) < 3.5);
+    // The CSV holds the walk up to the fall.
+    const Csv c = parse_csv(read_file(out));
+    REQUIRE(!c.rows.empty());
+    CHECK(c.rows.back()[c.col("t")] == Approx(std::stod(s.at("fall_time_s"))).margin(1e-9));
+  }
+}
+
+TEST_CASE("--output - writes the CSV on stdout and the summary on stderr", "[e2e][cli]") {
+  const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.05 --output - 2>" + tmp("stderr.txt"));
+  REQUIRE(r.exit_code == 0);
+  const Csv c = parse_csv(r.out);
+  CHECK(c.columns.front() == "t");
+  CHECK(c.rows.size() == 11);  // 0, 5 ms, ..., 50 ms at 200 Hz
+  const auto s = parse_flat_json(read_file(tmp("stderr.txt")));
+  CHECK(std::stod(s.at("duration_s")) == Approx(0.05));
+}
+
+TEST_CASE("--rate sets the rows per second", "[e2e][cli]") {
+  const CommandResult r = run_command(kExe + " --quiet --duration 0.1 --rate 50 --output -");
+  REQUIRE(r.exit_code == 0);
+  CHECK(parse_csv(r.out).rows.size() == 6);
+}
+
+TEST_CASE("bad input exits 2 with a message naming the argument, and writes nothing", "[e2e][cli][errors]") {
+  const std::string out = tmp("must_not_exist.csv");
+  std::remove(out.c_str());
+  struct Case {
+    std::string args, mention;
+  };
+  const std::vector<Case> cases = {
+      {"--controller fancy", "fancy"},
+      {"--set ground.stifness=1", "ground.stiffness"},
+      {"--set ground.stiffness=-5", "ground.stiffness"},
+      {"--duration -1", "--duration"},
+      {"--set terrain.width=0", "terrain.width"},
+      {"--config /nonexistent/x.yaml", "/nonexistent/x.yaml"},
+      {"--unknown-flag", "unknown-flag"},
+  };
+  for (const Case& k : cases) {
+    const CommandResult r = run_command(kExe + " " + k.args + " --output " + out + " 2>&1");
+    INFO(k.args << " -> " << r.out);
+    CHECK(r.exit_code == 2);
+    CHECK(r.out.find(k.mention) != std::string::npos);
+    CHECK_FALSE(file_exists(out));
+  }
+}
+
+TEST_CASE("--help and --version exit 0", "[e2e][cli]") {
+  CHECK(run_command(kExe + " --help").exit_code == 0);
+  const CommandResult v = run_command(kExe + " --version");
+  CHECK(v.exit_code == 0);
+  CHECK(v.out.find("hrom-walk") != std::string::npos);
+}
