@@ -3,6 +3,15 @@ find_package(benchmark QUIET)
 
 # Programs are added below, one block each.
 
+# hrom-walk: the CLI.
+add_executable(hrom-walk hrom_walk.cpp)
+target_link_libraries(hrom-walk PRIVATE hrom::hrom CLI11::CLI11 hrom_warnings)
+install(TARGETS hrom-walk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# hrom-bench-core: cost of the dynamics, RK4, AD vs FD Jacobians, the walk's real-time factor.
+add_executable(hrom-bench-core bench_core.cpp)
+target_link_libraries(hrom-bench-core PRIVATE hrom::hrom hrom_warnings)
+
 # hrom-bench-collocation: Kelly's cart-pole swing-up; exact vs limited-memory vs FD derivatives.
 add_executable(hrom-bench-collocation bench_collocation.cpp)
 target_link_libraries(hrom-bench-collocation PRIVATE hrom::hrom CLI11::CLI11 hrom_warnings)
