@@ -1,0 +1,214 @@
+#!/usr/bin/python3
+"""plot_sweep.py: a heatmap of one summary key of a sweep over two swept keys.
+
+Usage:
+  apps/plot_sweep.py DIR/sweep.csv --x KEY --y KEY --value SUMMARY_KEY [--out heatmap.png]
+                     [--where KEY=VALUE ...] [--agg mean|min|max] [--title TEXT] [--quiet]
+
+e.g. apps/plot_sweep.py out/sweep/sweep.csv --x terrain.width --y thrusters.max_force --value fell
+Booleans (fell) are drawn as 0/1 (1 = true), empty cells (e.g. fall_time_s of a run that
+walked) as blank. When the sweep has more swept keys than --x and --y, pick a slice with
+--where KEY=VALUE or combine the runs of each cell with --agg (default mean; the title
+says so). Runs with Debian's /usr/bin/python3 and python3-matplotlib. Exit codes: 0 ok,
+1 could not write, 2 bad input, 4 matplotlib/numpy missing.
+"""
+import argparse
+import csv
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import hrom_plot_common as common  # noqa: E402
+
+PROG = "plot_sweep"
+# Units of the config keys people sweep most (docs/config.md has them all); others: none shown.
+KEY_UNITS = {
+    "terrain.width": "m", "terrain.height": "m", "thrusters.max_force": "N", "gait.velocity": "m/s",
+    "gait.swing_time": "s", "gait.pause_time": "s", "gait.step_height": "m", "gait.lateral_clearance": "m",
+    "gait.stance_width": "m", "body.mass": "kg", "ground.stiffness": "N/m", "ground.damping": "N s/m",
+    "ground.mu_coulomb": "-", "ground.mu_static": "-", "pd.lift_share": "-", "sim.duration": "s", "sim.dt": "s",
+    "thrusters.torque_coefficient": "N m/N", "legs.nominal_length": "m",
+}
+SUMMARY_UNITS = {"fell": "1 = fell, 0 = walked", "exit_code": "-", "steps": "-", "feet_off_path": "-",
+                 "thrust_saturated_fraction": "-", "realtime_factor": "-"}
+META_COLUMNS = ("exit_code", "run")
+
+
+def unit_of_summary(key):
+    if key in SUMMARY_UNITS:
+        return SUMMARY_UNITS[key]
+    for suffix, unit in (("_mps", "m/s"), ("_deg", "deg"), ("_m", "m"), ("_N", "N"), ("_s", "s")):
+        if key.endswith(suffix):
+            return unit
+    return None
+
+
+def label(key, unit):
+    return "%s [%s]" % (key, unit) if unit else key
+
+
+def parse_args(argv):
+    p = argparse.ArgumentParser(prog="plot_sweep.py", description=__doc__.split("\n")[0],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("csv", help="sweep.csv written by apps/sweep")
+    p.add_argument("--x", required=True, help="swept key on the x axis")
+    p.add_argument("--y", required=True, help="swept key on the y axis")
+    p.add_argument("--value", required=True, help="summary key drawn as colour, e.g. fell, distance_m")
+    p.add_argument("--out", default="heatmap.png", help="output PNG (default: heatmap.png)")
+    p.add_argument("--where", action="append", default=[], metavar="KEY=VALUE",
+                   help="keep only the runs with this swept value (repeatable)")
+    p.add_argument("--agg", choices=("mean", "min", "max"), default="mean",
+                   help="how runs falling into one cell are combined (default: mean)")
+    p.add_argument("--title", help="figure title")
+    p.add_argument("--quiet", "-q", action="store_true", help="no messages on stderr except errors")
+    a = p.parse_args(argv)
+    if not a.out.lower().endswith(".png"):
+        p.error("--out: '%s' must end in .png" % a.out)
+    return a
+
+
+def to_number(text):
+    t = text.strip().lower()
+    if t == "true":
+        return 1.0
+    if t == "false":
+        return 0.0
+    if t in ("", "null", "none"):
+        return math.nan
+    return float(text)
+
+
+def sort_values(vals):
+    try:
+        return sorted(vals, key=float)
+    except ValueError:
+        return sorted(vals)
+
+
+def main(argv):
+    args = parse_args(argv)
+    np, plt = common.require_matplotlib(PROG)
+    try:
+        try:
+            with open(args.csv, newline="") as f:
+                rows = list(csv.DictReader(f))
+        except OSError as e:
+            raise common.InputError("%s: cannot read: %s" % (args.csv, e.strerror or e))
+        if not rows:
+            raise common.InputError("%s: no data rows" % args.csv)
+        columns = list(rows[0].keys())
+        for opt, key in (("--x", args.x), ("--y", args.y), ("--value", args.value)):
+            if key not in columns:
+                raise common.InputError("%s: no column '%s'; the columns are: %s"
+                                        % (opt, key, ", ".join(columns)))
+        if args.x == args.y:
+            raise common.InputError("--x and --y are both '%s'; give two different swept keys" % args.x)
+        swept = columns[:columns.index("controller")] if "controller" in columns else [args.x, args.y]
+        for w in args.where:
+            k, sep, v = w.partition("=")
+            if not sep or k not in columns:
+                raise common.InputError("--where '%s': not KEY=VALUE with KEY a column of %s" % (w, args.csv))
+            rows = [r for r in rows if r[k] == v or (_float_eq(r[k], v))]
+            if not rows:
+                raise common.InputError("--where '%s': no run has this value" % w)
+        try:
+            vals = [to_number(r[args.value]) for r in rows]
+        except ValueError:
+            raise common.InputError("--value %s: the column is not numeric or true/false (e.g. '%s')"
+                                    % (args.value, rows[0][args.value]))
+        xs, ys = sort_values({r[args.x] for r in rows}), sort_values({r[args.y] for r in rows})
+    except common.InputError as e:
+        sys.stderr.write("%s: error: %s\n" % (PROG, e))
+        return common.EXIT_BAD_INPUT
+
+    cells = {}
+    for r, v in zip(rows, vals):
+        cells.setdefault((r[args.x], r[args.y]), []).append(v)
+    agg = {"mean": np.nanmean, "min": np.nanmin, "max": np.nanmax}[args.agg]
+    grid = np.full((len(ys), len(xs)), np.nan)
+    count = np.zeros((len(ys), len(xs)), dtype=int)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells stay NaN
+        for (x, y), v in cells.items():
+            grid[ys.index(y), xs.index(x)] = agg(np.array(v))
+            count[ys.index(y), xs.index(x)] = len(v)
+    combined = count.max() > 1
+    others = [k for k in swept if k not in (args.x, args.y)]
+
+    is_bool = args.value == "fell" or all(r[args.value].strip().lower() in ("true", "false") for r in rows)
+    fig, ax = plt.subplots(figsize=(max(6.0, 1.1 * len(xs) + 3.5), max(4.5, 0.7 * len(ys) + 3.0)))
+    from matplotlib import colors
+    if is_bool and not combined:
+        cmap = colors.ListedColormap(["#4daf4a", "#e41a1c"])
+        im = ax.imshow(grid, origin="lower", cmap=cmap, vmin=0, vmax=1, aspect="auto")
+        from matplotlib.patches import Patch
+        name = "fell" if args.value == "fell" else args.value
+        ax.legend(handles=[Patch(color="#4daf4a", label="%s = false (0)" % name),
+                           Patch(color="#e41a1c", label="%s = true (1)" % name)],
+                  loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
+    else:
+        cmap = plt.get_cmap("RdYlGn_r" if is_bool else "viridis").copy()
+        cmap.set_bad("0.85")
+        im = ax.imshow(grid, origin="lower", cmap=cmap, aspect="auto",
+                       vmin=0 if is_bool else None, vmax=1 if is_bool else None)
+        cb = fig.colorbar(im, ax=ax)
+        what = ("fraction of runs with %s = true" % args.value) if is_bool else args.value
+        cb.set_label(label(what if not combined or is_bool else "%s of %s" % (args.agg, args.value),
+                           None if is_bool else unit_of_summary(args.value)))
+    finite = grid[np.isfinite(grid)]
+    span = (finite.max() - finite.min()) if finite.size else 0.0
+    for iy in range(len(ys)):
+        for ix in range(len(xs)):
+            v = grid[iy, ix]
+            if count[iy, ix] == 0:
+                text = "no run"
+            elif not np.isfinite(v):
+                text = "none"
+            elif is_bool and not combined:
+                text = "fell" if (args.value == "fell" and v > 0.5) else ("walked" if args.value == "fell" else
+                                                                           ("true" if v > 0.5 else "false"))
+            else:
+                text = "%.3g" % v
+            if combined and count[iy, ix] > 0:
+                text += "\n(n=%d)" % count[iy, ix]
+            dark = is_bool or (finite.size and span > 0 and (v - finite.min()) / span < 0.45)
+            ax.text(ix, iy, text, ha="center", va="center", fontsize=9,
+                    color="white" if dark and np.isfinite(v) else "black")
+    ax.set_xticks(range(len(xs)))
+    ax.set_xticklabels(xs)
+    ax.set_yticks(range(len(ys)))
+    ax.set_yticklabels(ys)
+    ax.grid(False)
+    ax.set_xlabel(label(args.x, KEY_UNITS.get(args.x)))
+    ax.set_ylabel(label(args.y, KEY_UNITS.get(args.y)))
+    unit = unit_of_summary(args.value)
+    title = args.title or "Sweep: %s%s over %s and %s" % (
+        args.value, " [%s]" % unit if unit and not is_bool else "", args.x, args.y)
+    sub = []
+    if args.where:
+        sub.append("where " + ", ".join(args.where))
+    if combined:
+        sub.append("%s over %s" % (args.agg, ", ".join(k for k in others if k not in
+                                                         [w.partition("=")[0] for w in args.where]) or "repeats"))
+    ax.set_title(title + ("\n(" + "; ".join(sub) + ")" if sub else ""))
+    fig.tight_layout()
+    try:
+        common.ensure_dir(os.path.dirname(os.path.abspath(args.out)))
+        common.save(fig, args.out, plt, args.quiet, PROG)
+    except (OSError, common.InputError) as e:
+        sys.stderr.write("%s: error: cannot write %s: %s\n" % (PROG, args.out, e))
+        return common.EXIT_FAILURE
+    return common.EXIT_OK
+
+
+def _float_eq(a, b):
+    try:
+        return float(a) == float(b)
+    except ValueError:
+        return False
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
