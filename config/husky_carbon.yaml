@@ -58,9 +58,10 @@ gait:
   # Bezier control points (7 per axis) of the swing, normalized:
   #   forward:  fraction of the step, 0 at lift-off, 1 at touch-down (ground-fixed)
   #   lateral:  fraction of lateral_clearance outward from the lift-off/touch-down line
+  #             (1.7 at points 2 and 3 peaks at 1.0 near 40 % of the swing and is back by 80 %)
   #   vertical: fraction of step_height (1.28 in the middle three gives a peak of 1.0)
   swing_forward: [0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0]
-  swing_lateral: [0.0, 0.0, 1.8, 1.8, 0.0, 0.0, 0.0]
+  swing_lateral: [0.0, 0.0, 1.7, 1.7, 0.0, 0.0, 0.0]
   swing_vertical: [0.0, 0.0, 1.28, 1.28, 1.28, 0.0, 0.0]
 
 joints:

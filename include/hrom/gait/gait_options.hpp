@@ -19,7 +19,7 @@ struct GaitOptions {
   /// from the straight line between lift-off and touch-down; vertical the fraction of
   /// step_height. Each row is the 7 control points of a degree-6 Bezier curve.
   BezierProfile swing_forward = {0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0};
-  BezierProfile swing_lateral = {0.0, 0.0, 1.8, 1.8, 0.0, 0.0, 0.0};
+  BezierProfile swing_lateral = {0.0, 0.0, 1.7, 1.7, 0.0, 0.0, 0.0};
   BezierProfile swing_vertical = {0.0, 0.0, 1.28, 1.28, 1.28, 0.0, 0.0};
 };
 

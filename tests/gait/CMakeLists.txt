@@ -1,0 +1,1 @@
+hrom_add_test(test_gait test_bezier.cpp test_trot_gait.cpp)
