@@ -56,6 +56,56 @@ auto cart_pole(int N) {
 }
 using CartPoleProblem = decltype(cart_pole(1));
 
+/// A 12-state, 4-input quadrotor-like body (the size of the MPC problem of a later
+/// issue): x = (position, roll-pitch-yaw, velocity, body rates), u = four thrusts.
+struct Quad {
+  double mass = 1.0, arm = 0.2, yaw_coeff = 0.02, g = 9.81;
+  Eigen::Vector3d inertia{0.01, 0.01, 0.02};
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 12, 1>& x, const Eigen::Matrix<S, 4, 1>& u, const S&,
+                  Eigen::Matrix<S, 12, 1>& xdot) const {
+    using std::cos;
+    using std::sin;
+    const S cr = cos(x(3)), sr = sin(x(3)), cp = cos(x(4)), sp = sin(x(4)), cy = cos(x(5)),
+            sy = sin(x(5));
+    const S thrust = (u(0) + u(1) + u(2) + u(3)) / mass;
+    xdot.template segment<3>(0) = x.template segment<3>(6);
+    xdot.template segment<3>(3) = x.template segment<3>(9);
+    xdot(6) = (cr * sp * cy + sr * sy) * thrust;
+    xdot(7) = (cr * sp * sy - sr * cy) * thrust;
+    xdot(8) = cr * cp * thrust - g;
+    const S wx = x(9), wy = x(10), wz = x(11);
+    xdot(9) = (arm * (u(0) - u(2)) - (inertia(2) - inertia(1)) * wy * wz) / inertia(0);
+    xdot(10) = (arm * (u(1) - u(3)) - (inertia(0) - inertia(2)) * wz * wx) / inertia(1);
+    xdot(11) = (yaw_coeff * (u(0) - u(1) + u(2) - u(3)) - (inertia(1) - inertia(0)) * wx * wy) /
+               inertia(2);
+  }
+};
+struct ThrustEffort {
+  double hover = 9.81 / 4.0;
+  template <class X, class U, class S>
+  S operator()(const X& x, const U& u, const S&) const {
+    S c(0.0);
+    for (int i = 0; i < 4; ++i) c += (u(i) - hover) * (u(i) - hover);
+    for (int i = 3; i < 6; ++i) c += 0.1 * x(i) * x(i);
+    return c;
+  }
+};
+
+auto quad(int N) {
+  auto p = make_problem<12, 4>(Quad{}, N)
+               .with_running_cost(ThrustEffort{}, CostQuadrature::simpson);
+  p.set_final_time(1.5);
+  p.set_control_bounds(Eigen::Vector4d::Zero(), Eigen::Vector4d::Constant(9.81));
+  Eigen::Matrix<double, 12, 1> x0 = Eigen::Matrix<double, 12, 1>::Zero(), xN = x0;
+  xN(0) = 1.0;
+  xN(2) = 0.5;
+  p.set_initial_state(x0);
+  p.set_final_state(xN);
+  return p;
+}
+using QuadProblem = decltype(quad(1));
+
 struct Row {
   int N = 0;
   std::string variant;
@@ -125,6 +175,50 @@ void print_json(const Row& r) {
 
 }  // namespace
 
+/// MPC-sized problem: evaluation times (us) and the median solve (ms).
+void mpc_sized_report(int repeats, bool json) {
+  const int N = 25;
+  const auto problem = quad(N);
+  Transcription<QuadProblem> tr(problem);
+  Eigen::Matrix<double, 12, 1> x0 = Eigen::Matrix<double, 12, 1>::Zero(), xN = x0;
+  xN(0) = 1.0;
+  xN(2) = 0.5;
+  tr.set_guess(linear_guess(problem, x0, xN, 1.5, Eigen::Vector4d::Constant(9.81 / 4.0)));
+  Eigen::VectorXd y = tr.start_point(), jac(tr.jacobian_nonzeros()), hess(tr.hessian_nonzeros());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(tr.num_constraints(), 0.3);
+  std::vector<double> jac_us, hess_us;
+  for (int k = 0; k < 200; ++k) {
+    y(0) += 1e-9;
+    auto t0 = std::chrono::steady_clock::now();
+    tr.jacobian_values(y, jac);
+    auto t1 = std::chrono::steady_clock::now();
+    tr.hessian_values(y, 1.0, lambda, hess);
+    auto t2 = std::chrono::steady_clock::now();
+    jac_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    hess_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
+  }
+  std::vector<double> solve_ms, derivative_ms;
+  Solution sol;
+  for (int r = 0; r < repeats; ++r) {
+    sol = solve(tr);
+    solve_ms.push_back(1e3 * sol.nlp.total_seconds);
+    derivative_ms.push_back(1e3 * sol.nlp.derivative_seconds);
+  }
+  if (json) {
+    std::printf(
+        "{\"problem\": \"quad-12x4\", \"N\": %d, \"variant\": \"exact\", \"iterations\": %d, "
+        "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
+        N, sol.iterations(), median(solve_ms), median(derivative_ms), sol.cost,
+        sol.status().c_str());
+    return;
+  }
+  std::printf("\nMPC-sized problem (12 states, 4 inputs, N = 25, fixed t_f, exact Hessian):\n"
+              "  one Jacobian %.1f us, one Hessian (first-order part cached) %.1f us;\n"
+              "  cold solve: %d iterations, median %.2f ms (derivatives %.2f ms), %s\n",
+              median(jac_us), median(hess_us), sol.iterations(), median(solve_ms),
+              median(derivative_ms), sol.status().c_str());
+}
+
 int main(int argc, char** argv) {
   CLI::App app{"Hermite-Simpson + Ipopt benchmark: Kelly's cart-pole swing-up"};
   bool json = false;
@@ -157,6 +251,7 @@ int main(int argc, char** argv) {
   if (json) {
     for (const Row& r : rows) print_json(r);
     for (const Row& r : mumps_rows) print_json(r);
+    mpc_sized_report(repeats, true);
     return 0;
   }
 
@@ -185,5 +280,6 @@ int main(int argc, char** argv) {
     const double us = jacobian_microseconds(N, 50);
     std::printf("%6d %12.1f %14.3f\n", N, us, us / N);
   }
+  mpc_sized_report(repeats, false);
   return 0;
 }

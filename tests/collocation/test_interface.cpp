@@ -149,3 +149,36 @@ TEST_CASE("status names follow Ipopt's enum", "[collocation]") {
   CHECK(sol.status() == "Maximum_Iterations_Exceeded");
   CHECK(sol.iterations() == 2);
 }
+
+namespace {
+/// The double integrator written for run-time sizes (Eigen::Dynamic NX, NU).
+struct DynamicDoubleIntegrator {
+  template <class S>
+  void operator()(const hrom::VecX<S>& x, const hrom::VecX<S>& u, const S& t,
+                  hrom::VecX<S>& xdot) const {
+    using std::sin;
+    xdot(0) = x(1);
+    xdot(1) = u(0) + 0.0 * sin(t * x(0));  // touches t and x nonlinearly, value unchanged
+  }
+};
+struct DynamicEffort {
+  template <class X, class U, class S>
+  S operator()(const X&, const U& u, const S&) const {
+    return S(u(0) * u(0));
+  }
+};
+}  // namespace
+
+TEST_CASE("run-time sizes (Eigen::Dynamic) solve the block move", "[collocation]") {
+  auto problem = make_problem<Eigen::Dynamic, Eigen::Dynamic>(DynamicDoubleIntegrator{}, 10, 2, 1)
+                     .with_running_cost(DynamicEffort{});
+  problem.set_final_time(1.0);
+  problem.set_initial_state(Eigen::Vector2d(0.0, 0.0));
+  problem.set_final_state(Eigen::Vector2d(1.0, 0.0));
+  const Solution sol =
+      solve(problem, linear_guess(problem, Eigen::Vector2d(0, 0), Eigen::Vector2d(1, 0), 1.0));
+  REQUIRE(sol.success());
+  CHECK(sol.cost == Approx(12.0).epsilon(1e-7));
+  CHECK_THROWS_AS(
+      (make_problem<Eigen::Dynamic, 1>(DynamicDoubleIntegrator{}, 10, 2, 3)), std::invalid_argument);
+}

@@ -44,19 +44,25 @@ void point_value(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen::I
   fun(z, value);
 }
 
+/// Largest direction count for which second-order AD scalars stay fixed-size: one
+/// nested scalar holds (n+1)^2 doubles, and a vector of them lives on the stack.
+inline constexpr int kMaxFixedSecondOrderDirections = 20;
+
 /// Hessian (nz x nz, symmetric) of w^T fun(z), w of size no, by forward-over-forward AD.
 template <int NO, int NZ, class Fun>
 void point_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
                             const Eigen::Matrix<double, NO, 1>& w,
                             Eigen::Matrix<double, NZ, NZ>& hessian) {
-  using Inner = AD<NZ>;
-  using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, NZ, 1>>;
+  constexpr int ND =
+      (NZ != Eigen::Dynamic && NZ <= kMaxFixedSecondOrderDirections) ? NZ : Eigen::Dynamic;
+  using Inner = AD<ND>;
+  using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, ND, 1>>;
   const Eigen::Index nz = z.size();
   const Eigen::Index no = w.size();
-  const Eigen::Matrix<double, NZ, 1> zero = Eigen::Matrix<double, NZ, 1>::Zero(nz);
-  Eigen::Matrix<Outer, NZ, 1> zz(nz);
+  const Eigen::Matrix<double, ND, 1> zero = Eigen::Matrix<double, ND, 1>::Zero(nz);
+  Eigen::Matrix<Outer, ND, 1> zz(nz);
   for (Eigen::Index i = 0; i < nz; ++i) {
-    zz(i).value() = Inner(z(i), Eigen::Matrix<double, NZ, 1>::Unit(nz, i));
+    zz(i).value() = Inner(z(i), Eigen::Matrix<double, ND, 1>::Unit(nz, i));
     zz(i).derivatives().resize(nz);
     for (Eigen::Index k = 0; k < nz; ++k) zz(i).derivatives()(k) = Inner(k == i ? 1.0 : 0.0, zero);
   }
