@@ -51,3 +51,49 @@ if(HROM_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# ==== install and export (issue 6) ==========================================
+# `cmake --install build --prefix P` puts:
+#   P/include/hrom/...                      the headers
+#   P/lib/libhrom.a                         the library, exported as hrom::hrom
+#   P/bin/hrom-walk                         the CLI (its install rule is in apps/)
+#   P/share/hrom/config/*.yaml              the parameter files
+#   P/lib/cmake/hrom/hromConfig.cmake       find_package(hrom) support, with
+#   P/lib/cmake/hrom/hromConfigVersion.cmake  (SameMajorVersion) and hromTargets.cmake
+# A separate project then does find_package(hrom) and links hrom::hrom (see
+# docs/visualization.md and tests/install/).
+include(CMakePackageConfigHelpers)
+set(HROM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/hrom" CACHE STRING
+    "Where hromConfig.cmake is installed, relative to the prefix")
+set(HROM_INSTALL_CONFIG_SUBDIR "${CMAKE_INSTALL_DATADIR}/hrom/config")
+set(HROM_EIGEN_MIN_VERSION 3.4)
+set_target_properties(hrom PROPERTIES EXPORT_NAME hrom)
+# The config-folder definitions name this machine's source tree and the configure-time
+# prefix: they stay for the build tree (tests, apps) and are left out of the installed
+# target, whose consumers get HROM_VERSION only (libhrom.a has the folders compiled in).
+get_target_property(_hrom_idefs hrom INTERFACE_COMPILE_DEFINITIONS)
+set(_hrom_idefs_exported)
+foreach(_d IN LISTS _hrom_idefs)
+  if(_d MATCHES "^HROM_(SOURCE|INSTALL)_CONFIG_DIR=")
+    list(APPEND _hrom_idefs_exported "$<BUILD_INTERFACE:${_d}>")
+  else()
+    list(APPEND _hrom_idefs_exported "${_d}")
+  endif()
+endforeach()
+set_property(TARGET hrom PROPERTY INTERFACE_COMPILE_DEFINITIONS "${_hrom_idefs_exported}")
+install(TARGETS hrom EXPORT hromTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/hrom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+file(GLOB HROM_CONFIG_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/config/*.yaml")
+install(FILES ${HROM_CONFIG_FILES} DESTINATION ${HROM_INSTALL_CONFIG_SUBDIR})
+install(EXPORT hromTargets NAMESPACE hrom:: DESTINATION ${HROM_INSTALL_CMAKEDIR})
+configure_package_config_file(cmake/hromConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/hromConfig.cmake"
+  INSTALL_DESTINATION ${HROM_INSTALL_CMAKEDIR}
+  PATH_VARS HROM_INSTALL_CONFIG_SUBDIR CMAKE_INSTALL_BINDIR)
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/hromConfigVersion.cmake"
+  VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/hromConfig.cmake" "${CMAKE_CURRENT_BINARY_DIR}/hromConfigVersion.cmake"
+        DESTINATION ${HROM_INSTALL_CMAKEDIR})
+# ==== end of install and export ===============================================

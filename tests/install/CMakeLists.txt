@@ -1,0 +1,12 @@
+# install_consumer: `cmake --install` this build tree into a scratch prefix, then
+# configure, build and run the separate project tests/install/consumer/ against it with
+# find_package(hrom), and run the installed hrom-walk from another folder.
+add_test(NAME install_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_consumer
+    -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+    -DCONFIG=$<CONFIG>
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 LABELS "install")

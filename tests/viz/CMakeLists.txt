@@ -1,0 +1,18 @@
+# Tests of the shell and Python tools in apps/: the sweep script and the plotting scripts.
+# Plain CTest tests (bash drivers); exit code 77 = skipped (a tool they need is missing).
+set(HROM_VIZ_TMP ${CMAKE_CURRENT_BINARY_DIR})
+
+# viz_sweep_2x2: apps/sweep on a 2x2 grid (--duration 0.3), sweep.csv has 4 rows and the
+# swept keys as its first columns; plus the --list/--count and --task-index/--gather modes.
+add_test(NAME viz_sweep_2x2
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep.sh ${PROJECT_SOURCE_DIR}/apps $<TARGET_FILE:hrom-walk>
+          ${HROM_VIZ_TMP}/sweep_2x2)
+set_tests_properties(viz_sweep_2x2 PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "viz")
+
+# viz_plot_walk: plot_walk.py on a 0.5 s walk: every PNG exists, is non-empty and is a PNG,
+# walk.gif is a GIF; compare_walks.py and plot_sweep.py write their PNGs; a missing
+# matplotlib gives exit code 4 and the install hint. Skipped without Debian's matplotlib.
+add_test(NAME viz_plot_walk
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_plot_walk.sh ${PROJECT_SOURCE_DIR}/apps $<TARGET_FILE:hrom-walk>
+          ${HROM_VIZ_TMP}/plot_walk)
+set_tests_properties(viz_plot_walk PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "viz")

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# test_plot_walk.sh APPS_DIR HROM_WALK WORK_DIR: the plotting scripts on a short walk.
+# Exit 77 = skipped (Debian's /usr/bin/python3 has no matplotlib).
+set -euo pipefail
+apps=$1 exe=$2 work=$3
+py=/usr/bin/python3
+fail() { echo "test_plot_walk: FAIL: $*" >&2; exit 1; }
+if ! [ -x "$py" ] || ! "$py" -c "import matplotlib, numpy" 2>/dev/null; then
+  echo "test_plot_walk: SKIP: $py lacks matplotlib (apt-get install python3-matplotlib)"; exit 77
+fi
+rm -rf "$work"; mkdir -p "$work"
+
+is_png() { [ -s "$1" ] && [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = 89504e470d0a1a0a ]; }
+
+"$exe" --duration 0.5 --quiet --output "$work/walk.csv"
+"$exe" --duration 0.5 --quiet --controller none --output "$work/none.csv"
+# The README's command: CSV and figures in one folder (default --out: the CSV's folder).
+"$apps/plot_walk.py" "$work/walk.csv" --quiet
+for f in body_states joints feet grf thrust stick3d; do
+  is_png "$work/$f.png" || fail "$work/$f.png is missing, empty or not a PNG"
+done
+if "$py" -c "import PIL" 2>/dev/null; then
+  [ "$(head -c 6 "$work/walk.gif")" = GIF89a ] || fail "$work/walk.gif is missing or not a GIF"
+fi
+# --out and --no-animation.
+"$apps/plot_walk.py" "$work/none.csv" --out "$work/none" --no-animation --quiet
+is_png "$work/none/thrust.png" || fail "--out: no thrust.png in $work/none"
+[ ! -e "$work/none/walk.gif" ] || fail "--no-animation wrote walk.gif"
+
+"$apps/compare_walks.py" "$work/none.csv" "$work/walk.csv" --labels none pd --out "$work/compare.png" --quiet
+is_png "$work/compare.png" || fail "compare_walks.py: compare.png"
+
+cat >"$work/sweep.csv" <<'CSV'
+terrain.width,thrusters.max_force,controller,distance_m,fell,fall_time_s,exit_code,run
+0.05,5,pd,0.1,true,0.5,3,0
+0.05,19.6,pd,0.2,true,0.7,3,1
+0.10,5,pd,0.3,false,,0,2
+0.10,19.6,pd,0.35,false,,0,3
+CSV
+for v in fell distance_m fall_time_s; do
+  "$apps/plot_sweep.py" "$work/sweep.csv" --x terrain.width --y thrusters.max_force --value $v \
+    --out "$work/heat_$v.png" --quiet
+  is_png "$work/heat_$v.png" || fail "plot_sweep.py --value $v"
+done
+
+# Bad input: exit code 2 and a message.
+rc=0; "$apps/plot_walk.py" "$work/sweep.csv" --quiet 2>"$work/err.txt" || rc=$?
+[ "$rc" = 2 ] && grep -q "missing column" "$work/err.txt" || fail "a non-walk CSV: exit $rc, $(cat "$work/err.txt")"
+
+# Without matplotlib: exit code 4 and the install hint.
+mkdir -p "$work/nompl/matplotlib"
+echo "raise ImportError('hidden for the test')" >"$work/nompl/matplotlib/__init__.py"
+rc=0; PYTHONPATH="$work/nompl" "$py" "$apps/plot_walk.py" "$work/walk.csv" 2>"$work/nompl.txt" || rc=$?
+[ "$rc" = 4 ] || fail "without matplotlib: exit code $rc, not 4"
+grep -q "apt-get install python3-matplotlib" "$work/nompl.txt" || fail "without matplotlib: no install hint"
+echo "test_plot_walk: ok"

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# test_sweep.sh APPS_DIR HROM_WALK WORK_DIR: apps/sweep on a 2x2 grid. Exit 77 = skipped.
+set -euo pipefail
+apps=$1 exe=$2 work=$3
+fail() { echo "test_sweep: FAIL: $*" >&2; exit 1; }
+command -v parallel >/dev/null || { echo "test_sweep: SKIP: GNU parallel not installed (apt-get install parallel)"; exit 77; }
+rm -rf "$work"; mkdir -p "$work"
+grid=(terrain.width=0.05,0.10 thrusters.max_force=5,19.6)
+
+[ "$("$apps/sweep" --count -- "${grid[@]}")" = 4 ] || fail "--count is not 4"
+[ "$("$apps/sweep" --list -- "${grid[@]}" | wc -l)" = 4 ] || fail "--list does not print 4 points"
+
+# The sweep itself (stderr is not a terminal here: no progress output expected).
+"$apps/sweep" --out "$work/sweep" --hrom-walk "$exe" --jobs 2 --keep-runs -- "${grid[@]}" -- --duration 0.3 \
+  2>"$work/stderr.txt" || { cat "$work/stderr.txt" >&2; fail "apps/sweep exited with $?"; }
+csv=$work/sweep/sweep.csv
+[ -s "$csv" ] || fail "no $csv"
+cat "$csv"
+rows=$(($(wc -l <"$csv") - 1))
+[ "$rows" = 4 ] || fail "sweep.csv has $rows data rows, not 4"
+header=$(head -1 "$csv")
+[[ "$header" == terrain.width,thrusters.max_force,controller,* ]] || fail "swept keys are not the first columns: $header"
+for col in distance_m fell max_abs_roll_deg exit_code; do
+  [[ ",$header," == *",$col,"* ]] || fail "no column $col in: $header"
+done
+for want in "0.05,5," "0.05,19.6," "0.10,5," "0.10,19.6,"; do
+  grep -q "^$want" "$csv" || fail "no row starting with $want"
+done
+! grep -q $'\r' "$work/stderr.txt" || fail "progress output although stderr is not a terminal"
+[ "$(ls "$work/sweep/runs" | wc -l)" = 4 ] || fail "--keep-runs: not 4 run CSVs in runs/"
+
+# A bad value fails the sweep with exit code 2 and hrom-walk's message.
+rc=0
+"$apps/sweep" --out "$work/bad" --hrom-walk "$exe" -- terrain.width=-1 -- --duration 0.3 2>"$work/bad.txt" || rc=$?
+[ "$rc" = 2 ] || fail "bad input: exit code $rc, not 2"
+grep -q "terrain.width" "$work/bad.txt" || fail "bad input: message does not name the key: $(cat "$work/bad.txt")"
+
+# Slurm-array style: one --task-index per point, then --gather; same rows.
+for i in 0 1 2 3; do
+  "$apps/sweep" --out "$work/tasks" --hrom-walk "$exe" --task-index "$i" -- "${grid[@]}" -- --duration 0.3
+done
+"$apps/sweep" --out "$work/tasks" --gather --quiet -- "${grid[@]}"
+[ "$(cut -d, -f1,2,5 "$work/tasks/sweep.csv")" = "$(cut -d, -f1,2,5 "$csv")" ] ||
+  fail "--task-index/--gather rows differ from the parallel sweep"
+echo "test_sweep: ok"
