@@ -26,7 +26,7 @@ RUN_STYLES = ("-", "--", "-.", ":")
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="compare_walks.py", description=__doc__.split("\n")[0],
+    p = argparse.ArgumentParser(prog="compare_walks.py", description=__doc__.split("\n", 1)[1].strip(),
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("csv", nargs="+", help="walk CSVs written by hrom-walk --output")
     p.add_argument("--labels", nargs="+", help="one legend label per CSV (default: the file names)")

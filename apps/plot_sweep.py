@@ -49,7 +49,7 @@ def label(key, unit):
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="plot_sweep.py", description=__doc__.split("\n")[0],
+    p = argparse.ArgumentParser(prog="plot_sweep.py", description=__doc__.split("\n", 1)[1].strip(),
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("csv", help="sweep.csv written by apps/sweep")
     p.add_argument("--x", required=True, help="swept key on the x axis")

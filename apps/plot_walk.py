@@ -33,7 +33,7 @@ DEG = 180.0 / math.pi
 
 
 def parse_args(argv):
-    p = argparse.ArgumentParser(prog="plot_walk.py", description=__doc__.split("\n")[0],
+    p = argparse.ArgumentParser(prog="plot_walk.py", description=__doc__.split("\n", 1)[1].strip(),
                                 formatter_class=argparse.RawDescriptionHelpFormatter,
                                 epilog="Figures: " + ", ".join(FIGURES) + ", walk.gif / walk.mp4")
     p.add_argument("csv", help="walk CSV written by hrom-walk --output")
