@@ -2,10 +2,10 @@
 // the dump / reload round trip.
 #include <catch2/catch.hpp>
 
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -25,18 +25,28 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-/// Dotted keys of a two-level YAML file like config/husky_carbon.yaml, by its lines.
+/// The name at the start of `s` ([a-z_]+) when a ':' follows it, else "".
+std::string name_before_colon(const std::string& s) {
+  std::size_t n = 0;
+  while (n < s.size() && (std::islower(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
+  return n > 0 && n < s.size() && s[n] == ':' ? s.substr(0, n) : "";
+}
+
+/// Dotted keys of a two-level YAML file like config/husky_carbon.yaml, by its lines:
+/// "name:" at column 0 opens a section, an indented "name: value" is one of its keys.
 std::set<std::string> keys_in_file(const std::string& path) {
   std::ifstream in(path);
   std::string line, section;
   std::set<std::string> keys;
-  const std::regex section_re(R"(^([a-z_]+):\s*(#.*)?$)"), leaf_re(R"(^\s+([a-z_]+):.*$)");
-  std::smatch m;
   while (std::getline(in, line)) {
-    if (std::regex_match(line, m, section_re))
-      section = m[1];
-    else if (std::regex_match(line, m, leaf_re))
-      keys.insert(section + "." + std::string(m[1]));
+    const std::size_t indent = line.find_first_not_of(' ');
+    if (indent == std::string::npos || line[indent] == '#') continue;
+    const std::string name = name_before_colon(line.substr(indent));
+    if (name.empty()) continue;
+    if (indent == 0)
+      section = name;
+    else
+      keys.insert(section + "." + name);
   }
   return keys;
 }
