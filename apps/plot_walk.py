@@ -420,7 +420,7 @@ def write_animation(np, plt, d, hips, feet, beam_width, beam_height, fps, out_di
     canvas.draw()
     background = canvas.copy_from_bbox(fig.bbox)
     width, height = canvas.get_width_height()
-    images = []
+    images, palette = [], None
     mp4_tmp = os.path.join(out_dir, "walk.tmp%d.mp4" % os.getpid())
     ffmpeg = None
     written = []
@@ -437,8 +437,11 @@ def write_animation(np, plt, d, hips, feet, beam_width, beam_height, fps, out_di
             for a in moving:
                 a.axes.draw_artist(a) if a.axes is not None else fig.draw_artist(a)
             rgba = np.asarray(canvas.buffer_rgba())
-            if has_pil:
-                images.append(Image.fromarray(rgba[:, :, :3].copy()).quantize(colors=64, method=Image.MEDIANCUT))
+            if has_pil:  # one 128-colour palette for all frames, from the first (fast, no flicker)
+                frame = Image.fromarray(rgba[:, :, :3].copy())
+                if palette is None:
+                    palette = frame.quantize(colors=128, method=Image.FASTOCTREE)
+                images.append(frame.quantize(palette=palette, dither=Image.NONE))
             if ffmpeg:
                 ffmpeg.stdin.write(rgba.tobytes())
         if has_pil and images:
