@@ -204,7 +204,27 @@ void mpc_sized_report(int repeats, bool json) {
     solve_ms.push_back(1e3 * sol.nlp.total_seconds);
     derivative_ms.push_back(1e3 * sol.nlp.derivative_seconds);
   }
+  // MPC-style: the initial state moved a little, warm start from the last solution.
+  auto moved = problem;
+  Eigen::Matrix<double, 12, 1> x0_moved = x0;
+  x0_moved(0) = 0.02;
+  x0_moved(6) = 0.05;
+  moved.set_initial_state(x0_moved);
+  Transcription<QuadProblem> tr_moved(moved);
+  SolveOptions warm;
+  warm.warm_start = sol.warm_start();
+  std::vector<double> warm_ms;
+  Solution warm_sol;
+  for (int r = 0; r < repeats; ++r) {
+    warm_sol = solve(tr_moved, warm);
+    warm_ms.push_back(1e3 * warm_sol.nlp.total_seconds);
+  }
   if (json) {
+    std::printf(
+        "{\"problem\": \"quad-12x4-warm\", \"N\": %d, \"variant\": \"exact\", \"iterations\": %d, "
+        "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
+        N, warm_sol.iterations(), median(warm_ms), 1e3 * warm_sol.nlp.derivative_seconds,
+        warm_sol.cost, warm_sol.status().c_str());
     std::printf(
         "{\"problem\": \"quad-12x4\", \"N\": %d, \"variant\": \"exact\", \"iterations\": %d, "
         "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
@@ -217,6 +237,8 @@ void mpc_sized_report(int repeats, bool json) {
               "  cold solve: %d iterations, median %.2f ms (derivatives %.2f ms), %s\n",
               median(jac_us), median(hess_us), sol.iterations(), median(solve_ms),
               median(derivative_ms), sol.status().c_str());
+  std::printf("  warm re-solve after moving x_0: %d iterations, median %.2f ms, %s\n",
+              warm_sol.iterations(), median(warm_ms), warm_sol.status().c_str());
 }
 
 int main(int argc, char** argv) {

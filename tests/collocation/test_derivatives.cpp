@@ -2,9 +2,11 @@
 /// differences (the shared harness), and Ipopt's own derivative checker.
 #include <catch2/catch.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <string>
 
 #include "collocation/problems.hpp"
 #include "support/derivative_check.hpp"
@@ -13,6 +15,15 @@ using namespace hrom::collocation;
 using namespace hrom::collocation::test;
 
 namespace {
+
+/// A file name in the temp directory unique to this run (parallel builds and
+/// ctest -j must not share Ipopt's output file).
+std::string temp_file(const std::string& stem) {
+  std::random_device rd;
+  return (std::filesystem::temp_directory_path() /
+          (stem + "_" + std::to_string(rd()) + ".txt"))
+      .string();
+}
 
 /// Nonlinear, time-varying dynamics touching every column type (x, u, t).
 struct Wobbly {
@@ -172,7 +183,7 @@ TEST_CASE("Ipopt's second-order derivative checker reports no errors",
   Eigen::VectorXd y = 0.3 * Eigen::VectorXd::LinSpaced(tr.num_variables(), -1.0, 1.0);
   y(tr.layout().tf_index()) = 1.4;
   tr.set_start(y);
-  const std::string file = "collocation_derivative_check.txt";
+  const std::string file = temp_file("hrom_collocation_derivative_check");
   std::remove(file.c_str());
   SolveOptions options;
   options.ipopt["derivative_test"] = std::string("second-order");
@@ -186,6 +197,8 @@ TEST_CASE("Ipopt's second-order derivative checker reports no errors",
   std::stringstream text;
   text << in.rdbuf();
   const std::string log = text.str();
+  in.close();
+  std::remove(file.c_str());
   INFO(log.substr(0, 4000));
   CHECK(log.find("Starting derivative checker for second derivatives") != std::string::npos);
   CHECK(log.find("No errors detected by derivative checker") != std::string::npos);
@@ -217,7 +230,7 @@ TEST_CASE("the derivative checker does catch a wrong derivative", "[collocation]
       v(0) = 2 * s + 6 * l(0) * y(0);
     }
   } wrong;
-  const std::string file = "collocation_derivative_check_wrong.txt";
+  const std::string file = temp_file("hrom_collocation_derivative_check_wrong");
   std::remove(file.c_str());
   SolveOptions options;
   options.ipopt["derivative_test"] = std::string("second-order");
@@ -228,6 +241,8 @@ TEST_CASE("the derivative checker does catch a wrong derivative", "[collocation]
   std::ifstream in(file);
   std::stringstream text;
   text << in.rdbuf();
+  in.close();
+  std::remove(file.c_str());
   CHECK(text.str().find("No errors detected by derivative checker") == std::string::npos);
   CHECK(text.str().find("Derivative checker detected") != std::string::npos);
 }

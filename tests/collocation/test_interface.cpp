@@ -182,3 +182,55 @@ TEST_CASE("run-time sizes (Eigen::Dynamic) solve the block move", "[collocation]
   CHECK_THROWS_AS(
       (make_problem<Eigen::Dynamic, 1>(DynamicDoubleIntegrator{}, 10, 2, 3)), std::invalid_argument);
 }
+
+namespace {
+// The example of docs/collocation.md, verbatim in substance.
+struct Pendulum {
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
+                  Eigen::Matrix<S, 2, 1>& xdot) const {
+    using std::sin;
+    xdot(0) = x(1);
+    xdot(1) = -9.81 * sin(x(0)) + u(0);
+  }
+};
+struct Effort {
+  template <class X, class U, class S>
+  S operator()(const X&, const U& u, const S&) const {
+    return S(u(0) * u(0));
+  }
+};
+struct Time {
+  template <class X, class S>
+  S operator()(const X&, const S& tf) const {
+    return 0.1 * tf;
+  }
+};
+}  // namespace
+
+TEST_CASE("the documented pendulum example solves and warm-starts", "[collocation]") {
+  const double pi = 3.14159265358979323846;
+  auto problem = make_problem<2, 1>(Pendulum{}, 40)
+                     .with_running_cost(Effort{}, CostQuadrature::simpson)
+                     .with_terminal_cost(Time{});
+  problem.set_final_time_bounds(0.5, 5.0);
+  problem.set_control_bounds(Eigen::VectorXd::Constant(1, -15), Eigen::VectorXd::Constant(1, 15));
+  problem.set_initial_state(Eigen::Vector2d(0, 0));
+  problem.set_final_state(Eigen::Vector2d(pi, 0));
+  SolveOptions options;
+  options.ipopt["max_iter"] = 200;
+  Transcription<decltype(problem)> tr(problem);
+  tr.set_guess(linear_guess(problem, Eigen::Vector2d(0, 0), Eigen::Vector2d(pi, 0), 2.0));
+  const Solution sol = solve(tr, options);
+  INFO("status " << sol.status() << ", t_f " << sol.final_time << ", cost " << sol.cost);
+  REQUIRE(sol.success());
+  CHECK(sol.final_time > 0.5);
+  CHECK(sol.final_time < 5.0);
+  CHECK(sol.controls.cwiseAbs().maxCoeff() <= 15.0 + 1e-7);
+  CHECK((sol.state(sol.times(40)) - Eigen::Vector2d(pi, 0)).norm() < 1e-8);
+  SolveOptions again = options;
+  again.warm_start = sol.warm_start();
+  const Solution next = solve(tr, again);
+  REQUIRE(next.success());
+  CHECK(next.iterations() <= 3);
+}
