@@ -68,6 +68,8 @@ set(HROM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/hrom" CACHE STRING
 set(HROM_INSTALL_CONFIG_SUBDIR "${CMAKE_INSTALL_DATADIR}/hrom/config")
 set(HROM_EIGEN_MIN_VERSION 3.4)
 set_target_properties(hrom PROPERTIES EXPORT_NAME hrom)
+# Consumers compile hrom's headers as C++17 too (CMAKE_CXX_STANDARD does not travel).
+target_compile_features(hrom PUBLIC cxx_std_17)
 # The config-folder definitions name this machine's source tree and the configure-time
 # prefix: they stay for the build tree (tests, apps) and are left out of the installed
 # target, whose consumers get HROM_VERSION only (libhrom.a has the folders compiled in).
