@@ -29,6 +29,15 @@ done
 ! grep -q $'\r' "$work/stderr.txt" || fail "progress output although stderr is not a terminal"
 [ "$(ls "$work/sweep/runs" | wc -l)" = 4 ] || fail "--keep-runs: not 4 run CSVs in runs/"
 
+# On a terminal (script(1) gives the sweep one) it shows progress; with --quiet it does not.
+if command -v script >/dev/null; then
+  cmd="'$apps/sweep' --out '$work/tty' --hrom-walk '$exe' -- gait.velocity=0.05,0.1 -- --duration 0.2"
+  script -qec "$cmd" /dev/null >"$work/tty.txt" 2>&1 || fail "sweep on a terminal: $(cat "$work/tty.txt")"
+  grep -q "2/2 runs done, .* s elapsed, ~.* s remaining" "$work/tty.txt" || fail "no progress on a terminal: $(cat "$work/tty.txt")"
+  script -qec "'$apps/sweep' --quiet --out '$work/tty' --hrom-walk '$exe' -- gait.velocity=0.05 -- --duration 0.2" /dev/null >"$work/tty_quiet.txt" 2>&1 || fail "sweep --quiet on a terminal"
+  [ ! -s "$work/tty_quiet.txt" ] || fail "--quiet on a terminal printed: $(cat "$work/tty_quiet.txt")"
+fi
+
 # A bad value fails the sweep with exit code 2 and hrom-walk's message.
 rc=0
 "$apps/sweep" --out "$work/bad" --hrom-walk "$exe" -- terrain.width=-1 -- --duration 0.3 2>"$work/bad.txt" || rc=$?
