@@ -30,7 +30,7 @@ ground:
 
 terrain:
   type: beam                      # flat | beam | none (free flight)
-  width: 0.10                     # m, beam width along world x, centred on y = 0 [est: robot ~0.46 m wide]
+  width: 0.10                     # m, beam width (across y; the beam runs along world x, centred on y = 0) [est: robot ~0.46 m wide]
   height: 0.0                     # m, surface height in the world
 
 thrusters:

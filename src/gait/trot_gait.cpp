@@ -112,6 +112,10 @@ FootReference TrotGait::foot(int leg, double t) const {
   return r;
 }
 
+IkResult TrotGait::reach(int leg, double t) const {
+  return leg_inverse_kinematics(foot(leg, t).p_B - hip_B_[leg], limits_);
+}
+
 JointReference TrotGait::joints(int leg, double t) const {
   const FootReference f = foot(leg, t);
   JointReference j;

@@ -6,4 +6,5 @@ target_sources(hrom PRIVATE
   config_rules.cpp
   key_suggestion.cpp
   format.cpp
-  output.cpp)
+  output.cpp
+  walk_output.cpp)

@@ -91,8 +91,8 @@ TrotGait make_gait(const Config& cfg) {
   for (long k = 0; k <= n; ++k) {
     const double t = k * 1e-3;
     for (int i = 0; i < 4; ++i) {
-      const JointReference r = gait.joints(i, t);
-      if (r.status != IkStatus::ok) {
+      const IkResult r = gait.reach(i, t);
+      if (!r.reachable()) {
         std::ostringstream os;
         os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t
            << " s needs (phi, gamma, l) = (" << r.q(0) << ", " << r.q(1) << ", " << r.q(2)

@@ -3,6 +3,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdio>
+#include <unistd.h>
 
 #include "support/run_command.hpp"
 
@@ -11,7 +12,10 @@ using namespace hrom::test;
 namespace {
 
 const std::string kExe = HROM_WALK_EXE;
-std::string tmp(const std::string& name) { return std::string(HROM_TEST_TMP) + "/" + name; }
+/// A file name of this test process alone (CTest runs test cases as parallel processes).
+std::string tmp(const std::string& name) {
+  return std::string(HROM_TEST_TMP) + "/" + std::to_string(getpid()) + "_" + name;
+}
 
 /// The default walk, run once and shared by the checks below.
 struct DefaultWalk {
@@ -135,7 +139,7 @@ TEST_CASE("without thrust the walk falls or rolls past 20 degrees, and the summa
   }
 }
 
-TEST_CASE("--output - writes the CSV on stdout and the summary on stderr", "[e2e][cli]") {
+TEST_CASE("output to stdout: the CSV on stdout and the summary on stderr", "[e2e][cli]") {
   const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.05 --output - 2>" + tmp("stderr.txt"));
   REQUIRE(r.exit_code == 0);
   const Csv c = parse_csv(r.out);
@@ -145,7 +149,7 @@ TEST_CASE("--output - writes the CSV on stdout and the summary on stderr", "[e2e
   CHECK(std::stod(s.at("duration_s")) == Approx(0.05));
 }
 
-TEST_CASE("--rate sets the rows per second", "[e2e][cli]") {
+TEST_CASE("the rate option sets the rows per second", "[e2e][cli]") {
   const CommandResult r = run_command(kExe + " --quiet --duration 0.1 --rate 50 --output -");
   REQUIRE(r.exit_code == 0);
   CHECK(parse_csv(r.out).rows.size() == 6);
@@ -175,7 +179,7 @@ TEST_CASE("bad input exits 2 with a message naming the argument, and writes noth
   }
 }
 
-TEST_CASE("--help and --version exit 0", "[e2e][cli]") {
+TEST_CASE("help and version exit 0", "[e2e][cli]") {
   CHECK(run_command(kExe + " --help").exit_code == 0);
   const CommandResult v = run_command(kExe + " --version");
   CHECK(v.exit_code == 0);

@@ -21,10 +21,13 @@ template <class S> struct StateTrigTpl {
   /// Index k of the angles: 0..2 yaw, pitch, roll; 3 + 2 i phi of leg i; 4 + 2 i gamma of leg i.
   std::array<SinCos<S>, n> sc;
 
-  static S angle(const StateVec<S>& x, int k) {
-    return k < 3 ? x(StateLayout::euler + k)
-                 : x(StateLayout::q_L + 3 * ((k - 3) / 2) + ((k - 3) % 2));
-  }
+  /// Where angle k sits in the state vector.
+  static constexpr std::array<int, n> kIndex = {
+      StateLayout::euler + 0, StateLayout::euler + 1, StateLayout::euler + 2,
+      StateLayout::q_L + 0,   StateLayout::q_L + 1,   StateLayout::q_L + 3,
+      StateLayout::q_L + 4,   StateLayout::q_L + 6,   StateLayout::q_L + 7,
+      StateLayout::q_L + 9,   StateLayout::q_L + 10};
+  static const S& angle(const StateVec<S>& x, int k) { return x(kIndex[k]); }
   static StateTrigTpl exact(const StateVec<S>& x) {
     using std::cos; using std::sin;
     StateTrigTpl t;

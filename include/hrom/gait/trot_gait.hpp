@@ -63,6 +63,8 @@ class TrotGait {
   /// Joint reference of `leg` at t by the inverse kinematics: q from the foot position,
   /// q_dot = J^-1 v, q_ddot = J^-1 (a - J_dot q_dot).
   JointReference joints(int leg, double t) const;
+  /// Whether the legs can reach `leg`'s foot reference at t (the IK alone, no rates).
+  IkResult reach(int leg, double t) const;
   /// Reference body position at t in the frame of the initial body pose [m].
   Vec3<double> body_position(double t) const { return Vec3<double>(options_.velocity * t, 0.0, 0.0); }
 
