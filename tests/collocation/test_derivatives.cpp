@@ -246,3 +246,75 @@ TEST_CASE("the derivative checker does catch a wrong derivative", "[collocation]
   CHECK(text.str().find("No errors detected by derivative checker") == std::string::npos);
   CHECK(text.str().find("Derivative checker detected") != std::string::npos);
 }
+
+namespace {
+/// 12 states, 4 inputs (the MPC size): the boundary slice (25 directions) takes the
+/// dynamic-size second-order AD path, the points (17) the fixed-size one.
+struct Coupled12 {
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 12, 1>& x, const Eigen::Matrix<S, 4, 1>& u, const S& t,
+                  Eigen::Matrix<S, 12, 1>& xdot) const {
+    using std::cos;
+    using std::sin;
+    for (int i = 0; i < 12; ++i)
+      xdot(i) = sin(x((i + 1) % 12)) * u(i % 4) + 0.1 * x(i) * x((i + 5) % 12) + cos(t) * x(i);
+  }
+};
+struct Terminal12 {
+  template <class X, class S>
+  S operator()(const X& x, const S& tf) const {
+    S c(0.0);
+    for (int i = 0; i < 12; ++i) c += x(i) * x(i) * tf;
+    return c;
+  }
+};
+struct Boundary12 {
+  template <class X, class S, class R>
+  void operator()(const X& x0, const X& xN, const S& tf, R& r) const {
+    r(0) = x0(0) * xN(11) - tf * xN(3);
+  }
+};
+struct DynamicWobbly {
+  template <class S>
+  void operator()(const hrom::VecX<S>& x, const hrom::VecX<S>& u, const S& t,
+                  hrom::VecX<S>& xdot) const {
+    using std::sin;
+    xdot(0) = x(1) * x(1) + sin(t * u(0));
+    xdot(1) = u(0) * x(0) - u(1);
+  }
+};
+struct DynamicCost {
+  template <class X, class U, class S>
+  S operator()(const X& x, const U& u, const S&) const {
+    return S(u(0) * u(1) + x(0) * x(1) * u(1));
+  }
+};
+struct DynamicTerminal {
+  template <class X, class S>
+  S operator()(const X& x, const S& tf) const {
+    return S(x(0) * x(1) * tf * tf);
+  }
+};
+}  // namespace
+
+TEST_CASE("Jacobian and Hessian match central differences (12 states, 4 inputs)",
+          "[collocation][derivatives]") {
+  auto p = make_problem<12, 4>(Coupled12{}, 2)
+               .with_running_cost(WobblyCost{})
+               .with_terminal_cost(Terminal12{})
+               .with_boundary_constraint(Boundary12{}, Eigen::VectorXd::Zero(1),
+                                         Eigen::VectorXd::Zero(1));
+  p.set_final_time_bounds(0.5, 3.0);
+  Transcription tr(p);
+  check_derivatives_at_random_points(tr, 4u);
+}
+
+TEST_CASE("Jacobian and Hessian match central differences (run-time sizes)",
+          "[collocation][derivatives]") {
+  auto p = make_problem<Eigen::Dynamic, Eigen::Dynamic>(DynamicWobbly{}, 3, 2, 2)
+               .with_running_cost(DynamicCost{})
+               .with_terminal_cost(DynamicTerminal{});
+  p.set_final_time_bounds(0.5, 3.0);
+  Transcription tr(p);
+  check_derivatives_at_random_points(tr, 5u);
+}
