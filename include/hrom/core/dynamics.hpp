@@ -32,7 +32,7 @@ using DynamicsData = DynamicsDataTpl<double>;
 template <class S>
 void rigid_body_acceleration(const ModelTpl<S>& model, const Vec3<S>& w_B, const Vec3<S>& f_W,
                              const Vec3<S>& m_B, Vec3<S>& p_ddot_W, Vec3<S>& w_dot_B) {
-  p_ddot_W = model.gravity_W + f_W / model.mass;
+  p_ddot_W = model.gravity_W + f_W * (S(1) / model.mass);  // one division, not three
   w_dot_B = model.inertia_inv_B() * (m_B - w_B.cross(model.inertia_B() * w_B));
 }
 

@@ -58,10 +58,13 @@ class StageTrigCache {
         current_.sc[k] = {std::sin(a), std::cos(a)};
         continue;
       }
-      // sin(a0 + d), cos(a0 + d) with series for sin d, cos d (truncation < 1e-23 for |d| <= 1e-2).
+      // sin(a0 + d), cos(a0 + d) with Taylor series for sin d, cos d in Horner form,
+      // multiplications only (truncation below 1e-23 for |d| <= 1e-2).
+      constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120, s7 = 1.0 / 5040;
+      constexpr double c2 = 0.5, c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320;
       const double d2 = d * d;
-      const double sd = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0 * (1.0 - d2 / 42.0)));
-      const double cd = 1.0 - d2 / 2.0 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0 * (1.0 - d2 / 56.0)));
+      const double sd = d * (1.0 - d2 * (s3 - d2 * (s5 - d2 * s7)));
+      const double cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * (c6 - d2 * c8)));
       const SinCos<double>& b = base_.sc[k];
       current_.sc[k] = {b.s * cd + b.c * sd, b.c * cd - b.s * sd};
     }
