@@ -1,0 +1,69 @@
+#pragma once
+/// The gait's joint references as a table in gait time, evaluable for any scalar:
+/// the thrust optimizer differentiates the leg motion with respect to time (and so
+/// to t_f) through the same cubic Hermite interpolant the table stores.
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "hrom/core/state.hpp"
+#include "hrom/gait/trot_gait.hpp"
+#include "hrom/math/autodiff.hpp"
+
+namespace hrom {
+
+class JointTrajectoryTable {
+ public:
+  JointTrajectoryTable() = default;
+  /// Samples gait.joints() every `step` seconds of gait time over [0, duration].
+  JointTrajectoryTable(const TrotGait& gait, double duration, double step = 1e-3) : step_(step) {
+    if (!(step > 0.0) || !(duration > 0.0))
+      throw std::invalid_argument("JointTrajectoryTable: step and duration must be > 0");
+    const long n = static_cast<long>(std::ceil(duration / step));
+    q_.resize(n + 1);
+    q_dot_.resize(n + 1);
+    for (long k = 0; k <= n; ++k) {
+      for (int i = 0; i < 4; ++i) {
+        const JointReference r = gait.joints(i, k * step);
+        q_[k].segment<3>(3 * i) = r.q;
+        q_dot_[k].segment<3>(3 * i) = r.q_dot;
+      }
+    }
+  }
+
+  double step() const { return step_; }
+  double duration() const { return step_ * static_cast<double>(q_.size() - 1); }
+
+  /// Joints q(s) and their rates dq/ds (12 each) at gait time s [s], by the cubic
+  /// Hermite interpolant of the samples (C1 in s); held constant outside the table.
+  template <class S>
+  void evaluate(const S& s, Eigen::Matrix<S, 12, 1>& q, Eigen::Matrix<S, 12, 1>& q_dot) const {
+    const double sv = value(s);
+    const long last = static_cast<long>(q_.size()) - 1;
+    if (!(sv > 0.0) || sv >= duration()) {
+      const long k = sv > 0.0 ? last : 0;
+      q = q_[k].template cast<S>();
+      q_dot.setZero();
+      return;
+    }
+    const long k = std::min(last - 1, static_cast<long>(sv / step_));
+    const S u = (s - S(k * step_)) / step_;
+    const S u2 = u * u, u3 = u2 * u;
+    const S h00 = S(2) * u3 - S(3) * u2 + S(1), h10 = u3 - S(2) * u2 + u;
+    const S h01 = S(-2) * u3 + S(3) * u2, h11 = u3 - u2;
+    const S d00 = (S(6) * u2 - S(6) * u) / step_, d10 = (S(3) * u2 - S(4) * u + S(1)) / step_;
+    const S d01 = (S(-6) * u2 + S(6) * u) / step_, d11 = (S(3) * u2 - S(2) * u) / step_;
+    for (int j = 0; j < 12; ++j) {
+      const double q0 = q_[k](j), q1 = q_[k + 1](j);
+      const double v0 = step_ * q_dot_[k](j), v1 = step_ * q_dot_[k + 1](j);
+      q(j) = h00 * q0 + h10 * v0 + h01 * q1 + h11 * v1;
+      q_dot(j) = d00 * q0 + d10 * v0 + d01 * q1 + d11 * v1;
+    }
+  }
+
+ private:
+  double step_ = 1e-3;
+  std::vector<JointVec<double>> q_, q_dot_;
+};
+
+}  // namespace hrom

@@ -1,0 +1,1 @@
+hrom_add_test(test_control test_thrust_ocp_model.cpp)
