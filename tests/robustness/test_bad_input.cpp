@@ -1,0 +1,315 @@
+// Bad input, end to end: each row runs the real hrom-walk with one bad config file,
+// --set value, option or output path and checks the exit code, that the one error
+// message names the key (and the value where there is one), and that nothing was
+// written: the row's folder (a pre-existing out.csv with known content, the config
+// files) is byte-identical afterwards, with no temporary `.<name>.tmp.*` left in it.
+// docs/robustness.md lists every row.
+#include <catch2/catch.hpp>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "support/run_command.hpp"
+
+using namespace hrom::test;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kExe = HROM_WALK_EXE;
+constexpr int kBadInput = 2;
+constexpr int kFailure = 1;
+const std::string kSentinel = "t,base_x\n0,0\n# a CSV of an earlier run: must stay byte-identical\n";
+
+struct Row {
+  std::string name;
+  /// Files written into the row's folder first: name -> bytes.
+  std::vector<std::pair<std::string, std::string>> files;
+  /// Shell words after the program name; "{dir}" is the row's folder. Without an
+  /// --output of its own the row writes to {dir}/out.csv, which exists beforehand.
+  std::string args;
+  int exit_code = kBadInput;
+  /// Substrings the message must contain: the key (or option) and the value.
+  std::vector<std::string> mentions;
+  /// Prefix that runs the program as another user (see other_user_prefix()).
+  std::string prefix;
+  /// chmod applied to paths in the folder after the files are written: name -> mode.
+  std::vector<std::pair<std::string, mode_t>> modes;
+};
+
+void write_text(const fs::path& path, const std::string& bytes) {
+  fs::create_directories(path.parent_path());
+  std::ofstream f(path, std::ios::binary);
+  f << bytes;
+  if (!f) throw std::runtime_error("cannot write " + path.string());
+}
+
+/// The row folder's content: relative path -> "dir" or the file's bytes.
+std::map<std::string, std::string> snapshot(const fs::path& dir) {
+  std::map<std::string, std::string> s;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    const std::string rel = fs::relative(e.path(), dir).string();
+    s[rel] = e.is_directory() ? std::string("<dir>") : read_file(e.path().string());
+  }
+  return s;
+}
+
+std::string replace_all(std::string s, const std::string& from, const std::string& to) {
+  for (std::size_t p = s.find(from); p != std::string::npos; p = s.find(from, p + to.size())) s.replace(p, from.size(), to);
+  return s;
+}
+
+/// A fresh folder for one row of this test process (CTest runs cases in parallel).
+fs::path row_dir(const std::string& table, std::size_t index) {
+  const fs::path d = fs::path(HROM_TEST_TMP) / (std::to_string(getpid()) + "_" + table + "_" + std::to_string(index));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+void run_rows(const std::string& table, const std::vector<Row>& rows) {
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const Row& row = rows[i];
+    const fs::path dir = row_dir(table, i);
+    write_text(dir / "out.csv", kSentinel);
+    for (const auto& [name, bytes] : row.files) write_text(dir / name, bytes);
+    for (const auto& [name, mode] : row.modes) ::chmod((dir / name).c_str(), mode);
+    std::string args = replace_all(row.args, "{dir}", dir.string());
+    if (args.find("--output") == std::string::npos) args += " --output " + (dir / "out.csv").string();
+    const auto before = snapshot(dir);
+    const std::string cmd = "cd " + dir.string() + " && " + row.prefix + kExe + " " + args + " 2>&1";
+    const CommandResult r = run_command(cmd);
+    INFO("row " << i << " '" << row.name << "': hrom-walk " << args << "\n-> exit " << r.exit_code << ": " << r.out);
+    CHECK(r.exit_code == row.exit_code);
+    for (const std::string& m : row.mentions) CHECK(r.out.find(m) != std::string::npos);
+    // One error message, on one line (CLI11's parse errors add a usage hint line).
+    std::size_t errors = 0;
+    for (std::size_t p = r.out.find("error:"); p != std::string::npos; p = r.out.find("error:", p + 1)) ++errors;
+    CHECK(errors == 1);
+    CHECK(r.out.find("hrom-walk: error: ") == 0);
+    // Nothing written: the folder is as it was (no temporary, the old CSV untouched).
+    const auto after = snapshot(dir);
+    for (const auto& [rel, content] : after) {
+      INFO("left behind or changed: " << rel);
+      CHECK(rel.find(".tmp.") == std::string::npos);
+      CHECK(before.count(rel) == 1);
+    }
+    CHECK(after == before);
+    CHECK(read_file((dir / "out.csv").string()) == kSentinel);
+    fs::permissions(dir, fs::perms::owner_all);
+    fs::remove_all(dir);
+  }
+}
+
+/// The default config with one line changed, as a partial file is enough.
+Row file_row(std::string name, std::string yaml, std::vector<std::string> mentions) {
+  Row r;
+  r.name = std::move(name);
+  r.files = {{"bad.yaml", std::move(yaml)}};
+  r.args = "--config bad.yaml";
+  r.mentions = std::move(mentions);
+  r.mentions.insert(r.mentions.begin(), "bad.yaml: ");
+  return r;
+}
+
+Row args_row(std::string name, std::string args, std::vector<std::string> mentions, int code = kBadInput) {
+  Row r;
+  r.name = std::move(name);
+  r.args = std::move(args);
+  r.mentions = std::move(mentions);
+  r.exit_code = code;
+  return r;
+}
+
+/// How to run hrom-walk as a user for whom a file with mode 0444 or a folder with
+/// 0555 is really read-only. Not root: nothing. Root (chmod does not stop root):
+/// setpriv to nobody, when that works here; otherwise nullopt (the rows are skipped).
+std::optional<std::string> other_user_prefix() {
+  if (::geteuid() != 0) return std::string();
+  const std::string p = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
+  if (run_command(p + kExe + " --version >/dev/null 2>&1").exit_code == 0) return p;
+  return std::nullopt;
+}
+
+}  // namespace
+
+TEST_CASE("bad config files: exit 2, the key and value named, nothing written", "[robustness][bad-input]") {
+  const std::vector<Row> rows = {
+      file_row("YAML syntax error", "body:\n  mass: [1\n", {"YAML syntax error at line 3", "end of sequence"}),
+      file_row("tab indentation", "body:\n\tmass: 4\n", {"YAML syntax error at line 2"}),
+      file_row("unknown key", "body:\n  mas: 4\n", {"unknown key 'body.mas'", "did you mean 'body.mass'?"}),
+      file_row("unknown section", "bodee:\n  mass: 4\n", {"unknown key 'bodee.mass'", "did you mean 'body.mass'?"}),
+      file_row("wrong type", "body:\n  mass: heavy\n", {"key 'body.mass'", "'heavy'", "must be a number [kg]"}),
+      file_row("hex number", "body:\n  mass: 0x10\n", {"key 'body.mass'", "'0x10'", "must be a number"}),
+      file_row("a map for a number", "body:\n  mass: {a: 1}\n", {"key 'body.mass'", "a map", "must be a number"}),
+      file_row("wrong length", "pd:\n  kp: [1, 2]\n", {"key 'pd.kp'", "[1, 2]", "a list of 3 numbers"}),
+      file_row("wrong length of a 4x3", "init:\n  legs: [[0, 0, 0.47], [0, 0, 0.47], [0, 0, 0.47]]\n",
+               {"key 'init.legs'", "a list of 4 lists of 3 numbers"}),
+      file_row("section as a scalar", "ground: 5\n", {"key 'ground'", "5 is not allowed", "must be a section"}),
+      file_row("mass zero", "body:\n  mass: 0\n", {"key 'body.mass'", "0 is not allowed", "must be > 0 [kg]"}),
+      file_row("mass negative", "body:\n  mass: -1\n", {"key 'body.mass'", "-1 is not allowed", "> 0"}),
+      file_row("inertia not positive definite", "body:\n  inertia: [[0.03, 0.1, 0], [0.1, 0.07, 0], [0, 0, 0.07]]\n",
+               {"key 'body.inertia'", "[[0.03, 0.1, 0], [0.1, 0.07, 0], [0, 0, 0.07]]", "positive definite",
+                "eigenvalues"}),
+      file_row("inertia not symmetric", "body:\n  inertia: [[0.03, 0.01, 0], [0, 0.07, 0], [0, 0, 0.07]]\n",
+               {"key 'body.inertia'", "must be symmetric", "[0][1] = 0.01"}),
+      file_row("inertia diagonal negative", "body:\n  inertia: [-0.029, 0.073, 0.073]\n",
+               {"key 'body.inertia'", "[0][0] = -0.029", "> 0"}),
+      file_row("stiffness negative", "ground:\n  stiffness: -1\n", {"key 'ground.stiffness'", "-1 is not allowed", ">= 0 [N/m]"}),
+      file_row("damping negative", "ground:\n  damping: -0.5\n", {"key 'ground.damping'", "-0.5 is not allowed", ">= 0"}),
+      file_row("mu_static < mu_coulomb", "ground:\n  mu_static: 0.4\n",
+               {"key 'ground.mu_static'", "0.4 is not allowed", ">= ground.mu_coulomb = 0.5"}),
+      file_row("stribeck_velocity zero", "ground:\n  stribeck_velocity: 0\n",
+               {"key 'ground.stribeck_velocity'", "0 is not allowed", "> 0"}),
+      file_row("smoothing negative", "ground:\n  smoothing: -0.01\n", {"key 'ground.smoothing'", "-0.01", "> 0"}),
+      file_row("dt zero", "sim:\n  dt: 0\n", {"key 'sim.dt'", "0 is not allowed", "> 0 [s]"}),
+      file_row("dt too large for the ground", "sim:\n  dt: 0.002\n",
+               {"key 'sim.dt'", "0.002 is not allowed", "<= 0.00088", "ground.stiffness k = 8000"}),
+      file_row("ground too stiff for dt", "ground:\n  stiffness: 1e9\n",
+               {"key 'ground.stiffness'", "1000000000 is not allowed", "<= 4.4e+06 for sim.dt = 0.0001"}),
+      file_row("beam width zero", "terrain:\n  width: 0\n", {"key 'terrain.width'", "0 is not allowed", "> 0 [m]"}),
+      file_row("max_force negative", "thrusters:\n  max_force: -1\n", {"key 'thrusters.max_force'", "-1", ">= 0 [N]"}),
+      file_row("spin not +-1", "thrusters:\n  spin: [1, -1, 0.5, 1]\n", {"key 'thrusters.spin'", "[2] = 0.5", "+1 or -1"}),
+      file_row("leg limits crossed", "legs:\n  length_min: 0.6\n  length_max: 0.5\n",
+               {"key 'legs.length_min'", "0.6 is not allowed", "< legs.length_max = 0.5"}),
+      file_row("max_roll past pi/2", "fall:\n  max_roll: 2\n", {"key 'fall.max_roll'", "2 is not allowed", "pi/2"}),
+      file_row("duplicate key", "body:\n  mass: 4\n  mass: 5\n", {"key 'body.mass' is given twice"}),
+      file_row("duplicate key across a repeated section", "body:\n  mass: 4\nbody:\n  mass: 5\n",
+               {"key 'body.mass' is given twice"}),
+      file_row("duplicate key dotted and nested", "body.mass: 4\nbody:\n  mass: 5\n", {"key 'body.mass' is given twice"}),
+      file_row("NaN", "body:\n  mass: .nan\n", {"key 'body.mass'", ".nan is not allowed", "a finite number"}),
+      file_row("infinity", "ground:\n  stiffness: .inf\n", {"key 'ground.stiffness'", ".inf", "a finite number"}),
+      file_row("-infinity", "terrain:\n  height: -.inf\n", {"key 'terrain.height'", "-.inf", "a finite number"}),
+      file_row("NaN in a list", "pd:\n  kp: [1, nan, 1]\n", {"key 'pd.kp'", "[1] = nan", "a finite number"}),
+      file_row("overflowing number", "sim:\n  duration: 1e999\n", {"key 'sim.duration'", "1e999", "a finite number"}),
+      file_row("two YAML documents", "body:\n  mass: 4\n---\nbody:\n  mass: 5\n", {"holds 2 YAML documents"}),
+      file_row("top level a list", "[1, 2]\n", {"the config must be a map of sections", "[1, 2]"}),
+      file_row("top level a scalar", "hello\n", {"the config must be a map of sections", "'hello'"}),
+      file_row("a list as a key", "? [a, b]\n: 1\n", {"['a', 'b'] is not allowed as a key"}),
+      file_row("binary bytes", std::string("\x00\x01\x02\x03", 4), {"the config must be a map of sections"}),
+      file_row("alias into the wrong section", "body: &a\n  mass: 4\nlegs: *a\n", {"unknown key 'legs.mass'"}),
+      args_row("config file missing", "--config {dir}/nope.yaml", {"nope.yaml: cannot read the config file", "No such file"}),
+      args_row("config is a folder", "--config {dir}", {"cannot read the config file: it is a folder"}),
+  };
+  REQUIRE(rows.size() >= 30);
+  run_rows("file", rows);
+}
+
+TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing written", "[robustness][bad-input]") {
+  const std::vector<Row> rows = {
+      args_row("no '='", "--set sim.dt", {"--set sim.dt: expected key=value"}),
+      args_row("empty key", "--set =5", {"--set =5: the key before '=' is empty"}),
+      args_row("blank key", "--set ' =5'", {"the key before '=' is empty"}),
+      args_row("unknown key, suggestion", "--set ground.stifness=6000",
+               {"--set ground.stifness=6000: unknown key 'ground.stifness'", "did you mean 'ground.stiffness'?"}),
+      args_row("unknown section, suggestion", "--set grund.stiffness=6000",
+               {"unknown key 'grund.stiffness'", "did you mean 'ground.stiffness'?"}),
+      args_row("unknown key, no near key", "--set zzzzzz=1", {"unknown key 'zzzzzz'", "the sections are body, legs"}),
+      args_row("bad enum", "--set terrain.type=sand",
+               {"--set terrain.type=sand: key 'terrain.type'", "'sand' is not allowed", "one of flat, beam, none"}),
+      args_row("enum as a list", "--set 'terrain.type=[beam]'", {"key 'terrain.type'", "['beam']"}),
+      args_row("list too short", "--set 'pd.kp=[1,2]'", {"key 'pd.kp'", "[1, 2] is not allowed", "a list of 3 numbers"}),
+      args_row("list too long", "--set 'pd.kp=[1,2,3,4]'", {"key 'pd.kp'", "[1, 2, 3, 4]", "a list of 3 numbers"}),
+      args_row("negative list element", "--set 'pd.kp=[1,-1,1]'", {"key 'pd.kp'", "[1] = -1", ">= 0"}),
+      args_row("YAML syntax error in the value", "--set 'pd.kp=[1,2'", {"--set pd.kp=[1,2", "YAML syntax error in the value"}),
+      args_row("empty value", "--set body.mass=", {"key 'body.mass'", "an empty value", "must be a number"}),
+      args_row("NaN", "--set body.mass=nan", {"key 'body.mass'", "nan is not allowed", "a finite number"}),
+      args_row("overflow", "--set body.mass=1e999", {"key 'body.mass'", "1e999", "a finite number"}),
+      args_row("section as a map", "--set 'body={mass: 0}'", {"--set body={mass: 0}", "key 'body.mass'", "0 is not allowed"}),
+      args_row("section as a scalar", "--set body=5", {"key 'body'", "must be a section"}),
+      args_row("dt too large", "--set sim.dt=0.002", {"--set sim.dt=0.002: key 'sim.dt'", "0.002", "<= 0.00088"}),
+      args_row("ground too stiff for dt", "--set ground.stiffness=1e9", {"key 'ground.stiffness'", "1000000000", "<= 4.4e+06"}),
+      args_row("mu_coulomb above mu_static", "--set ground.mu_coulomb=0.9",
+               {"key 'ground.mu_coulomb'", "0.9 is not allowed", "<= ground.mu_static = 0.6"}),
+      args_row("control rate above 1/dt", "--set sim.control_rate=20000", {"key 'sim.control_rate'", "20000", "<= 1/sim.dt"}),
+      args_row("duration zero", "--set sim.duration=0", {"key 'sim.duration'", "0 is not allowed", "> 0"}),
+      // Reach is checked over the whole walk before anything is written; the message
+      // names the gait, the leg, the time and the limit (not the --set key).
+      args_row("gait the legs cannot reach", "--set gait.step_height=0.35",
+               {"key 'gait'", "the legs cannot follow this gait", "leg FR", "below length_min"}),
+      args_row("gait reaching past phi_max", "--set legs.phi_max=0.001 --set gait.velocity=0.5",
+               {"key 'gait'", "the legs cannot follow this gait"}),
+      args_row("a later --set wins, still bad", "--set body.mass=5 --set body.mass=-5", {"--set body.mass=-5", "-5"}),
+  };
+  REQUIRE(rows.size() >= 20);
+  run_rows("set", rows);
+}
+
+TEST_CASE("bad options: exit 2 naming the option and the value, nothing written", "[robustness][bad-input]") {
+  const std::vector<Row> rows = {
+      args_row("duration 0", "--duration 0", {"--duration: 0", "must be a number > 0 [s]"}),
+      args_row("duration -1", "--duration -1", {"--duration: -1", "> 0"}),
+      args_row("duration nan", "--duration nan", {"--duration: nan", "> 0"}),
+      args_row("duration inf", "--duration inf", {"--duration: inf", "> 0"}),
+      args_row("duration not a number", "--duration abc", {"--duration", "abc"}),
+      args_row("rate 0", "--rate 0", {"--rate: 0", "must be a number > 0 [Hz]"}),
+      args_row("rate -5", "--rate -5", {"--rate: -5", "> 0"}),
+      args_row("rate above 1/dt", "--rate 20000", {"sim.output_rate", "20000", "<= 1/sim.dt = 10000"}),
+      args_row("controller bogus", "--controller bogus", {"--controller: 'bogus' is not one of none, pd"}),
+      args_row("unknown flag", "--frobnicate", {"frobnicate"}),
+      args_row("option without its value", "--output {dir}/out.csv --config", {"--config: 1 required TEXT missing"}),
+      args_row("--set without its value", "--output {dir}/out.csv --set", {"--set: 1 required TEXT missing"}),
+  };
+  run_rows("opt", rows);
+}
+
+TEST_CASE("bad output paths: a clear error before the run, nothing written", "[robustness][bad-input][output]") {
+  std::vector<Row> rows = {
+      args_row("folder missing", "--output {dir}/missing/walk.csv",
+               {"cannot write '", "missing/walk.csv'", "folder '", "No such file or directory"}),
+      args_row("path is a folder", "--output {dir}/sub", {"sub': it is a folder"}),
+      args_row("path ends in a slash", "--output {dir}/sub/", {"the path names a folder, not a file"}),
+      args_row("empty path", "--output ''", {"cannot write '': empty path"}),
+      args_row("not a regular file", "--output /dev/null", {"cannot write '/dev/null'", "not a regular file"}),
+      // /proc passes the up-front check (root may write there) but refuses the
+      // temporary: exit 1, after validation and before any output (a known gap: 2
+      // would be better; see docs/robustness.md).
+      args_row("folder where no file can be created (/proc)", "--output /proc/hrom_walk_test.csv",
+               {"cannot write '/proc/hrom_walk_test.csv'", "cannot create a temporary file in '/proc'"}, kFailure),
+  };
+  rows[1].files = {{"sub/keep.txt", "keep\n"}};
+  rows[2].files = {{"sub/keep.txt", "keep\n"}};
+  run_rows("out", rows);
+}
+
+TEST_CASE("read-only output file and folder: exit 2, the old file untouched", "[robustness][bad-input][output]") {
+  const std::optional<std::string> prefix = other_user_prefix();
+  if (!prefix) {
+    WARN("skipped: running as root and cannot drop to another user (setpriv), so chmod 0444 does not make a "
+         "file read-only here");
+    return;
+  }
+  Row file = args_row("existing file mode 0444", "--output {dir}/out.csv", {"cannot write '", "out.csv': the existing file",
+                                                                            "Permission denied"});
+  file.prefix = *prefix;
+  file.modes = {{"out.csv", 0444}, {".", 0777}};  // the folder writable for that user, the file not
+  Row folder = args_row("folder mode 0555", "--output {dir}/new.csv", {"cannot write '", "new.csv': folder '",
+                                                                        "Permission denied"});
+  folder.prefix = *prefix;
+  folder.modes = {{".", 0555}};
+  run_rows("ro", {file, folder});
+}
+
+TEST_CASE("an empty config file means all defaults: the same CSV as the built-in defaults", "[robustness][config]") {
+  const fs::path dir = row_dir("empty", 0);
+  write_text(dir / "empty.yaml", "");
+  write_text(dir / "comment.yaml", "# nothing but a comment\n");
+  const auto walk = [&](const std::string& config, const std::string& out) {
+    const CommandResult r =
+        run_command(kExe + " --quiet --duration 0.05 " + config + " --output " + (dir / out).string() + " 2>&1");
+    INFO(config << " -> " << r.out);
+    CHECK(r.exit_code == 0);
+    return read_file((dir / out).string());
+  };
+  const std::string shipped = walk("", "shipped.csv");
+  REQUIRE(shipped.size() > 1000);
+  CHECK(walk("--config " + (dir / "empty.yaml").string(), "empty.csv") == shipped);
+  CHECK(walk("--config " + (dir / "comment.yaml").string(), "comment.csv") == shipped);
+  fs::remove_all(dir);
+}
