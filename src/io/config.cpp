@@ -3,6 +3,8 @@
 /// ConfigError naming the source (file path or "--set <arg>") and the dotted key.
 #include "hrom/io/config.hpp"
 
+#include <unistd.h>
+
 #include <sys/stat.h>
 
 #include <cerrno>
@@ -212,6 +214,17 @@ std::string default_config_path() {
   const std::string file = "/husky_carbon.yaml";
   std::vector<std::string> tried;
   if (const char* env = std::getenv("HROM_CONFIG_DIR"); env && *env) tried.push_back(env + file);
+  // An installed program finds the config installed beside it (<prefix>/bin/.. /share/hrom/config),
+  // whatever prefix `cmake --install --prefix` chose, before it looks at the source tree.
+  {
+    char exe[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) {
+      std::string dir(exe, static_cast<std::size_t>(n));
+      dir = dir.substr(0, dir.find_last_of('/'));
+      tried.push_back(dir + "/../share/hrom/config" + file);
+    }
+  }
 #ifdef HROM_SOURCE_CONFIG_DIR
   tried.push_back(HROM_SOURCE_CONFIG_DIR + file);
 #endif
