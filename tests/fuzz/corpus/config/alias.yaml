@@ -1,0 +1,3 @@
+body: &a
+  mass: 4
+legs: *a

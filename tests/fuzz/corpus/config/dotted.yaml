@@ -1,0 +1,2 @@
+ground.stiffness: 6000
+sim.dt: 5e-5

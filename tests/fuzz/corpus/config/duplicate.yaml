@@ -1,0 +1,3 @@
+body:
+  mass: 4
+  mass: 5

@@ -1,0 +1,1 @@
+terrain: {type: flat, width: 0.08}

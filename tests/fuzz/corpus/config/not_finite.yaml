@@ -1,0 +1,3 @@
+sim:
+  dt: .nan
+  duration: 1e999

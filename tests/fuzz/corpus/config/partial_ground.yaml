@@ -1,0 +1,3 @@
+ground:
+  stiffness: 6000
+  damping: 200
