@@ -273,6 +273,8 @@ TEST_CASE("bad output paths: a clear error before the run, nothing written", "[r
       args_row("folder where no file can be created (/proc)", "--output /proc/hrom_walk_test.csv",
                {"cannot write '/proc/hrom_walk_test.csv'", "cannot create a temporary file in '/proc'"}, kFailure),
   };
+  if (::geteuid() != 0) rows.back() = args_row("/proc, not root", "--output /proc/hrom_walk_test.csv",
+                                               {"cannot write '/proc/hrom_walk_test.csv': folder '/proc'"});
   rows[1].files = {{"sub/keep.txt", "keep\n"}};
   rows[2].files = {{"sub/keep.txt", "keep\n"}};
   run_rows("out", rows);
