@@ -61,7 +61,7 @@ endif()
 #   P/lib/cmake/hrom/hromConfig.cmake       find_package(hrom) support, with
 #   P/lib/cmake/hrom/hromConfigVersion.cmake  (SameMajorVersion) and hromTargets.cmake
 # A separate project then does find_package(hrom) and links hrom::hrom (see
-# docs/visualization.md and tests/install/).
+# the README and tests/install/).
 include(CMakePackageConfigHelpers)
 set(HROM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/hrom" CACHE STRING
     "Where hromConfig.cmake is installed, relative to the prefix")

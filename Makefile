@@ -1,5 +1,6 @@
 # The two commands of the README:
-#   make walk   installs what is missing, builds in Release and runs the default walk
+#   make walk   installs what is missing, builds in Release, runs the default walk and
+#               draws its figures: out/walk.csv, out/*.png, out/walk.gif
 #   make test   installs what is missing, builds in Release and runs every test
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
@@ -21,6 +22,8 @@ build: configure
 walk: build
 	@mkdir -p $(OUT)
 	$(BUILD)/apps/hrom-walk --output $(OUT)/walk.csv --summary
+	apps/plot_walk.py $(OUT)/walk.csv
+	@echo "walk: CSV and figures in $(OUT)/"
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j$(JOBS)
