@@ -10,7 +10,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(HROM_BUILD_TESTS "Build the Catch2 tests" ON)
-option(HROM_BUILD_APPS "Build hrom-walk and the benchmarks" ON)
+option(HROM_BUILD_APPS "Build hrom-walk" ON)
+option(HROM_BUILD_BENCHMARKS "Build the benchmark programs (with the apps)" ON)
 option(HROM_WERROR "Treat warnings as errors" OFF)
 option(HROM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 

@@ -5,6 +5,8 @@
 BUILD ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 OUT ?= out
+# Extra CMake arguments, e.g. make test CMAKE_ARGS=-DHROM_WERROR=ON (as CI does)
+CMAKE_ARGS ?=
 
 .PHONY: all deps configure build walk test bench clean
 
@@ -14,7 +16,7 @@ deps:
 	@scripts/install-deps
 
 configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release >/dev/null
+	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)

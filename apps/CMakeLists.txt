@@ -1,5 +1,4 @@
 find_package(CLI11 REQUIRED)
-find_package(benchmark QUIET)
 
 # Programs are added below, one block each.
 
@@ -7,6 +6,10 @@ find_package(benchmark QUIET)
 add_executable(hrom-walk hrom_walk.cpp)
 target_link_libraries(hrom-walk PRIVATE hrom::hrom CLI11::CLI11 hrom_warnings)
 install(TARGETS hrom-walk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+if(NOT HROM_BUILD_BENCHMARKS)
+  return()
+endif()
 
 # hrom-bench-core: cost of the dynamics, RK4, AD vs FD Jacobians, the walk's real-time factor.
 add_executable(hrom-bench-core bench_core.cpp)
