@@ -315,3 +315,20 @@ TEST_CASE("an empty config file means all defaults: the same CSV as the built-in
   CHECK(walk("--config " + (dir / "comment.yaml").string(), "comment.csv") == shipped);
   fs::remove_all(dir);
 }
+
+// Hidden (not run by CTest): inputs that crash or hang hrom-walk today, reported with
+// these reproducers (docs/robustness.md, "Known"). Run to check a fix:
+//   test_robustness "[known-bug]"
+// and then drop the hidden tag, and the skips in tests/fuzz/known_issues.hpp.
+TEST_CASE("known bugs: cyclic YAML aliases and yaml-cpp's stray comma", "[.][known-bug]") {
+  std::vector<Row> rows = {
+      file_row("alias inside its own anchor, map (stack overflow in Loader::apply_node)", "body: &a\n  x: *a\n",
+               {"body.x"}),
+      file_row("alias inside its own anchor, list (stack overflow in describe_node)",
+               "init:\n  euler: &a [1, *a, 2]\n", {"init.euler"}),
+      args_row("alias inside its own anchor, --set", "--set 'body=&a {x: *a}'", {"body.x"}),
+      file_row("stray comma (yaml-cpp 0.7 LoadAll never returns)", ",\n", {"bad.yaml"}),
+  };
+  for (Row& r : rows) r.prefix = "timeout 20 ";
+  run_rows("known", rows);
+}

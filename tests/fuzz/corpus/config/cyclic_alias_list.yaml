@@ -1,0 +1,2 @@
+init:
+  euler: &a [1, *a, 2]
