@@ -1,7 +1,11 @@
 // hrom-walk: the 3.5 s narrow-path walk as one command. Thin by design: parse the
 // arguments, load the config, run sim/, write the CSV and the summary.
 #include <CLI/CLI.hpp>
+#include <unistd.h>
+
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -23,6 +27,33 @@ constexpr int kExitFell = 3;      // the robot fell; the CSV holds the walk up t
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
+};
+
+/// Progress on stderr for runs long enough to wait for (more than a second), only when
+/// stderr is a terminal: simulated time done, elapsed and remaining wall time.
+class Progress {
+ public:
+  Progress(double duration, bool enabled)
+      : duration_(duration), enabled_(enabled), start_(std::chrono::steady_clock::now()), last_(start_) {}
+  void update(double t) {
+    if (!enabled_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double elapsed = std::chrono::duration<double>(now - start_).count();
+    if (elapsed < 1.0 || std::chrono::duration<double>(now - last_).count() < 0.25 || t <= 0.0) return;
+    last_ = now;
+    const double remaining = elapsed * (duration_ - t) / t;
+    std::fprintf(stderr, "\rhrom-walk: t = %.2f / %.2f s, %.1f s elapsed, about %.1f s left   ", t, duration_,
+                 elapsed, remaining);
+    shown_ = true;
+  }
+  void finish() {
+    if (shown_) std::fputs("\n", stderr);
+  }
+
+ private:
+  double duration_;
+  bool enabled_, shown_ = false;
+  std::chrono::steady_clock::time_point start_, last_;
 };
 
 std::unique_ptr<hrom::ThrustController> make_controller(const std::string& name, const hrom::Config& cfg) {
@@ -91,11 +122,14 @@ int main(int argc, char** argv) {
     os << fmt.header(hrom::walk_csv_columns()) << '\n';
     std::vector<double> values;
     std::string line;
+    Progress progress(cfg.sim.duration, !quiet && isatty(STDERR_FILENO));
     const hrom::WalkResult r = hrom::run_walk(cfg, *controller, [&](const hrom::WalkSample& s) {
       hrom::walk_csv_values(s, values);
       fmt.row(line, values.data(), values.size());
       os << line << '\n';
+      progress.update(s.t);
     });
+    progress.finish();
     csv.commit();
     if (summary) (output == "-" ? std::cerr : std::cout) << hrom::walk_summary(r, controller->name()).str() << std::endl;
     if (r.fell) {
