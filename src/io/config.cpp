@@ -14,7 +14,9 @@
 #include <map>
 #include <memory>
 #include <set>
+#include <sstream>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include "config_rules.hpp"
@@ -58,6 +60,8 @@ void validate(const Config& c, const std::function<Origin(const std::string&)>& 
 }
 
 /// Applies YAML trees to a Config, one source after another, recording each key's origin.
+void check_node_graph(const YAML::Node& node, const std::string& source, int depth, long& budget);
+
 class Loader {
  public:
   /// The whole tree `root` of the file or text called `source`.
@@ -84,6 +88,8 @@ class Loader {
     } catch (const YAML::Exception& e) {
       throw ConfigError(key, source + ": cannot read the value as YAML: " + e.what());
     }
+    long budget = 100000;
+    check_node_graph(value, source, 0, budget);
     seen_.clear();
     apply_node(value, key, Origin{2 + index, source}, false);
   }
@@ -148,20 +154,63 @@ class Loader {
   std::set<std::string> seen_;  // keys given by the current source, to catch duplicates
 };
 
-/// The YAML documents of `text` (from `source`); syntax errors name line and column.
+/// Ignores every parser event: used only to count the documents of a text.
+struct CountDocuments : YAML::EventHandler {
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+/// Rejects node graphs no config has: nesting deeper than kMaxDepth (which is also
+/// what a YAML alias inside its own anchor makes: a cycle) or more than kMaxNodes
+/// nodes visited (aliases can make a small text expand exponentially).
+void check_node_graph(const YAML::Node& node, const std::string& source, int depth, long& budget) {
+  constexpr int kMaxDepth = 32;
+  if (!(node.IsMap() || node.IsSequence())) return;
+  if (depth > kMaxDepth)
+    throw ConfigError("", source + ": YAML nested deeper than " + std::to_string(kMaxDepth) +
+                              " levels (an alias inside its own anchor makes an endless cycle)");
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    if (--budget < 0)
+      throw ConfigError("", source + ": YAML expands to too many nodes (aliases of aliases?); a config is small");
+    if (node.IsMap()) {
+      check_node_graph(it->first, source, depth + 1, budget);
+      check_node_graph(it->second, source, depth + 1, budget);
+    } else {
+      check_node_graph(*it, source, depth + 1, budget);
+    }
+  }
+}
+
+/// The YAML document of `text` (from `source`); syntax errors name line and column.
 YAML::Node parse_document(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> docs;
+  YAML::Node doc;
   try {
-    docs = YAML::LoadAll(text);
+    // Count the documents with a bound first: yaml-cpp 0.7's LoadAll never returns on a
+    // stray ',' at block level (jbeder/yaml-cpp#1040), handing out empty documents forever.
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    CountDocuments events;
+    int docs = 0;
+    while (docs < 2 && parser.HandleNextDocument(events)) ++docs;
+    if (docs > 1)
+      throw ConfigError("", source + ": holds more than one YAML document (or a stray ',' outside any list); a config is one");
+    if (docs == 1) doc = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     throw ConfigError("", source + ": YAML syntax error at line " + std::to_string(e.mark.line + 1) + ", column " +
                               std::to_string(e.mark.column + 1) + ": " + e.msg);
   } catch (const YAML::Exception& e) {
     throw ConfigError("", source + ": cannot read YAML: " + e.what());
   }
-  if (docs.size() > 1)
-    throw ConfigError("", source + ": holds " + std::to_string(docs.size()) + " YAML documents; a config is one");
-  return docs.empty() ? YAML::Node() : docs.front();
+  long budget = 100000;
+  check_node_graph(doc, source, 0, budget);
+  return doc;
 }
 
 Config load(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
