@@ -9,12 +9,10 @@
 #include <exception>
 #include <string>
 
-#include "known_issues.hpp"
 #include "hrom/io/config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
-  if (hrom_fuzz::known_config_bug(text)) return 0;  // reported; see known_issues.hpp
   try {
     const hrom::Config c = hrom::load_config_from_string(text, {}, "<fuzz>");
     // A config that loads must survive the round trip through YAML exactly.

@@ -14,7 +14,6 @@
 #include <vector>
 
 #include "hrom/io/config.hpp"
-#include "known_issues.hpp"
 
 namespace {
 
@@ -60,8 +59,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   if (!cur.empty() || overrides.empty()) overrides.push_back(cur);
   if (overrides.size() > 64) overrides.resize(64);  // a command line, not a file
-  for (const std::string& o : overrides)
-    if (hrom_fuzz::known_override_bug(o)) return 0;  // reported; see known_issues.hpp
   try {
     const hrom::Config c = hrom::load_config_from_string(default_config_text(), overrides, "<fuzz>");
     (void)hrom::config_value_text(c, "sim.dt");

@@ -188,7 +188,16 @@ TEST_CASE("bad config files: exit 2, the key and value named, nothing written", 
       file_row("-infinity", "terrain:\n  height: -.inf\n", {"key 'terrain.height'", "-.inf", "a finite number"}),
       file_row("NaN in a list", "pd:\n  kp: [1, nan, 1]\n", {"key 'pd.kp'", "[1] = nan", "a finite number"}),
       file_row("overflowing number", "sim:\n  duration: 1e999\n", {"key 'sim.duration'", "1e999", "a finite number"}),
-      file_row("two YAML documents", "body:\n  mass: 4\n---\nbody:\n  mass: 5\n", {"holds 2 YAML documents"}),
+      file_row("two YAML documents", "body:\n  mass: 4\n---\nbody:\n  mass: 5\n", {"holds more than one YAML document"}),
+      // yaml-cpp 0.7's LoadAll never returned on these (jbeder/yaml-cpp#1040); the
+      // loader counts documents with a bound.
+      file_row("a stray comma", ",\n", {"holds more than one YAML document (or a stray ','"}),
+      file_row("a stray comma after a map", "{a: 1},\n", {"a stray ','"}),
+      // Aliases inside their own anchor are cycles; they overflowed the stack once.
+      file_row("alias inside its own anchor, map", "body: &a\n  x: *a\n",
+               {"YAML nested deeper than 32 levels", "alias inside its own anchor"}),
+      file_row("alias inside its own anchor, list", "init:\n  euler: &a [1, *a, 2]\n",
+               {"YAML nested deeper than 32 levels"}),
       file_row("top level a list", "[1, 2]\n", {"the config must be a map of sections", "[1, 2]"}),
       file_row("top level a scalar", "hello\n", {"the config must be a map of sections", "'hello'"}),
       file_row("a list as a key", "? [a, b]\n: 1\n", {"['a', 'b'] is not allowed as a key"}),
@@ -235,6 +244,8 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
                {"key 'gait'", "the legs cannot follow this gait", "leg FR", "below length_min"}),
       args_row("gait reaching past phi_max", "--set legs.phi_max=0.001 --set gait.velocity=0.5",
                {"key 'gait'", "the legs cannot follow this gait"}),
+      args_row("alias inside its own anchor", "--set 'body=&a {x: *a}'",
+               {"--set body=&a {x: *a}: YAML nested deeper than 32 levels"}),
       args_row("a later --set wins, still bad", "--set body.mass=5 --set body.mass=-5", {"--set body.mass=-5", "-5"}),
   };
   REQUIRE(rows.size() >= 20);
@@ -316,19 +327,3 @@ TEST_CASE("an empty config file means all defaults: the same CSV as the built-in
   fs::remove_all(dir);
 }
 
-// Hidden (not run by CTest): inputs that crash or hang hrom-walk today, reported with
-// these reproducers (docs/robustness.md, "Known"). Run to check a fix:
-//   test_robustness "[known-bug]"
-// and then drop the hidden tag, and the skips in tests/fuzz/known_issues.hpp.
-TEST_CASE("known bugs: cyclic YAML aliases and yaml-cpp's stray comma", "[.][known-bug]") {
-  std::vector<Row> rows = {
-      file_row("alias inside its own anchor, map (stack overflow in Loader::apply_node)", "body: &a\n  x: *a\n",
-               {"body.x"}),
-      file_row("alias inside its own anchor, list (stack overflow in describe_node)",
-               "init:\n  euler: &a [1, *a, 2]\n", {"init.euler"}),
-      args_row("alias inside its own anchor, --set", "--set 'body=&a {x: *a}'", {"body.x"}),
-      file_row("stray comma (yaml-cpp 0.7 LoadAll never returns)", ",\n", {"bad.yaml"}),
-  };
-  for (Row& r : rows) r.prefix = "timeout 20 ";
-  run_rows("known", rows);
-}
