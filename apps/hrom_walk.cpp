@@ -76,9 +76,9 @@ int main(int argc, char** argv) {
       ->type_size(1)
       ->allow_extra_args(false);
   app.add_option("--controller", controller_name, "Thrust controller: none | pd")->capture_default_str();
-  app.add_option("--duration", duration, "Walk duration [s]")->capture_default_str();
+  app.add_option("--duration", duration, "Walk duration [s] (default: the config's sim.duration, 3.5)");
   app.add_option("--output,-o", output, "CSV file, '-' for stdout")->capture_default_str();
-  app.add_option("--rate", rate, "CSV rows per second [Hz]")->capture_default_str();
+  app.add_option("--rate", rate, "CSV rows per second [Hz] (default: the config's sim.output_rate, 200)");
   app.add_flag("--summary", summary, "Print one JSON line of metrics (stdout, or stderr when the CSV goes to stdout)");
   app.add_flag("--quiet,-q", quiet, "No messages on stderr except errors");
   app.set_version_flag("--version", std::string("hrom-walk ") + HROM_VERSION);
@@ -93,22 +93,32 @@ int main(int argc, char** argv) {
 
   hrom::Config cfg;
   std::unique_ptr<hrom::ThrustController> controller;
+  std::string duration_set, rate_set;  // the overrides --duration and --rate became
   try {
-    if (!std::isfinite(duration) || duration <= 0.0)
-      throw BadInput("--duration: " + std::to_string(duration) + " is not allowed: must be a number > 0 [s]");
-    if (!std::isfinite(rate) || rate <= 0.0)
-      throw BadInput("--rate: " + std::to_string(rate) + " is not allowed: must be a number > 0 [Hz]");
     if (config_path.empty()) config_path = hrom::default_config_path();
-    // --duration and --rate go in as the first overrides, so --set sim.duration wins over them.
-    std::vector<std::string> overrides = {"sim.duration=" + std::to_string(duration),
-                                          "sim.output_rate=" + std::to_string(rate)};
+    // --duration and --rate, when given, are the first overrides (so a --set of the same key
+    // wins), in exact round-trip text, and errors about them name the option.
+    std::vector<std::string> overrides;
+    if (app.count("--duration")) {
+      duration_set = "--set sim.duration=" + hrom::format_double(duration);
+      overrides.push_back(duration_set.substr(6));
+    }
+    if (app.count("--rate")) {
+      rate_set = "--set sim.output_rate=" + hrom::format_double(rate);
+      overrides.push_back(rate_set.substr(6));
+    }
     overrides.insert(overrides.end(), sets.begin(), sets.end());
     cfg = hrom::load_config(config_path, overrides);
     controller = make_controller(controller_name, cfg);
     (void)hrom::make_gait(cfg);  // reachability of the whole gait, before anything is written
     hrom::AtomicFile::check_writable(output);
   } catch (const hrom::ConfigError& e) {
-    std::cerr << "hrom-walk: error: " << e.what() << "\n";
+    std::string msg = e.what();
+    for (const auto& [set, option] : {std::pair{duration_set, std::string("--duration")}, std::pair{rate_set, std::string("--rate")}})
+      if (!set.empty() && msg.rfind(set + ":", 0) == 0)
+        msg = option + " " + set.substr(set.find('=') + 1) + " (" + set.substr(6, set.find('=') - 6) + ")" +
+              msg.substr(set.size());
+    std::cerr << "hrom-walk: error: " << msg << "\n";
     return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "hrom-walk: error: " << e.what() << "\n";

@@ -66,6 +66,37 @@ std::optional<RuleViolation> rate_rule(const char* rate_key, double rate, double
   return v;
 }
 
+/// The joint tracking u = kp e + kd e_dot is stiff: its fastest root |lambda| must stay
+/// well inside RK4's stability region (|lambda dt| < 2.78 on the real axis).
+std::optional<RuleViolation> joint_gain_rule(const Config& c) {
+  constexpr double kMaxStepTimesRate = 2.5;
+  const double kp = c.joints.kp, kd = c.joints.kd, dt = c.sim.dt;
+  const double disc = kd * kd - 4.0 * kp;
+  const double rate = disc >= 0.0 ? 0.5 * (kd + std::sqrt(disc)) : std::sqrt(kp);  // fastest |root| of s^2 + kd s + kp
+  if (rate * dt <= kMaxStepTimesRate) return std::nullopt;
+  const std::string why = " so that RK4 (|root| dt <= 2.5; its stability limit is 2.78) resolves the joint tracking, "
+                          "whose fastest root is |s| = " + limit(rate) + " 1/s for joints.kp = " + num(kp) +
+                          ", joints.kd = " + num(kd);
+  RuleViolation v;
+  v.keys.push_back({"joints.kd", "<= " + limit(kMaxStepTimesRate / dt) + " 1/s for sim.dt = " + num(dt) + " s," + why});
+  v.keys.push_back({"joints.kp", "<= " + limit(std::pow(kMaxStepTimesRate / dt, 2)) + " 1/s^2 for sim.dt = " +
+                                     num(dt) + " s," + why});
+  v.keys.push_back({"sim.dt", "<= " + limit(kMaxStepTimesRate / rate) + " s," + why});
+  return v;
+}
+
+/// At least one RK4 step, and at most kMaxDuration: the gait's curves and the output
+/// grow with the duration, and a walk of hours is a sweep's job, not one run's.
+std::optional<RuleViolation> duration_rule(const Config& c) {
+  constexpr double kMaxDuration = 1e4;
+  const double T = c.sim.duration, dt = c.sim.dt;
+  if (T >= dt && T <= kMaxDuration) return std::nullopt;
+  if (T > kMaxDuration)
+    return RuleViolation{{{"sim.duration", "<= " + num(kMaxDuration) + " s (2.8 hours)"}}};
+  return RuleViolation{{{"sim.duration", ">= sim.dt = " + num(dt) + " s (at least one RK4 step)"},
+                        {"sim.dt", "<= sim.duration = " + num(T) + " s (at least one RK4 step)"}}};
+}
+
 }  // namespace
 
 std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
@@ -89,6 +120,8 @@ std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
                           {"ground.mu_coulomb", "<= ground.mu_static = " + num(g.mu_static)}}};
 
   if (auto v = step_rule(c)) return v;
+  if (auto v = joint_gain_rule(c)) return v;
+  if (auto v = duration_rule(c)) return v;
   if (auto v = rate_rule("sim.control_rate", c.sim.control_rate, c.sim.dt, "the controller runs")) return v;
   if (auto v = rate_rule("sim.output_rate", c.sim.output_rate, c.sim.dt, "a row is written")) return v;
   return std::nullopt;

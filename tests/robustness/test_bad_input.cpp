@@ -254,14 +254,16 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
 
 TEST_CASE("bad options: exit 2 naming the option and the value, nothing written", "[robustness][bad-input]") {
   const std::vector<Row> rows = {
-      args_row("duration 0", "--duration 0", {"--duration: 0", "must be a number > 0 [s]"}),
-      args_row("duration -1", "--duration -1", {"--duration: -1", "> 0"}),
-      args_row("duration nan", "--duration nan", {"--duration: nan", "> 0"}),
-      args_row("duration inf", "--duration inf", {"--duration: inf", "> 0"}),
+      args_row("duration 0", "--duration 0", {"--duration 0", "sim.duration", "must be > 0 [s]"}),
+      args_row("duration -1", "--duration -1", {"--duration -1", "> 0"}),
+      args_row("duration nan", "--duration nan", {"--duration nan", "finite"}),
+      args_row("duration inf", "--duration inf", {"--duration inf", "finite"}),
+      args_row("duration too long", "--duration 1e300", {"--duration 1e+300", "<= 10000 s"}),
+      args_row("duration below one step", "--duration 1e-7", {"--duration 1e-07", ">= sim.dt = 0.0001 s"}),
       args_row("duration not a number", "--duration abc", {"--duration", "abc"}),
-      args_row("rate 0", "--rate 0", {"--rate: 0", "must be a number > 0 [Hz]"}),
-      args_row("rate -5", "--rate -5", {"--rate: -5", "> 0"}),
-      args_row("rate above 1/dt", "--rate 20000", {"sim.output_rate", "20000", "<= 1/sim.dt = 10000"}),
+      args_row("rate 0", "--rate 0", {"--rate 0", "sim.output_rate", "must be > 0 [Hz]"}),
+      args_row("rate -5", "--rate -5", {"--rate -5", "> 0"}),
+      args_row("rate above 1/dt", "--rate 20000", {"--rate 20000", "sim.output_rate", "<= 1/sim.dt = 10000"}),
       args_row("controller bogus", "--controller bogus", {"--controller: 'bogus' is not one of none, pd"}),
       args_row("unknown flag", "--frobnicate", {"frobnicate"}),
       args_row("option without its value", "--output {dir}/out.csv --config", {"--config: 1 required TEXT missing"}),

@@ -44,7 +44,7 @@ Fault run_fault(const std::string& name, const std::string& args) {
   Fault r;
   r.run = run_command(kExe + " --summary " + args + " --output " + out + " 2>" + err);
   r.err = read_file(err);
-  r.summary = parse_flat_json(r.run.out);
+  if (r.run.out.find('{') != std::string::npos) r.summary = parse_flat_json(r.run.out);
   r.csv_text = read_file(out);
   r.csv = parse_csv(r.csv_text);
   // No temporary left beside the output.
@@ -121,15 +121,13 @@ TEST_CASE("NaN in the first step: exit 3, not_finite at dt, the first row kept",
   CHECK(f.csv.rows.size() == 1);
 }
 
-TEST_CASE("joint gains too stiff for dt: RK4 diverges, caught within a few steps, exit 3", "[robustness][faults]") {
-  // Not refused by validation (the dt rule covers the ground, not joints.kp / kd):
-  // the joints' eigenvalue -kd/2 = -1e5 1/s needs dt < 2.8e-5 s. The divergence is
-  // caught by the pitch check (reported as the Euler singularity, the pitch being
-  // ~1e26 deg) a few steps in.
+TEST_CASE("joint gains too stiff for dt are refused before the walk, naming the gain", "[robustness][faults]") {
+  // The joints' fastest root |s| = 1e5 1/s needs |s| dt <= 2.5 (RK4 diverges past 2.78):
+  // validation refuses it (exit 2) instead of letting RK4 blow up a few steps in.
   const Fault f = run_fault("stiff", "--set joints.kp=1e10 --set joints.kd=2e5");
   INFO("exit " << f.run.exit_code << "\n" << f.run.out << f.err);
-  CHECK(f.run.exit_code == kFell);
-  CHECK(f.summary.at("fell") == "true");
-  CHECK(std::stod(f.summary.at("fall_time_s")) < 0.01);
-  check_csv_up_to(f, std::stod(f.summary.at("fall_time_s")));
+  CHECK(f.run.exit_code == 2);
+  CHECK(f.err.find("joints.kd") != std::string::npos);
+  CHECK(f.err.find("200000") != std::string::npos);
+  CHECK(f.csv_text == "old,file\n");  // bad input touches nothing
 }
