@@ -3,7 +3,7 @@
 // message names the key (and the value where there is one), and that nothing was
 // written: the row's folder (a pre-existing out.csv with known content, the config
 // files) is byte-identical afterwards, with no temporary `.<name>.tmp.*` left in it.
-// docs/robustness.md lists every row.
+// The README ("Bad input, faults and determinism") lists every row.
 #include <catch2/catch.hpp>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -282,7 +282,7 @@ TEST_CASE("bad output paths: a clear error before the run, nothing written", "[r
       args_row("not a regular file", "--output /dev/null", {"cannot write '/dev/null'", "not a regular file"}),
       // /proc passes the up-front check (root may write there) but refuses the
       // temporary: exit 1, after validation and before any output (a known gap: 2
-      // would be better; see docs/robustness.md).
+      // would be better; see the README, "Known gaps").
       args_row("folder where no file can be created (/proc)", "--output /proc/hrom_walk_test.csv",
                {"cannot write '/proc/hrom_walk_test.csv'", "cannot create a temporary file in '/proc'"}, kFailure),
   };
