@@ -133,7 +133,16 @@ Row args_row(std::string name, std::string args, std::vector<std::string> mentio
 std::optional<std::string> other_user_prefix() {
   if (::geteuid() != 0) return std::string();
   const std::string p = "setpriv --reuid=65534 --regid=65534 --clear-groups ";
-  if (run_command(p + kExe + " --version >/dev/null 2>&1").exit_code == 0) return p;
+  // That user must be able to run a short walk here: read the shipped config and write
+  // in a world-writable folder of this test tree (a clone in a private 0700 folder,
+  // as mktemp -d makes, does not allow it).
+  const fs::path probe = row_dir("probe", 0);
+  fs::permissions(probe, fs::perms::all);
+  const bool ok = run_command(p + kExe + " --quiet --duration 0.001 --output " + (probe / "p.csv").string() +
+                              " >/dev/null 2>&1")
+                      .exit_code == 0;
+  fs::remove_all(probe);
+  if (ok) return p;
   return std::nullopt;
 }
 
@@ -296,8 +305,8 @@ TEST_CASE("bad output paths: a clear error before the run, nothing written", "[r
 TEST_CASE("read-only output file and folder: exit 2, the old file untouched", "[robustness][bad-input][output]") {
   const std::optional<std::string> prefix = other_user_prefix();
   if (!prefix) {
-    WARN("skipped: running as root and cannot drop to another user (setpriv), so chmod 0444 does not make a "
-         "file read-only here");
+    WARN("skipped: running as root and cannot run hrom-walk as another user here (setpriv missing, or the "
+         "tree is in a folder that user cannot reach), so chmod 0444 does not make a file read-only");
     return;
   }
   Row file = args_row("existing file mode 0444", "--output {dir}/out.csv", {"cannot write '", "out.csv': the existing file",
