@@ -8,5 +8,7 @@ add_test(NAME install_consumer
     -DCONSUMER_SRC=${CMAKE_CURRENT_SOURCE_DIR}/consumer
     -DCONFIG=$<CONFIG>
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    # A sanitized libhrom.a needs the consumer built with the same sanitizers.
+    "-DCONSUMER_FLAGS=$<$<BOOL:${HROM_SANITIZE}>:-fsanitize=address,undefined>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 LABELS "install")

@@ -41,7 +41,8 @@ if(CXX_COMPILER)
   set(cxx "-DCMAKE_CXX_COMPILER=${CXX_COMPILER}")
 endif()
 run("configuring the consumer" ${CMAKE_COMMAND} -S "${CONSUMER_SRC}" -B "${WORK_DIR}/consumer-build"
-    -DCMAKE_BUILD_TYPE=${CONFIG} "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON ${cxx})
+    -DCMAKE_BUILD_TYPE=${CONFIG} "-DCMAKE_PREFIX_PATH=${prefix}" -DCMAKE_FIND_PACKAGE_NO_PACKAGE_REGISTRY=ON ${cxx}
+    "-DCMAKE_CXX_FLAGS=${CONSUMER_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_FLAGS}")
 run("building the consumer" ${CMAKE_COMMAND} --build "${WORK_DIR}/consumer-build" --config ${CONFIG})
 file(GLOB_RECURSE exe "${WORK_DIR}/consumer-build/hrom_consumer" "${WORK_DIR}/consumer-build/hrom_consumer.exe")
 if(NOT exe)
