@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "hrom/collocation/collocation.hpp"
+#include "hrom/collocation/examples/cart_pole.hpp"
 
 namespace {
 
@@ -20,23 +21,7 @@ using namespace hrom::collocation;
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// Kelly's cart-pole: x = (cart position, pole angle, their rates), u = cart force.
-struct CartPole {
-  double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;
-  template <class S>
-  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
-                  Eigen::Matrix<S, 4, 1>& xdot) const {
-    using std::cos;
-    using std::sin;
-    const S q = x(1), dq = x(3);
-    const S c = cos(q), s = sin(q);
-    xdot(0) = x(2);
-    xdot(1) = dq;
-    xdot(2) = (l * m2 * s * dq * dq + u(0) + m2 * g * c * s) / (m1 + m2 * (1.0 - c * c));
-    xdot(3) = -(l * m2 * c * s * dq * dq + u(0) * c + (m1 + m2) * g * s) /
-              (l * m1 + l * m2 * (1.0 - c * c));
-  }
-};
+using hrom::collocation::examples::CartPole;
 
 struct ForceSquared {
   template <class X, class U, class S>

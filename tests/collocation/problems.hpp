@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "hrom/collocation/collocation.hpp"
+#include "hrom/collocation/examples/cart_pole.hpp"
 
 namespace hrom::collocation::test {
 
@@ -30,23 +31,7 @@ struct FinalTime {
   S operator()(const X&, const S& tf) const { return tf; }
 };
 
-/// Kelly (2017) cart-pole: x = (cart position, pole angle, their rates), u = force.
-struct CartPole {
-  double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;
-  template <class S>
-  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
-                  Eigen::Matrix<S, 4, 1>& xdot) const {
-    using std::cos;
-    using std::sin;
-    const S q = x(1), dq = x(3);
-    const S c = cos(q), s = sin(q);
-    xdot(0) = x(2);
-    xdot(1) = dq;
-    xdot(2) = (l * m2 * s * dq * dq + u(0) + m2 * g * c * s) / (m1 + m2 * (1.0 - c * c));
-    xdot(3) = -(l * m2 * c * s * dq * dq + u(0) * c + (m1 + m2) * g * s) /
-              (l * m1 + l * m2 * (1.0 - c * c));
-  }
-};
+using hrom::collocation::examples::CartPole;
 
 /// Block move: 0 -> 1 rest to rest in 1 s, min Simpson-integral of u^2.
 inline auto block_move_problem(int N) {

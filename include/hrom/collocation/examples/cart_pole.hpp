@@ -1,0 +1,27 @@
+#pragma once
+/// Kelly (2017)'s cart-pole, a standard test problem for trajectory optimization: the
+/// benchmark and the tests state it once, here.
+#include <Eigen/Core>
+#include <cmath>
+
+namespace hrom::collocation::examples {
+
+/// x = (cart position [m], pole angle [rad], their rates), u = cart force [N].
+struct CartPole {
+  double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;  ///< cart [kg], pole [kg], pole length [m], [m/s^2]
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
+                  Eigen::Matrix<S, 4, 1>& xdot) const {
+    using std::cos;
+    using std::sin;
+    const S q = x(1), dq = x(3);
+    const S c = cos(q), s = sin(q);
+    xdot(0) = x(2);
+    xdot(1) = dq;
+    xdot(2) = (l * m2 * s * dq * dq + u(0) + m2 * g * c * s) / (m1 + m2 * (1.0 - c * c));
+    xdot(3) = -(l * m2 * c * s * dq * dq + u(0) * c + (m1 + m2) * g * s) /
+              (l * m1 + l * m2 * (1.0 - c * c));
+  }
+};
+
+}  // namespace hrom::collocation::examples
