@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "hrom/control/joint_tracking.hpp"
+#include "hrom/core/fast_dynamics.hpp"
 #include "hrom/integrators/rk4.hpp"
 
 namespace hrom {
@@ -118,14 +119,26 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
   const double x0 = x(0);
   JointReferenceWindow refs;
   ThrustCommand cmd;
-  JointVec<double> q_ref, qd_ref, qdd_ref;
   const ThrustVec<double>* thrust = &cmd.forces_N;
 
   StageTrigCache trig;
+  const FastDynamics fast(model);
+  const double kp = cfg.joints.kp, kd = cfg.joints.kd;
   auto f = [&](double t, const State& s, State& sd) {
-    refs.at(t, q_ref, qd_ref, qdd_ref);
-    const LegInputVec<double> u_L = joint_accelerations(cfg.joints, s, q_ref, qd_ref, qdd_ref);
-    dynamics<double>(model, s, u_L, *thrust, sd, nullptr, trig.get(s));
+    // joint_accelerations(cfg.joints, s, refs.at(t)) in one pass, same operations in
+    // the same order (so the same numbers), without the three 12-vector temporaries.
+    LegInputVec<double> u_L;
+    const double ds = t - refs.t0, hs2 = 0.5 * ds * ds;
+    for (int i = 0; i < 4; ++i) {
+      const JointReference& r = refs.ref[i];
+      for (int j = 0; j < 3; ++j) {
+        const int k = 3 * i + j;
+        const double q = r.q(j) + ds * r.q_dot(j) + hs2 * r.q_ddot(j);
+        const double qd = r.q_dot(j) + ds * r.q_ddot(j);
+        u_L(k) = r.q_ddot(j) + kp * (q - s(StateLayout::q_L + k)) + kd * (qd - s(StateLayout::qd_L + k));
+      }
+    }
+    fast(s, u_L, *thrust, sd, trig.get(s));
   };
 
   WalkResult res;

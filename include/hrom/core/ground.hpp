@@ -9,6 +9,7 @@
 /// parameter, not a hidden constant.
 #include <cmath>
 
+#include "hrom/core/fast_math.hpp"
 #include "hrom/core/terrain.hpp"
 #include "hrom/math/types.hpp"
 
@@ -70,5 +71,39 @@ FootContact<S> ground_force(const GroundTpl<S>& g, const Terrain& terrain, const
   c.force_W(2) = u_z;
   return c;
 }
+
+/// The ground's constants as the double fast path (fast_dynamics.hpp) uses them:
+/// reciprocals instead of divisions, mu_c - mu_s once.
+struct GroundFast {
+  double stiffness, damping, mu_coulomb, mu_drop, mu_viscous, inv_stribeck_velocity, inv_smoothing;
+  explicit GroundFast(const Ground& g)
+      : stiffness(g.stiffness), damping(g.damping), mu_coulomb(g.mu_coulomb),
+        mu_drop(g.mu_coulomb - g.mu_static), mu_viscous(g.mu_viscous),
+        inv_stribeck_velocity(1.0 / g.stribeck_velocity), inv_smoothing(1.0 / g.smoothing) {}
+
+  /// friction_force(g, v, u_z) [N] for sliding velocity v [m/s] and normal force u_z [N]:
+  /// the same formula with fast::exp / fast::tanh and the reciprocals, so it equals
+  /// friction_force to round-off (relative 1e-15 of each term; test_ground.cpp).
+  double friction(double v, double u_z) const {
+    const double r = v * inv_stribeck_velocity;
+    const double s = mu_coulomb - mu_drop * fast::exp(-(r * r));
+    return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
+  }
+  /// friction(v_x, u_z) and friction(v_y, u_z) [N] at once (the two axes share one
+  /// register in fast::exp / fast::tanh): exactly the two scalar calls.
+  void friction(double v_x, double v_y, double u_z, double& f_x, double& f_y) const {
+    const double r_x = v_x * inv_stribeck_velocity, r_y = v_y * inv_stribeck_velocity;
+    double e_x, e_y, t_x, t_y;
+    fast::exp(-(r_x * r_x), -(r_y * r_y), e_x, e_y);
+    fast::tanh(v_x * inv_smoothing, v_y * inv_smoothing, t_x, t_y);
+    f_x = -(mu_coulomb - mu_drop * e_x) * u_z * t_x - mu_viscous * v_x;
+    f_y = -(mu_coulomb - mu_drop * e_y) * u_z * t_y - mu_viscous * v_y;
+  }
+  /// Normal force [N] for a foot at depth z < 0 [m] below the surface, sinking at z_dot.
+  double normal(double z, double z_dot) const {
+    const double u_z = -stiffness * z - damping * z_dot;
+    return u_z < 0.0 ? 0.0 : u_z;  // the surface pushes, never pulls
+  }
+};
 
 }  // namespace hrom

@@ -41,40 +41,80 @@ template <class S> struct StateTrigTpl {
 using StateTrig = StateTrigTpl<double>;
 
 /// Per-step cache: call new_step() before each RK4 step, then get(x) at each stage.
+///
+/// Stage states of one step differ from the step's first by small angles d, so
+/// sin(a0 + d), cos(a0 + d) come from the first stage's by the angle-addition
+/// formulas with short series for sin d, cos d (truncation below 1e-23 for
+/// |d| <= 1e-2; a larger d falls back to sin/cos). Consecutive steps are close too:
+/// the first stage of a step is obtained the same way from the previous step's,
+/// and from sin/cos only every kExactEvery steps, which bounds the round-off carried
+/// from step to step: at most 2e-15 absolute (test_state_trig.cpp measures the bound
+/// on random walks of the angles).
 class StageTrigCache {
  public:
+  /// Steps between exact sin/cos evaluations of the first stage.
+  static constexpr int kExactEvery = 16;
+
   void new_step() { have_base_ = false; }
 
   const StateTrig& get(const State& x) {
+    Angles a;
+    for (int k = 0; k < StateTrig::n; ++k) a(k) = StateTrig::angle(x, k);
     if (!have_base_) {
-      base_ = StateTrig::exact(x);
-      for (int k = 0; k < StateTrig::n; ++k) base_angle_[k] = StateTrig::angle(x, k);
       have_base_ = true;
-      return base_;
-    }
-    for (int k = 0; k < StateTrig::n; ++k) {
-      const double a = StateTrig::angle(x, k), d = a - base_angle_[k];
-      if (std::abs(d) > 1e-2) {
-        current_.sc[k] = {std::sin(a), std::cos(a)};
-        continue;
+      if (steps_since_exact_ < kExactEvery && have_previous_ && rotate(a, base_s_, base_c_)) {
+        ++steps_since_exact_;
+      } else {
+        for (int k = 0; k < StateTrig::n; ++k) {
+          base_s_(k) = std::sin(a(k));
+          base_c_(k) = std::cos(a(k));
+        }
+        steps_since_exact_ = 1;
+        have_previous_ = true;
       }
-      // sin(a0 + d), cos(a0 + d) with Taylor series for sin d, cos d in Horner form,
-      // multiplications only (truncation below 1e-23 for |d| <= 1e-2).
-      constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120, s7 = 1.0 / 5040;
-      constexpr double c2 = 0.5, c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320;
-      const double d2 = d * d;
-      const double sd = d * (1.0 - d2 * (s3 - d2 * (s5 - d2 * s7)));
-      const double cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * (c6 - d2 * c8)));
-      const SinCos<double>& b = base_.sc[k];
-      current_.sc[k] = {b.s * cd + b.c * sd, b.c * cd - b.s * sd};
+      base_angle_ = a;
+      store(base_s_, base_c_);
+      return out_;
     }
-    return current_;
+    Angles s, c;
+    if (!rotate(a, s, c))
+      for (int k = 0; k < StateTrig::n; ++k)
+        if (std::abs(a(k) - base_angle_(k)) > kMaxSeries) {
+          s(k) = std::sin(a(k));
+          c(k) = std::cos(a(k));
+        }
+    store(s, c);
+    return out_;
   }
 
  private:
-  bool have_base_ = false;
-  StateTrig base_, current_;
-  std::array<double, StateTrig::n> base_angle_{};
+  using Angles = Eigen::Array<double, StateTrig::n, 1>;
+  static constexpr double kMaxSeries = 1e-2;
+
+  /// (s, c) = sines and cosines of the angles `a` from the base's by the series; false
+  /// when some |a - base angle| is above kMaxSeries (those entries are then to be
+  /// recomputed). Eigen array expressions: the 11 angles go two to a register.
+  bool rotate(const Angles& a, Angles& s, Angles& c) const {
+    // sin d, cos d: Taylor series in Horner form, multiplications only.
+    constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120, s7 = 1.0 / 5040;
+    constexpr double c2 = 0.5, c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320;
+    const Angles d = a - base_angle_;
+    const Angles d2 = d * d;
+    const Angles sd = d * (1.0 - d2 * (s3 - d2 * (s5 - d2 * s7)));
+    const Angles cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * (c6 - d2 * c8)));
+    const Angles s_new = base_s_ * cd + base_c_ * sd;
+    c = base_c_ * cd - base_s_ * sd;
+    s = s_new;  // s may alias base_s_
+    return (d.abs() <= kMaxSeries).all();
+  }
+  void store(const Angles& s, const Angles& c) {
+    for (int k = 0; k < StateTrig::n; ++k) out_.sc[k] = {s(k), c(k)};
+  }
+
+  bool have_base_ = false, have_previous_ = false;
+  int steps_since_exact_ = 0;
+  Angles base_s_ = Angles::Zero(), base_c_ = Angles::Zero(), base_angle_ = Angles::Zero();
+  StateTrig out_;
 };
 
 }  // namespace hrom

@@ -1,0 +1,140 @@
+#pragma once
+/// exp, expm1 and tanh for double, inline and branch-free, for the ground's friction
+/// in the double fast path (fast_dynamics.hpp). The libm calls cost more than the
+/// arithmetic around them there (one function call each, two per axis and foot, four
+/// evaluations per RK4 step); these inline into the caller, so the compiler can
+/// interleave and vectorize them.
+///
+/// Method (Cephes' exp): x = k ln2 + g with k = round(x / ln2), |g| <= ln2 / 2, ln2 in
+/// two parts so that g is exact to round-off; expm1(g) = 2 P(g) / (Q(g) - P(g)) with
+/// Cephes' (3, 3) Pade coefficients; 2^k built in the exponent bits.
+///   exp(x)   = 2^k (1 + expm1(g))
+///   expm1(x) = 2^k expm1(g) + (2^k - 1)   (2^k - 1 is exact for k >= -53: no cancellation)
+///   tanh(x)  = sign(x) (-e) / (2 + e), e = expm1(-2 |x|)
+/// Measured against long double references (tests/core/test_fast_math.cpp): relative
+/// error below 1e-15 (about 4.5 ulp) for exp on [-708, 709], expm1 on [-708, 709] and
+/// tanh on all of R; the test states and checks that bound.
+/// Arguments are clamped to [-708, 709] (exp(-708) = 3e-308 stands for anything
+/// smaller, which no caller here can tell from zero); NaN is not supported.
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace hrom::fast {
+
+namespace detail {
+
+/// 1.5 * 2^52: adding it rounds a double of magnitude below 2^51 to an integer,
+/// which then sits in the low mantissa bits.
+inline constexpr double kRoundMagic = 6755399441055744.0;
+inline constexpr double kLog2e = 1.4426950408889634073599;
+inline constexpr double kLn2Hi = 0.693145751953125;  // few bits: k * kLn2Hi is exact
+inline constexpr double kLn2Lo = 1.42860682030941723212e-6;
+
+/// x = k ln2 + g: returns g and sets `scale` = 2^k, for x in [-708, 709] (then k is in
+/// [-1022, 1023] and 2^k is a normal double).
+inline double reduce(double x, double& scale) {
+  const double t = x * kLog2e + kRoundMagic;
+  const double k = t - kRoundMagic;
+  std::uint64_t bits;
+  std::memcpy(&bits, &t, sizeof bits);
+  // The low 12 bits of t's mantissa are k mod 4096: (k + 1023) in the exponent field.
+  bits = (bits + 1023u) << 52;
+  std::memcpy(&scale, &bits, sizeof scale);
+  return (x - k * kLn2Hi) - k * kLn2Lo;
+}
+
+/// expm1(g) for |g| <= ln2 / 2 (Cephes' Pade form): accurate relative to the result,
+/// also for tiny g.
+inline double expm1_reduced(double g) {
+  const double g2 = g * g;
+  const double p = g * ((1.26177193074810590878e-4 * g2 + 3.02994407707441961300e-2) * g2 +
+                        9.99999999999999999910e-1);
+  const double q = ((3.00198505138664455042e-6 * g2 + 2.52448340349684104192e-3) * g2 +
+                    2.27265548208155028766e-1) * g2 + 2.00000000000000000009e0;
+  return 2.0 * p / (q - p);
+}
+
+inline double clamp_arg(double x) { return x < -708.0 ? -708.0 : (x > 709.0 ? 709.0 : x); }
+
+}  // namespace detail
+
+/// exp(x), relative error below 1e-15 for x in [-708, 709] (clamped outside).
+inline double exp(double x) {
+  double scale;
+  const double g = detail::reduce(detail::clamp_arg(x), scale);
+  return scale * (1.0 + detail::expm1_reduced(g));
+}
+
+/// exp(x) - 1, relative error below 1e-15 for x in [-708, 709] (clamped outside).
+inline double expm1(double x) {
+  double scale;
+  const double g = detail::reduce(detail::clamp_arg(x), scale);
+  return scale * detail::expm1_reduced(g) + (scale - 1.0);
+}
+
+/// tanh(x), relative error below 1e-15 for every finite x.
+inline double tanh(double x) {
+  const double a = x < 0.0 ? -x : x;
+  const double e = expm1(-2.0 * a);  // in (-1, 0]
+  return std::copysign(-e / (2.0 + e), x);  // copysign: tanh(+-0) = +-0
+}
+
+/// exp of two arguments at once (one SSE2 register where there is SSE2): the same
+/// operations as exp(), so exactly exp(x0), exp(x1).
+inline void exp(double x0, double x1, double& y0, double& y1);
+/// tanh of two arguments at once: exactly tanh(x0), tanh(x1).
+inline void tanh(double x0, double x1, double& y0, double& y1);
+
+#if defined(__SSE2__)
+namespace detail {
+inline __m128d clamp_arg(__m128d x) { return _mm_min_pd(_mm_max_pd(x, _mm_set1_pd(-708.0)), _mm_set1_pd(709.0)); }
+inline __m128d reduce(__m128d x, __m128d& scale) {
+  const __m128d magic = _mm_set1_pd(kRoundMagic);
+  const __m128d t = _mm_add_pd(_mm_mul_pd(x, _mm_set1_pd(kLog2e)), magic);
+  const __m128d k = _mm_sub_pd(t, magic);
+  const __m128i bits = _mm_slli_epi64(_mm_add_epi64(_mm_castpd_si128(t), _mm_set1_epi64x(1023)), 52);
+  scale = _mm_castsi128_pd(bits);
+  return _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(kLn2Hi))), _mm_mul_pd(k, _mm_set1_pd(kLn2Lo)));
+}
+inline __m128d expm1_reduced(__m128d g) {
+  const __m128d g2 = _mm_mul_pd(g, g);
+  __m128d p = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(1.26177193074810590878e-4), g2), _mm_set1_pd(3.02994407707441961300e-2));
+  p = _mm_mul_pd(g, _mm_add_pd(_mm_mul_pd(p, g2), _mm_set1_pd(9.99999999999999999910e-1)));
+  __m128d q = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(3.00198505138664455042e-6), g2), _mm_set1_pd(2.52448340349684104192e-3));
+  q = _mm_add_pd(_mm_mul_pd(q, g2), _mm_set1_pd(2.27265548208155028766e-1));
+  q = _mm_add_pd(_mm_mul_pd(q, g2), _mm_set1_pd(2.00000000000000000009e0));
+  return _mm_div_pd(_mm_mul_pd(_mm_set1_pd(2.0), p), _mm_sub_pd(q, p));
+}
+}  // namespace detail
+
+inline void exp(double x0, double x1, double& y0, double& y1) {
+  __m128d scale;
+  const __m128d g = detail::reduce(detail::clamp_arg(_mm_set_pd(x1, x0)), scale);
+  const __m128d y = _mm_mul_pd(scale, _mm_add_pd(_mm_set1_pd(1.0), detail::expm1_reduced(g)));
+  _mm_storel_pd(&y0, y);
+  _mm_storeh_pd(&y1, y);
+}
+
+inline void tanh(double x0, double x1, double& y0, double& y1) {
+  const __m128d sign = _mm_set1_pd(-0.0);
+  const __m128d x = _mm_set_pd(x1, x0);
+  const __m128d a = _mm_andnot_pd(sign, x);
+  // -2|x| >= -708 here only by the clamp, as in the scalar expm1().
+  __m128d scale;
+  const __m128d g = detail::reduce(detail::clamp_arg(_mm_mul_pd(_mm_set1_pd(-2.0), a)), scale);
+  const __m128d e = _mm_add_pd(_mm_mul_pd(scale, detail::expm1_reduced(g)), _mm_sub_pd(scale, _mm_set1_pd(1.0)));
+  const __m128d t = _mm_div_pd(_mm_xor_pd(e, sign), _mm_add_pd(_mm_set1_pd(2.0), e));
+  const __m128d y = _mm_or_pd(_mm_andnot_pd(sign, t), _mm_and_pd(sign, x));
+  _mm_storel_pd(&y0, y);
+  _mm_storeh_pd(&y1, y);
+}
+#else
+inline void exp(double x0, double x1, double& y0, double& y1) { y0 = exp(x0); y1 = exp(x1); }
+inline void tanh(double x0, double x1, double& y0, double& y1) { y0 = tanh(x0); y1 = tanh(x1); }
+#endif
+
+}  // namespace hrom::fast
