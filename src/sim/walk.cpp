@@ -23,7 +23,8 @@ long steps_per_period(double rate_hz, double dt) {
 
 /// Why the state counts as fallen, or FallReason::none.
 FallReason check_fall(const Config& cfg, const State& x, std::string& msg) {
-  if (x.allFinite() && std::abs(x(4)) < kSingularPitch && x(2) - cfg.model.terrain.height >= cfg.fall.min_height &&
+  // (x * 0).sum() is 0 exactly when every entry is finite: as x.allFinite(), vectorized.
+  if ((x.array() * 0.0).sum() == 0.0 && std::abs(x(4)) < kSingularPitch && x(2) - cfg.model.terrain.height >= cfg.fall.min_height &&
       std::abs(x(5)) <= cfg.fall.max_roll && std::abs(x(4)) <= cfg.fall.max_pitch)
     return FallReason::none;  // the common case, without building any message
   std::ostringstream os;
@@ -119,26 +120,28 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
   const double x0 = x(0);
   JointReferenceWindow refs;
   ThrustCommand cmd;
-  const ThrustVec<double>* thrust = &cmd.forces_N;
 
   StageTrigCache trig;
   const FastDynamics fast(model);
+  FastDynamics::ThrustLoad thrust_load = fast.thrust(cmd.forces_N);
+  // The joint references of the control period as flat 12-vectors (from refs), so that
+  // the joint inputs below are one vectorized expression.
+  JointVec<double> r_q, r_qd, r_qdd;
+  auto set_refs = [&] {
+    for (int i = 0; i < 4; ++i) {
+      r_q.segment<3>(3 * i) = refs.ref[i].q;
+      r_qd.segment<3>(3 * i) = refs.ref[i].q_dot;
+      r_qdd.segment<3>(3 * i) = refs.ref[i].q_ddot;
+    }
+  };
   const double kp = cfg.joints.kp, kd = cfg.joints.kd;
   auto f = [&](double t, const State& s, State& sd) {
-    // joint_accelerations(cfg.joints, s, refs.at(t)) in one pass, same operations in
-    // the same order (so the same numbers), without the three 12-vector temporaries.
-    LegInputVec<double> u_L;
+    // joint_accelerations(cfg.joints, s, refs.at(t)): the same operations in the same
+    // order (so the same numbers), without the 12-vector temporaries.
     const double ds = t - refs.t0, hs2 = 0.5 * ds * ds;
-    for (int i = 0; i < 4; ++i) {
-      const JointReference& r = refs.ref[i];
-      for (int j = 0; j < 3; ++j) {
-        const int k = 3 * i + j;
-        const double q = r.q(j) + ds * r.q_dot(j) + hs2 * r.q_ddot(j);
-        const double qd = r.q_dot(j) + ds * r.q_ddot(j);
-        u_L(k) = r.q_ddot(j) + kp * (q - s(StateLayout::q_L + k)) + kd * (qd - s(StateLayout::qd_L + k));
-      }
-    }
-    fast(s, u_L, *thrust, sd, trig.get(s));
+    const LegInputVec<double> u_L =
+        r_qdd + kp * ((r_q + ds * r_qd + hs2 * r_qdd) - legs(s)) + kd * ((r_qd + ds * r_qdd) - legs_dot(s));
+    fast(s, u_L, thrust_load, sd, trig.get(s));
   };
 
   WalkResult res;
@@ -183,7 +186,9 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
     const double t = k * dt;
     if (k % control_every == 0) {
       refs.update(gait, t);
+      set_refs();
       cmd = controller.compute(x, t);
+      thrust_load = fast.thrust(cmd.forces_N);
       ++n_control;
       if (cmd.saturated) ++n_saturated;
       res.thrust_max_N = std::max(res.thrust_max_N, cmd.forces_N.maxCoeff());

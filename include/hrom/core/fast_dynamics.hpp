@@ -6,7 +6,8 @@
 /// from it by round-off only (test_fast_dynamics.cpp checks 1e-12 relative). Why it
 /// is faster:
 /// - the model's constants are copied once into plain scalars (reciprocals of the
-///   mass, v_s and eps; the beam's half width; the EDFs' wrench rows);
+///   mass, v_s and eps; the beam's half width; the EDFs' wrench rows), and the EDFs'
+///   wrench can be given once for all stages of a step (ThrustLoad);
 /// - a foot above the surface or off the beam costs its position only: its velocity,
 ///   needed by the ground alone, is not computed;
 /// - the ground's exp and tanh are the inline ones of fast_math.hpp;
@@ -25,8 +26,8 @@ class FastDynamics {
   explicit FastDynamics(const Model& model)
       : ground_(model.ground), inv_mass_(1.0 / model.mass), gravity_(model.gravity_W),
         inertia_(model.inertia_B()), inertia_inv_(model.inertia_inv_B()), height_(model.terrain.height) {
-    for (int i = 0; i < kNumLegs; ++i)
-      for (int a = 0; a < 3; ++a) hip_[a][i] = model.hip_B[i](a);
+    for (int pr = 0; pr < 2; ++pr)
+      for (int a = 0; a < 3; ++a) hip_[pr][a] = Eigen::Array2d(model.hip_B[kPairs[pr][0]](a), model.hip_B[kPairs[pr][1]](a));
     // Beam: |y| <= width / 2 as in Terrain::has_surface; flat: always; none: never.
     surface_ = model.terrain.type != TerrainType::none;
     beam_ = model.terrain.type == TerrainType::beam;
@@ -38,10 +39,32 @@ class FastDynamics {
     }
   }
 
+  /// The EDFs' wrench at the CoM in body axes for forces T (4) [N], as thrust_wrench()
+  /// (its f_x, f_y are zero): the same for every stage while T is held.
+  struct ThrustLoad {
+    double f_z, m_x, m_y, m_z;
+  };
+  ThrustLoad thrust(const ThrustVec<double>& T) const {
+    ThrustLoad w{0.0, 0.0, 0.0, 0.0};
+    for (int i = 0; i < 4; ++i) {
+      w.f_z += T(i);
+      w.m_x += thrust_mx_[i] * T(i);
+      w.m_y -= thrust_my_[i] * T(i);
+      w.m_z += thrust_mz_[i] * T(i);
+    }
+    return w;
+  }
+
   /// x_dot (36) for state x (36), joint accelerations u_L (12) and EDF forces T (4) [N],
   /// given the sines and cosines `sc` of x's angles (state_trig.hpp): what
   /// dynamics<double>(model, x, u_L, T, xdot, nullptr, sc) returns, to round-off.
   void operator()(const State& x, const LegInputVec<double>& u_L, const ThrustVec<double>& T, State& xdot,
+                  const StateTrig& sc) const {
+    (*this)(x, u_L, thrust(T), xdot, sc);
+  }
+
+  /// The same with the EDFs' wrench `edf` = thrust(T) computed once for all stages.
+  void operator()(const State& x, const LegInputVec<double>& u_L, const ThrustLoad& edf, State& xdot,
                   const StateTrig& sc) const {
     const auto& a = sc.sc;
     const double sy = a[0].s, cy = a[0].c, sp = a[1].s, cp = a[1].c, sr = a[2].s, cr = a[2].c;
@@ -53,53 +76,57 @@ class FastDynamics {
     const double vx = x(18), vy = x(19), vz = x(20);
     const double wx = x(21), wy = x(22), wz = x(23);
 
+    // The legs two at a time, one diagonal pair (which stand and swing together) per
+    // Eigen::Array2d, so each operation below serves two legs.
+    using A2 = Eigen::Array2d;
     double fx = 0.0, fy = 0.0, fz = 0.0;  // external force, world axes
     double mx = 0.0, my = 0.0, mz = 0.0;  // its torque about the CoM, world axes
-    for (int i = 0; i < kNumLegs; ++i) {
-      const double l = x(StateLayout::q_L + 3 * i + 2);
-      const double sphi = a[3 + 2 * i].s, cphi = a[3 + 2 * i].c, sgam = a[4 + 2 * i].s, cgam = a[4 + 2 * i].c;
-      const double sc_ = sphi * cgam, cc_ = cphi * cgam;
+    for (int pr = 0; pr < 2; ++pr) {
+      const int i0 = kPairs[pr][0], i1 = kPairs[pr][1];
+      const A2 l(x(StateLayout::q_L + 3 * i0 + 2), x(StateLayout::q_L + 3 * i1 + 2));
+      const A2 sphi(a[3 + 2 * i0].s, a[3 + 2 * i1].s), cphi(a[3 + 2 * i0].c, a[3 + 2 * i1].c);
+      const A2 sgam(a[4 + 2 * i0].s, a[4 + 2 * i1].s), cgam(a[4 + 2 * i0].c, a[4 + 2 * i1].c);
+      const A2 sc_ = sphi * cgam, cc_ = cphi * cgam;
       // r_B = hip + p_H, p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
-      const double rx = hip_[0][i] + -l * sc_, ry = hip_[1][i] + l * sgam, rz = hip_[2][i] + -l * cc_;
+      const A2 rx = hip_[pr][0] + -l * sc_, ry = hip_[pr][1] + l * sgam, rz = hip_[pr][2] + -l * cc_;
       // R r_B, and the foot p_W = p + R r_B.
-      const double qx = R00 * rx + R01 * ry + R02 * rz;
-      const double qy = R10 * rx + R11 * ry + R12 * rz;
-      const double qz = R20 * rx + R21 * ry + R22 * rz;
-      const double fy_W = py + qy;
-      if (!surface_ || (beam_ && !(std::abs(fy_W) <= half_width_))) continue;
-      const double z = (pz + qz) - height_;
-      if (!(z < 0.0)) continue;
-      // In contact: the foot's velocity v + R (w x r_B + J q_dot).
-      const double pd = x(StateLayout::qd_L + 3 * i), gd = x(StateLayout::qd_L + 3 * i + 1),
-                   ld = x(StateLayout::qd_L + 3 * i + 2);
-      const double ss_ = sphi * sgam, cs_ = cphi * sgam;
-      const double ux = (wy * rz - wz * ry) + ((-l * cc_) * pd + (l * ss_) * gd + -sc_ * ld);
-      const double uy = (wz * rx - wx * rz) + ((l * cgam) * gd + sgam * ld);
-      const double uz = (wx * ry - wy * rx) + ((l * sc_) * pd + (l * cs_) * gd + -cc_ * ld);
-      const double fvx = vx + (R00 * ux + R01 * uy + R02 * uz);
-      const double fvy = vy + (R10 * ux + R11 * uy + R12 * uz);
-      const double fvz = vz + (R20 * ux + R21 * uy + R22 * uz);
-      const double u_z = ground_.normal(z, fvz);
-      double gx, gy;
-      ground_.friction(fvx, fvy, u_z, gx, gy);
-      fx += gx; fy += gy; fz += u_z;
-      mx += qy * u_z - qz * gy;
-      my += qz * gx - qx * u_z;
-      mz += qx * gy - qy * gx;
+      const A2 qx = R00 * rx + R01 * ry + R02 * rz;
+      const A2 qy = R10 * rx + R11 * ry + R12 * rz;
+      const A2 qz = R20 * rx + R21 * ry + R22 * rz;
+      const A2 foot_y = py + qy;
+      const A2 z = (pz + qz) - height_;
+      bool touch[2];
+      for (int j = 0; j < 2; ++j)
+        touch[j] = surface_ && (!beam_ || std::abs(foot_y(j)) <= half_width_) && z(j) < 0.0;
+      if (!touch[0] && !touch[1]) continue;  // both feet in the air: no force, no velocity needed
+      // The feet's velocities v + R (w x r_B + J q_dot).
+      const A2 pd(x(StateLayout::qd_L + 3 * i0), x(StateLayout::qd_L + 3 * i1));
+      const A2 gd(x(StateLayout::qd_L + 3 * i0 + 1), x(StateLayout::qd_L + 3 * i1 + 1));
+      const A2 ld(x(StateLayout::qd_L + 3 * i0 + 2), x(StateLayout::qd_L + 3 * i1 + 2));
+      const A2 ss_ = sphi * sgam, cs_ = cphi * sgam;
+      const A2 ux = (wy * rz - wz * ry) + ((-l * cc_) * pd + (l * ss_) * gd + -sc_ * ld);
+      const A2 uy = (wz * rx - wx * rz) + ((l * cgam) * gd + sgam * ld);
+      const A2 uz = (wx * ry - wy * rx) + ((l * sc_) * pd + (l * cs_) * gd + -cc_ * ld);
+      const A2 fvx = vx + (R00 * ux + R01 * uy + R02 * uz);
+      const A2 fvy = vy + (R10 * ux + R11 * uy + R12 * uz);
+      const A2 fvz = vz + (R20 * ux + R21 * uy + R22 * uz);
+      // Ground: normal force (never pulling), friction on both axes; zero for a foot in the air.
+      A2 u_z = -ground_.stiffness * z - ground_.damping * fvz;
+      for (int j = 0; j < 2; ++j)
+        if (!touch[j] || u_z(j) < 0.0) u_z(j) = 0.0;
+      A2 gx = ground_.friction(fvx, u_z), gy = ground_.friction(fvy, u_z);
+      for (int j = 0; j < 2; ++j)
+        if (!touch[j]) gx(j) = gy(j) = 0.0;
+      fx += gx.sum(); fy += gy.sum(); fz += u_z.sum();
+      mx += (qy * u_z - qz * gy).sum();
+      my += (qz * gx - qx * u_z).sum();
+      mz += (qx * gy - qy * gx).sum();
     }
-    // Torque into body axes: R^T m_W.
-    double mbx = R00 * mx + R10 * my + R20 * mz;
-    double mby = R01 * mx + R11 * my + R21 * mz;
-    double mbz = R02 * mx + R12 * my + R22 * mz;
-    // EDFs: force T_sum along body z, torques as thrust_wrench().
-    double Tsum = 0.0;
-    for (int i = 0; i < 4; ++i) {
-      Tsum += T(i);
-      mbx += thrust_mx_[i] * T(i);
-      mby -= thrust_my_[i] * T(i);
-      mbz += thrust_mz_[i] * T(i);
-    }
-    fx += R02 * Tsum; fy += R12 * Tsum; fz += R22 * Tsum;
+    // Torque into body axes, R^T m_W, plus the EDFs' torque; their force is along body z.
+    const double mbx = (R00 * mx + R10 * my + R20 * mz) + edf.m_x;
+    const double mby = (R01 * mx + R11 * my + R21 * mz) + edf.m_y;
+    const double mbz = (R02 * mx + R12 * my + R22 * mz) + edf.m_z;
+    fx += R02 * edf.f_z; fy += R12 * edf.f_z; fz += R22 * edf.f_z;
 
     // Rigid body: p_ddot = g + f / m, w_dot = I^-1 (m_B - w x (I w)).
     const Vec3<double> w(wx, wy, wz);
@@ -127,7 +154,9 @@ class FastDynamics {
   Mat3<double> inertia_, inertia_inv_;
   double height_, half_width_;
   bool surface_, beam_;
-  double hip_[3][kNumLegs];
+  /// The diagonal pairs: FR with HL, HR with FL.
+  static constexpr int kPairs[2][2] = {{FR, HL}, {HR, FL}};
+  Eigen::Array2d hip_[2][3];  ///< hip positions [pair][axis], one leg of the pair per entry
   double thrust_mx_[4], thrust_my_[4], thrust_mz_[4];
 };
 

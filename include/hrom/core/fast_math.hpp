@@ -10,7 +10,7 @@
 /// Cephes' (3, 3) Pade coefficients; 2^k built in the exponent bits.
 ///   exp(x)   = 2^k (1 + expm1(g))
 ///   expm1(x) = 2^k expm1(g) + (2^k - 1)   (2^k - 1 is exact for k >= -53: no cancellation)
-///   tanh(x)  = sign(x) (-e) / (2 + e), e = expm1(-2 |x|)
+///   tanh(x)  = sign(x) (-e) / (2 + e), e = expm1(-2 |x|), as one fraction (one division)
 /// Measured against long double references (tests/core/test_fast_math.cpp): relative
 /// error below 1e-15 (about 4.5 ulp) for exp on [-708, 709], expm1 on [-708, 709] and
 /// tanh on all of R; the test states and checks that bound.
@@ -19,6 +19,8 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+
+#include <Eigen/Core>
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
@@ -47,15 +49,20 @@ inline double reduce(double x, double& scale) {
   return (x - k * kLn2Hi) - k * kLn2Lo;
 }
 
-/// expm1(g) for |g| <= ln2 / 2 (Cephes' Pade form): accurate relative to the result,
-/// also for tiny g.
-inline double expm1_reduced(double g) {
+/// Cephes' Pade form of exp on |g| <= ln2 / 2: expm1(g) = 2 P / (Q - P); sets P and Q - P.
+inline void pade(double g, double& p, double& q_minus_p) {
   const double g2 = g * g;
-  const double p = g * ((1.26177193074810590878e-4 * g2 + 3.02994407707441961300e-2) * g2 +
-                        9.99999999999999999910e-1);
+  p = g * ((1.26177193074810590878e-4 * g2 + 3.02994407707441961300e-2) * g2 + 9.99999999999999999910e-1);
   const double q = ((3.00198505138664455042e-6 * g2 + 2.52448340349684104192e-3) * g2 +
                     2.27265548208155028766e-1) * g2 + 2.00000000000000000009e0;
-  return 2.0 * p / (q - p);
+  q_minus_p = q - p;
+}
+
+/// expm1(g) for |g| <= ln2 / 2: accurate relative to the result, also for tiny g.
+inline double expm1_reduced(double g) {
+  double p, qmp;
+  pade(g, p, qmp);
+  return 2.0 * p / qmp;
 }
 
 inline double clamp_arg(double x) { return x < -708.0 ? -708.0 : (x > 709.0 ? 709.0 : x); }
@@ -79,15 +86,24 @@ inline double expm1(double x) {
 /// tanh(x), relative error below 1e-15 for every finite x.
 inline double tanh(double x) {
   const double a = x < 0.0 ? -x : x;
-  const double e = expm1(-2.0 * a);  // in (-1, 0]
-  return std::copysign(-e / (2.0 + e), x);  // copysign: tanh(+-0) = +-0
+  double s;
+  const double g = detail::reduce(detail::clamp_arg(-2.0 * a), s);
+  // tanh(a) = -e / (2 + e) with e = expm1(-2 a) = s E + s - 1, E = expm1(g) = 2 P / (Q - P);
+  // over the common denominator Q - P it is one division instead of two:
+  //   tanh(a) = -(2 s P + (s - 1)(Q - P)) / ((s + 1)(Q - P) + 2 s P)
+  // (for k = 0, s = 1: -P / Q). Both sums are well conditioned: s - 1 and s + 1 are exact
+  // and of one sign, and |2 s P| <= 0.35 stays below the other term.
+  double p, qmp;
+  detail::pade(g, p, qmp);
+  const double sp2 = 2.0 * s * p;
+  return std::copysign(-(sp2 + (s - 1.0) * qmp) / ((s + 1.0) * qmp + sp2), x);  // tanh(+-0) = +-0
 }
 
 /// exp of two arguments at once (one SSE2 register where there is SSE2): the same
-/// operations as exp(), so exactly exp(x0), exp(x1).
-inline void exp(double x0, double x1, double& y0, double& y1);
-/// tanh of two arguments at once: exactly tanh(x0), tanh(x1).
-inline void tanh(double x0, double x1, double& y0, double& y1);
+/// operations as exp(), so exactly (exp(x(0)), exp(x(1))).
+inline Eigen::Array2d exp(const Eigen::Array2d& x);
+/// tanh of two arguments at once: exactly (tanh(x(0)), tanh(x(1))).
+inline Eigen::Array2d tanh(const Eigen::Array2d& x);
 
 #if defined(__SSE2__)
 namespace detail {
@@ -100,41 +116,50 @@ inline __m128d reduce(__m128d x, __m128d& scale) {
   scale = _mm_castsi128_pd(bits);
   return _mm_sub_pd(_mm_sub_pd(x, _mm_mul_pd(k, _mm_set1_pd(kLn2Hi))), _mm_mul_pd(k, _mm_set1_pd(kLn2Lo)));
 }
-inline __m128d expm1_reduced(__m128d g) {
+inline void pade(__m128d g, __m128d& p, __m128d& q_minus_p) {
   const __m128d g2 = _mm_mul_pd(g, g);
-  __m128d p = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(1.26177193074810590878e-4), g2), _mm_set1_pd(3.02994407707441961300e-2));
+  p = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(1.26177193074810590878e-4), g2), _mm_set1_pd(3.02994407707441961300e-2));
   p = _mm_mul_pd(g, _mm_add_pd(_mm_mul_pd(p, g2), _mm_set1_pd(9.99999999999999999910e-1)));
   __m128d q = _mm_add_pd(_mm_mul_pd(_mm_set1_pd(3.00198505138664455042e-6), g2), _mm_set1_pd(2.52448340349684104192e-3));
   q = _mm_add_pd(_mm_mul_pd(q, g2), _mm_set1_pd(2.27265548208155028766e-1));
   q = _mm_add_pd(_mm_mul_pd(q, g2), _mm_set1_pd(2.00000000000000000009e0));
-  return _mm_div_pd(_mm_mul_pd(_mm_set1_pd(2.0), p), _mm_sub_pd(q, p));
+  q_minus_p = _mm_sub_pd(q, p);
+}
+inline __m128d expm1_reduced(__m128d g) {
+  __m128d p, qmp;
+  pade(g, p, qmp);
+  return _mm_div_pd(_mm_mul_pd(_mm_set1_pd(2.0), p), qmp);
 }
 }  // namespace detail
 
-inline void exp(double x0, double x1, double& y0, double& y1) {
+inline Eigen::Array2d exp(const Eigen::Array2d& x2) {
   __m128d scale;
-  const __m128d g = detail::reduce(detail::clamp_arg(_mm_set_pd(x1, x0)), scale);
-  const __m128d y = _mm_mul_pd(scale, _mm_add_pd(_mm_set1_pd(1.0), detail::expm1_reduced(g)));
-  _mm_storel_pd(&y0, y);
-  _mm_storeh_pd(&y1, y);
+  const __m128d g = detail::reduce(detail::clamp_arg(_mm_loadu_pd(x2.data())), scale);
+  Eigen::Array2d y;
+  _mm_storeu_pd(y.data(), _mm_mul_pd(scale, _mm_add_pd(_mm_set1_pd(1.0), detail::expm1_reduced(g))));
+  return y;
 }
 
-inline void tanh(double x0, double x1, double& y0, double& y1) {
+inline Eigen::Array2d tanh(const Eigen::Array2d& x2) {
   const __m128d sign = _mm_set1_pd(-0.0);
-  const __m128d x = _mm_set_pd(x1, x0);
+  const __m128d x = _mm_loadu_pd(x2.data());
   const __m128d a = _mm_andnot_pd(sign, x);
   // -2|x| >= -708 here only by the clamp, as in the scalar expm1().
-  __m128d scale;
-  const __m128d g = detail::reduce(detail::clamp_arg(_mm_mul_pd(_mm_set1_pd(-2.0), a)), scale);
-  const __m128d e = _mm_add_pd(_mm_mul_pd(scale, detail::expm1_reduced(g)), _mm_sub_pd(scale, _mm_set1_pd(1.0)));
-  const __m128d t = _mm_div_pd(_mm_xor_pd(e, sign), _mm_add_pd(_mm_set1_pd(2.0), e));
-  const __m128d y = _mm_or_pd(_mm_andnot_pd(sign, t), _mm_and_pd(sign, x));
-  _mm_storel_pd(&y0, y);
-  _mm_storeh_pd(&y1, y);
+  __m128d s, p, qmp;
+  const __m128d g = detail::reduce(detail::clamp_arg(_mm_mul_pd(_mm_set1_pd(-2.0), a)), s);
+  detail::pade(g, p, qmp);
+  const __m128d one = _mm_set1_pd(1.0);
+  const __m128d sp2 = _mm_mul_pd(_mm_mul_pd(_mm_set1_pd(2.0), s), p);
+  const __m128d num = _mm_add_pd(sp2, _mm_mul_pd(_mm_sub_pd(s, one), qmp));
+  const __m128d den = _mm_add_pd(_mm_mul_pd(_mm_add_pd(s, one), qmp), sp2);
+  const __m128d t = _mm_div_pd(_mm_xor_pd(num, sign), den);
+  Eigen::Array2d y;
+  _mm_storeu_pd(y.data(), _mm_or_pd(_mm_andnot_pd(sign, t), _mm_and_pd(sign, x)));
+  return y;
 }
 #else
-inline void exp(double x0, double x1, double& y0, double& y1) { y0 = exp(x0); y1 = exp(x1); }
-inline void tanh(double x0, double x1, double& y0, double& y1) { y0 = tanh(x0); y1 = tanh(x1); }
+inline Eigen::Array2d exp(const Eigen::Array2d& x) { return Eigen::Array2d(exp(x(0)), exp(x(1))); }
+inline Eigen::Array2d tanh(const Eigen::Array2d& x) { return Eigen::Array2d(tanh(x(0)), tanh(x(1))); }
 #endif
 
 }  // namespace hrom::fast

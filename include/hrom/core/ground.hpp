@@ -89,15 +89,12 @@ struct GroundFast {
     const double s = mu_coulomb - mu_drop * fast::exp(-(r * r));
     return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
   }
-  /// friction(v_x, u_z) and friction(v_y, u_z) [N] at once (the two axes share one
+  /// friction(v(j), u_z(j)) [N] for two feet or axes j = 0, 1 at once (they share one
   /// register in fast::exp / fast::tanh): exactly the two scalar calls.
-  void friction(double v_x, double v_y, double u_z, double& f_x, double& f_y) const {
-    const double r_x = v_x * inv_stribeck_velocity, r_y = v_y * inv_stribeck_velocity;
-    double e_x, e_y, t_x, t_y;
-    fast::exp(-(r_x * r_x), -(r_y * r_y), e_x, e_y);
-    fast::tanh(v_x * inv_smoothing, v_y * inv_smoothing, t_x, t_y);
-    f_x = -(mu_coulomb - mu_drop * e_x) * u_z * t_x - mu_viscous * v_x;
-    f_y = -(mu_coulomb - mu_drop * e_y) * u_z * t_y - mu_viscous * v_y;
+  Eigen::Array2d friction(const Eigen::Array2d& v, const Eigen::Array2d& u_z) const {
+    const Eigen::Array2d r = v * inv_stribeck_velocity;
+    const Eigen::Array2d s = mu_coulomb - mu_drop * fast::exp(-(r * r));
+    return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
   }
   /// Normal force [N] for a foot at depth z < 0 [m] below the surface, sinking at z_dot.
   double normal(double z, double z_dot) const {

@@ -1,10 +1,9 @@
 #pragma once
 /// The sines and cosines of a state's 11 angles (yaw, pitch, roll, and phi, gamma of
 /// each leg): most of the cost of one dynamics evaluation. `StateTrig::exact(x)`
-/// computes them; `StageTrigCache` serves the four stages of one RK4 step, whose
-/// states differ by small angles, with one set of sin/cos calls per step and the
-/// angle-addition formulas with a short series for the small differences (exact to
-/// round-off; a difference above 1e-2 rad falls back to sin/cos).
+/// computes them; `StageTrigCache` serves the RK4 stages, whose states differ by
+/// small angles, with the angle-addition formulas and a short series for the small
+/// differences (exact to round-off; a difference above 1e-2 rad falls back to sin/cos).
 #include <array>
 #include <cmath>
 
@@ -44,12 +43,12 @@ using StateTrig = StateTrigTpl<double>;
 ///
 /// Stage states of one step differ from the step's first by small angles d, so
 /// sin(a0 + d), cos(a0 + d) come from the first stage's by the angle-addition
-/// formulas with short series for sin d, cos d (truncation below 1e-23 for
+/// formulas with short series for sin d, cos d (truncation below 2e-18 for
 /// |d| <= 1e-2; a larger d falls back to sin/cos). Consecutive steps are close too:
-/// the first stage of a step is obtained the same way from the previous step's,
-/// and from sin/cos only every kExactEvery steps, which bounds the round-off carried
-/// from step to step: at most 2e-15 absolute (test_state_trig.cpp measures the bound
-/// on random walks of the angles).
+/// the first stage of a step comes the same way from the previous step's first
+/// stage, and from sin/cos only every kExactEvery steps, which bounds the round-off
+/// carried from step to step (test_state_trig.cpp: below 2e-15 absolute on random
+/// walks of the angles; about 1e-16 is typical).
 class StageTrigCache {
  public:
   /// Steps between exact sin/cos evaluations of the first stage.
@@ -58,7 +57,7 @@ class StageTrigCache {
   void new_step() { have_base_ = false; }
 
   const StateTrig& get(const State& x) {
-    Angles a;
+    Angles a = Angles::Zero();  // the 12th entry pads the 11 angles to 6 registers
     for (int k = 0; k < StateTrig::n; ++k) a(k) = StateTrig::angle(x, k);
     if (!have_base_) {
       have_base_ = true;
@@ -79,7 +78,7 @@ class StageTrigCache {
     Angles s, c;
     if (!rotate(a, s, c))
       for (int k = 0; k < StateTrig::n; ++k)
-        if (std::abs(a(k) - base_angle_(k)) > kMaxSeries) {
+        if (!(std::abs(a(k) - base_angle_(k)) <= kMaxSeries)) {
           s(k) = std::sin(a(k));
           c(k) = std::cos(a(k));
         }
@@ -88,24 +87,25 @@ class StageTrigCache {
   }
 
  private:
-  using Angles = Eigen::Array<double, StateTrig::n, 1>;
+  using Angles = Eigen::Array<double, 12, 1>;
   static constexpr double kMaxSeries = 1e-2;
 
   /// (s, c) = sines and cosines of the angles `a` from the base's by the series; false
   /// when some |a - base angle| is above kMaxSeries (those entries are then to be
-  /// recomputed). Eigen array expressions: the 11 angles go two to a register.
+  /// recomputed). Eigen array expressions: two angles to a register.
   bool rotate(const Angles& a, Angles& s, Angles& c) const {
-    // sin d, cos d: Taylor series in Horner form, multiplications only.
-    constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120, s7 = 1.0 / 5040;
-    constexpr double c2 = 0.5, c4 = 1.0 / 24, c6 = 1.0 / 720, c8 = 1.0 / 40320;
+    // sin d = d - d^3/6 + d^5/120 (next term d^7/5040 <= 2e-18 for |d| <= 1e-2),
+    // cos d = 1 - d^2/2 + d^4/24 - d^6/720 (next term d^8/40320 <= 3e-21), Horner form.
+    constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120;
+    constexpr double c2 = 0.5, c4 = 1.0 / 24, c6 = 1.0 / 720;
     const Angles d = a - base_angle_;
     const Angles d2 = d * d;
-    const Angles sd = d * (1.0 - d2 * (s3 - d2 * (s5 - d2 * s7)));
-    const Angles cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * (c6 - d2 * c8)));
+    const Angles sd = d * (1.0 - d2 * (s3 - d2 * s5));
+    const Angles cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * c6));
     const Angles s_new = base_s_ * cd + base_c_ * sd;
     c = base_c_ * cd - base_s_ * sd;
-    s = s_new;  // s may alias base_s_
-    return (d.abs() <= kMaxSeries).all();
+    s = s_new;  // s may be base_s_
+    return !(d2.maxCoeff() > kMaxSeries * kMaxSeries);
   }
   void store(const Angles& s, const Angles& c) {
     for (int k = 0; k < StateTrig::n; ++k) out_.sc[k] = {s(k), c(k)};
