@@ -1,7 +1,9 @@
 // hrom-bench-core: what the physics core costs. Prints one table of medians over
-// repeated batches, all measured in this run: one dynamics evaluation, one RK4 step,
-// the 36 x 52 Jacobian of f by forward AD and by central finite differences (and
-// their ratio), and the real-time factor of the default 3.5 s PD walk.
+// repeated batches, all measured in this run: one dynamics evaluation and one RK4 step
+// by the generic dynamics<double>() and by the walk's double fast path (FastDynamics
+// with the stage trig cache), the 36 x 52 Jacobian of f by forward AD and by central
+// finite differences (and their ratio), and the real-time factor of the default 3.5 s
+// PD walk.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -12,6 +14,7 @@
 
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/core/dynamics.hpp"
+#include "hrom/core/fast_dynamics.hpp"
 #include "hrom/integrators/rk4.hpp"
 #include "hrom/io/config.hpp"
 #include "hrom/math/autodiff.hpp"
@@ -69,6 +72,21 @@ int main(int argc, char** argv) {
   auto f = [&](double, const State& s, State& sd) { dynamics(model, s, uL, T, sd); };
   const double t_rk4 = median_time([&] { xs = x; rk4_step(f, 0.0, cfg.sim.dt, xs); g_sink = xs(2); }, 5000, batches);
 
+  // The walk's path: FastDynamics, the EDF wrench once per step, the stage trig cache.
+  const FastDynamics fast(model);
+  const StateTrig trig_x = StateTrig::exact(x);
+  const double t_fast = median_time([&] { fast(x, uL, T, xd, trig_x); g_sink = xd(20); }, 20000, batches);
+  StageTrigCache cache;
+  auto f_fast = [&](double, const State& s, State& sd) { fast(s, uL, fast.thrust(T), sd, cache.get(s)); };
+  const double t_rk4_fast = median_time(
+      [&] {
+        xs = x;
+        cache.new_step();
+        rk4_step(f_fast, 0.0, cfg.sim.dt, xs);
+        g_sink = xs(2);
+      },
+      5000, batches);
+
   // Jacobian of f(x, u) with u = (u_L, T): 36 x 52.
   HromDynamics dyn;
   dyn.model = model;
@@ -102,10 +120,11 @@ int main(int argc, char** argv) {
   const double t_fd = median_time([&] { J_fd = central_jacobian(f_z, z, nx); g_sink = J_fd(20, 2); }, 500, batches);
   const double jac_diff = (J_ad - J_fd).cwiseAbs().maxCoeff();
 
-  // The default walk, PD controller, no output: real-time factor (median of a few runs).
+  // The default walk, PD controller, no output: real-time factor, median of `batches`
+  // runs (about 0.03 s each; on a shared machine a single run varies by 30 %).
   std::vector<double> rtf;
   WalkResult res;
-  for (int b = 0; b < std::max(3, batches / 3); ++b) {
+  for (int b = 0; b < batches; ++b) {
     PdThrust pd(cfg.model, cfg.pd);
     res = run_walk(cfg, pd);
     rtf.push_back(res.realtime_factor);
@@ -116,6 +135,8 @@ int main(int argc, char** argv) {
   std::printf("%-44s %14s\n", "what", "time");
   std::printf("%-44s %11.3f us\n", "dynamics f(x, u_L, T), double", t_dyn * 1e6);
   std::printf("%-44s %11.3f us\n", "RK4 step (4 evaluations)", t_rk4 * 1e6);
+  std::printf("%-44s %11.3f us\n", "dynamics, double fast path (FastDynamics)", t_fast * 1e6);
+  std::printf("%-44s %11.3f us\n", "RK4 step, fast path + stage trig (the walk)", t_rk4_fast * 1e6);
   std::printf("%-44s %11.3f us\n", "Jacobian 36x52, forward AD (AD<52>)", t_ad * 1e6);
   std::printf("%-44s %11.3f us\n", "Jacobian 36x52, central differences", t_fd * 1e6);
   std::printf("%-44s %11.2f x\n", "ratio FD / AD", t_fd / t_ad);

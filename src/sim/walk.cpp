@@ -182,9 +182,11 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
   };
 
   long k = 0;
+  long to_control = 0, to_output = 0;  // steps left to the next control / output sample (no k % n per step)
   for (; k < n_steps; ++k) {
     const double t = k * dt;
-    if (k % control_every == 0) {
+    if (to_control-- == 0) {
+      to_control = control_every - 1;
       refs.update(gait, t);
       set_refs();
       cmd = controller.compute(x, t);
@@ -198,7 +200,10 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
       const double angle = std::acos(c);
       sum_err2 += angle * angle;
     }
-    if (k % output_every == 0) emit(t);
+    if (to_output-- == 0) {
+      to_output = output_every - 1;
+      emit(t);
+    }
     res.max_abs_roll_deg = std::max(res.max_abs_roll_deg, std::abs(x(5)) * kRadToDeg);
     res.max_abs_pitch_deg = std::max(res.max_abs_pitch_deg, std::abs(x(4)) * kRadToDeg);
 

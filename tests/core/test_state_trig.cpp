@@ -16,7 +16,7 @@ double max_trig_error(const StateTrig& t, const State& x) {
   double e = 0.0;
   for (int k = 0; k < StateTrig::n; ++k) {
     const double a = StateTrig::angle(x, k);
-    e = std::max({e, std::abs(t.sc[k].s - std::sin(a)), std::abs(t.sc[k].c - std::cos(a))});
+    e = std::max({e, std::abs(t.s(k) - std::sin(a)), std::abs(t.c(k) - std::cos(a))});
   }
   return e;
 }
@@ -46,6 +46,15 @@ TEST_CASE("StageTrigCache stays within 2e-15 of sin/cos over long random walks",
   CHECK(worst < 2e-15);
 }
 
+TEST_CASE("StateTrig's pair layout: each diagonal pair's angles side by side", "[state_trig]") {
+  for (int i = 0; i < 4; ++i) {
+    CHECK(StateTrig::kIndex[StateTrig::phi(i)] == StateLayout::q_L + 3 * i);
+    CHECK(StateTrig::kIndex[StateTrig::gamma(i)] == StateLayout::q_L + 3 * i + 1);
+  }
+  CHECK(StateTrig::phi(HL) == StateTrig::phi(FR) + 1);
+  CHECK(StateTrig::phi(FL) == StateTrig::phi(HR) + 1);
+}
+
 TEST_CASE("StageTrigCache's first stage is exact sin/cos after a reset of the series", "[state_trig]") {
   StageTrigCache cache;
   State x = State::Zero();
@@ -54,7 +63,7 @@ TEST_CASE("StageTrigCache's first stage is exact sin/cos after a reset of the se
   const StateTrig& t = cache.get(x);
   const StateTrig e = StateTrig::exact(x);
   for (int k = 0; k < StateTrig::n; ++k) {
-    CHECK(t.sc[k].s == e.sc[k].s);
-    CHECK(t.sc[k].c == e.sc[k].c);
+    CHECK(t.s(k) == e.s(k));
+    CHECK(t.c(k) == e.c(k));
   }
 }

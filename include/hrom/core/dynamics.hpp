@@ -43,8 +43,7 @@ template <class S>
 void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<S>& u_L,
               const ThrustVec<S>& T, StateVec<S>& xdot, DynamicsDataTpl<S>* data,
               const StateTrigTpl<S>& sc) {
-  const auto& a = sc.sc;
-  const EulerTrig<S> trig(a[0].s, a[0].c, a[1].s, a[1].c, a[2].s, a[2].c);
+  const EulerTrig<S> trig(sc.s(0), sc.c(0), sc.s(1), sc.c(1), sc.s(2), sc.c(2));
   const Mat3<S> R = trig.rotation();
   const Vec3<S> p = pos(x), v = vel(x), w = omega(x);
 
@@ -53,7 +52,8 @@ void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<
   for (int i = 0; i < kNumLegs; ++i) {
     Vec3<S> p_H;
     Mat3<S> J;
-    leg_kinematics<S>(leg(x, i)(2), a[3 + 2 * i].s, a[3 + 2 * i].c, a[4 + 2 * i].s, a[4 + 2 * i].c, p_H, J);
+    const int ph = StateTrigTpl<S>::phi(i), ga = StateTrigTpl<S>::gamma(i);
+    leg_kinematics<S>(leg(x, i)(2), sc.s(ph), sc.c(ph), sc.s(ga), sc.c(ga), p_H, J);
     const FootKinematics<S> foot = foot_kinematics<S>(model, i, p, R, v, w, p_H, J, leg_dot(x, i));
     const FootContact<S> c = ground_force(model.ground, model.terrain, foot.p_W, foot.v_W);
     if (c.in_contact) {

@@ -66,8 +66,7 @@ class FastDynamics {
   /// The same with the EDFs' wrench `edf` = thrust(T) computed once for all stages.
   void operator()(const State& x, const LegInputVec<double>& u_L, const ThrustLoad& edf, State& xdot,
                   const StateTrig& sc) const {
-    const auto& a = sc.sc;
-    const double sy = a[0].s, cy = a[0].c, sp = a[1].s, cp = a[1].c, sr = a[2].s, cr = a[2].c;
+    const double sy = sc.s(0), cy = sc.c(0), sp = sc.s(1), cp = sc.c(1), sr = sc.s(2), cr = sc.c(2);
     // R_WB = Rz Ry Rx, as EulerTrig::rotation().
     const double R00 = cy * cp, R01 = cy * sp * sr - sy * cr, R02 = cy * sp * cr + sy * sr;
     const double R10 = sy * cp, R11 = sy * sp * sr + cy * cr, R12 = sy * sp * cr - cy * sr;
@@ -84,8 +83,9 @@ class FastDynamics {
     for (int pr = 0; pr < 2; ++pr) {
       const int i0 = kPairs[pr][0], i1 = kPairs[pr][1];
       const A2 l(x(StateLayout::q_L + 3 * i0 + 2), x(StateLayout::q_L + 3 * i1 + 2));
-      const A2 sphi(a[3 + 2 * i0].s, a[3 + 2 * i1].s), cphi(a[3 + 2 * i0].c, a[3 + 2 * i1].c);
-      const A2 sgam(a[4 + 2 * i0].s, a[4 + 2 * i1].s), cgam(a[4 + 2 * i0].c, a[4 + 2 * i1].c);
+      // The pair's phi and gamma sit side by side in sc (StateTrig::phi, StateTrig::gamma).
+      const A2 sphi = sc.s.segment<2>(3 + 4 * pr), cphi = sc.c.segment<2>(3 + 4 * pr);
+      const A2 sgam = sc.s.segment<2>(5 + 4 * pr), cgam = sc.c.segment<2>(5 + 4 * pr);
       const A2 sc_ = sphi * cgam, cc_ = cphi * cgam;
       // r_B = hip + p_H, p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
       const A2 rx = hip_[pr][0] + -l * sc_, ry = hip_[pr][1] + l * sgam, rz = hip_[pr][2] + -l * cc_;

@@ -11,29 +11,38 @@
 
 namespace hrom {
 
-template <class S> struct SinCos {
-  S s, c;
-};
-
 template <class S> struct StateTrigTpl {
   static constexpr int n = 11;
-  /// Index k of the angles: 0..2 yaw, pitch, roll; 3 + 2 i phi of leg i; 4 + 2 i gamma of leg i.
-  std::array<SinCos<S>, n> sc;
+  /// s(k), c(k): sine and cosine of angle k. k = 0, 1, 2: yaw, pitch, roll; then phi and
+  /// gamma of the legs by diagonal pairs, phi(i) and gamma(i) below, so that a pair's
+  /// two legs sit side by side (the fast path loads them as one Eigen::Array2d). Entry
+  /// 11 pads the 11 angles to 6 registers of two (sin 0, cos 1).
+  Eigen::Array<S, 12, 1> s, c;
+
+  /// Index of leg i's phi and gamma: pair (FR, HL) at 3, 4 (phi) and 5, 6 (gamma), pair
+  /// (HR, FL) at 7, 8 and 9, 10.
+  static constexpr int pair_of(int i) { return (i == FR || i == HL) ? 0 : 1; }
+  static constexpr int lane_of(int i) { return (i == FR || i == HR) ? 0 : 1; }
+  static constexpr int phi(int i) { return 3 + 4 * pair_of(i) + lane_of(i); }
+  static constexpr int gamma(int i) { return 5 + 4 * pair_of(i) + lane_of(i); }
 
   /// Where angle k sits in the state vector.
   static constexpr std::array<int, n> kIndex = {
-      StateLayout::euler + 0, StateLayout::euler + 1, StateLayout::euler + 2,
-      StateLayout::q_L + 0,   StateLayout::q_L + 1,   StateLayout::q_L + 3,
-      StateLayout::q_L + 4,   StateLayout::q_L + 6,   StateLayout::q_L + 7,
-      StateLayout::q_L + 9,   StateLayout::q_L + 10};
+      StateLayout::euler + 0,          StateLayout::euler + 1,          StateLayout::euler + 2,
+      StateLayout::q_L + 3 * FR + 0,   StateLayout::q_L + 3 * HL + 0,   StateLayout::q_L + 3 * FR + 1,
+      StateLayout::q_L + 3 * HL + 1,   StateLayout::q_L + 3 * HR + 0,   StateLayout::q_L + 3 * FL + 0,
+      StateLayout::q_L + 3 * HR + 1,   StateLayout::q_L + 3 * FL + 1};
   static const S& angle(const StateVec<S>& x, int k) { return x(kIndex[k]); }
   static StateTrigTpl exact(const StateVec<S>& x) {
     using std::cos; using std::sin;
     StateTrigTpl t;
     for (int k = 0; k < n; ++k) {
       const S a = angle(x, k);
-      t.sc[k] = {sin(a), cos(a)};
+      t.s(k) = sin(a);
+      t.c(k) = cos(a);
     }
+    t.s(n) = S(0);
+    t.c(n) = S(1);
     return t;
   }
 };
@@ -68,21 +77,22 @@ class StageTrigCache {
           base_s_(k) = std::sin(a(k));
           base_c_(k) = std::cos(a(k));
         }
+        base_s_(StateTrig::n) = 0.0;
+        base_c_(StateTrig::n) = 1.0;
         steps_since_exact_ = 1;
         have_previous_ = true;
       }
       base_angle_ = a;
-      store(base_s_, base_c_);
+      out_.s = base_s_;
+      out_.c = base_c_;
       return out_;
     }
-    Angles s, c;
-    if (!rotate(a, s, c))
+    if (!rotate(a, out_.s, out_.c))
       for (int k = 0; k < StateTrig::n; ++k)
         if (!(std::abs(a(k) - base_angle_(k)) <= kMaxSeries)) {
-          s(k) = std::sin(a(k));
-          c(k) = std::cos(a(k));
+          out_.s(k) = std::sin(a(k));
+          out_.c(k) = std::cos(a(k));
         }
-    store(s, c);
     return out_;
   }
 
@@ -107,10 +117,6 @@ class StageTrigCache {
     s = s_new;  // s may be base_s_
     return !(d2.maxCoeff() > kMaxSeries * kMaxSeries);
   }
-  void store(const Angles& s, const Angles& c) {
-    for (int k = 0; k < StateTrig::n; ++k) out_.sc[k] = {s(k), c(k)};
-  }
-
   bool have_base_ = false, have_previous_ = false;
   int steps_since_exact_ = 0;
   Angles base_s_ = Angles::Zero(), base_c_ = Angles::Zero(), base_angle_ = Angles::Zero();
