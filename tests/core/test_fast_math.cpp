@@ -33,6 +33,8 @@ TEST_CASE("fast::exp is exp to 1e-15 relative on [-708, 709]", "[fast_math]") {
   double worst = 0.0;
   for (double x : samples(-708.0, 709.0, 400000, 1)) worst = std::max(worst, rel_err(fast::exp(x), expl(x)));
   for (double x : samples(-40.0, 0.0, 200000, 2)) worst = std::max(worst, rel_err(fast::exp(x), expl(x)));
+  // Both sides of the polynomial's range |x| <= 1/64.
+  for (double x : samples(-0.05, 0.05, 200000, 9)) worst = std::max(worst, rel_err(fast::exp(x), expl(x)));
   INFO("max relative error " << worst);
   CHECK(worst < kBound);
   CHECK(fast::exp(0.0) == 1.0);
@@ -53,6 +55,8 @@ TEST_CASE("fast::tanh is tanh to 1e-15 relative on all of R, odd, saturating at 
   double worst = 0.0;
   for (double x : samples(-30.0, 30.0, 400000, 5)) worst = std::max(worst, rel_err(fast::tanh(x), tanhl(x)));
   for (double x : samples(-2.0, 2.0, 200000, 6)) worst = std::max(worst, rel_err(fast::tanh(x), tanhl(x)));
+  // Both sides of the polynomial's range |x| <= 1/8.
+  for (double x : samples(-0.3, 0.3, 200000, 10)) worst = std::max(worst, rel_err(fast::tanh(x), tanhl(x)));
   INFO("max relative error " << worst);
   CHECK(worst < kBound);
   CHECK(fast::tanh(400.0) == 1.0);
@@ -64,13 +68,16 @@ TEST_CASE("fast::tanh is tanh to 1e-15 relative on all of R, odd, saturating at 
 }
 
 TEST_CASE("the two-lane exp and tanh equal the scalar ones bit for bit", "[fast_math]") {
-  const std::vector<double> a = samples(-800.0, 800.0, 20000, 7), b = samples(-3.0, 3.0, 20000, 8);
+  // Lanes on either side of the polynomials' ranges, in all four combinations.
+  const std::vector<double> a = samples(-800.0, 800.0, 20000, 7), b = samples(-0.3, 0.3, 20000, 8);
   for (size_t i = 0; i < a.size(); ++i) {
-    const Eigen::Array2d x(a[i], b[i]);
-    const Eigen::Array2d e = fast::exp(x), t = fast::tanh(x);
-    REQUIRE(e(0) == fast::exp(a[i]));
-    REQUIRE(e(1) == fast::exp(b[i]));
-    REQUIRE(t(0) == fast::tanh(a[i]));
-    REQUIRE(t(1) == fast::tanh(b[i]));
+    for (const Eigen::Array2d& x : {Eigen::Array2d(a[i], b[i]), Eigen::Array2d(b[i], a[i]),
+                                   Eigen::Array2d(b[i], 0.1 * b[i]), Eigen::Array2d(a[i], 0.5 * a[i])}) {
+      const Eigen::Array2d e = fast::exp(x), t = fast::tanh(x);
+      REQUIRE(e(0) == fast::exp(x(0)));
+      REQUIRE(e(1) == fast::exp(x(1)));
+      REQUIRE(t(0) == fast::tanh(x(0)));
+      REQUIRE(t(1) == fast::tanh(x(1)));
+    }
   }
 }

@@ -13,7 +13,8 @@
 /// - the ground's exp and tanh are the inline ones of fast_math.hpp;
 /// - the ground's torques are summed in world axes, sum (R r_i) x f_i, and turned into
 ///   body axes once, instead of R^T f_i per foot (R r_i is on the way to p_W anyway);
-/// - J q_dot is formed from the leg's products directly (J has a zero and repeats).
+/// - J q_dot is formed from the leg's products directly (J has a zero and repeats);
+/// - the legs go two at a time, one diagonal pair per Eigen::Array2d (SSE2 register).
 #include "hrom/core/ground.hpp"
 #include "hrom/core/model.hpp"
 #include "hrom/core/state.hpp"
@@ -78,8 +79,8 @@ class FastDynamics {
     // The legs two at a time, one diagonal pair (which stand and swing together) per
     // Eigen::Array2d, so each operation below serves two legs.
     using A2 = Eigen::Array2d;
-    double fx = 0.0, fy = 0.0, fz = 0.0;  // external force, world axes
-    double mx = 0.0, my = 0.0, mz = 0.0;  // its torque about the CoM, world axes
+    A2 fx2 = A2::Zero(), fy2 = A2::Zero(), fz2 = A2::Zero();  // external force, world axes, per lane
+    A2 mx2 = A2::Zero(), my2 = A2::Zero(), mz2 = A2::Zero();  // its torque about the CoM, world axes
     for (int pr = 0; pr < 2; ++pr) {
       const int i0 = kPairs[pr][0], i1 = kPairs[pr][1];
       const A2 l(x(StateLayout::q_L + 3 * i0 + 2), x(StateLayout::q_L + 3 * i1 + 2));
@@ -89,8 +90,7 @@ class FastDynamics {
       const A2 sc_ = sphi * cgam, cc_ = cphi * cgam;
       // r_B = hip + p_H, p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
       const A2 rx = hip_[pr][0] + -l * sc_, ry = hip_[pr][1] + l * sgam, rz = hip_[pr][2] + -l * cc_;
-      // R r_B, and the foot p_W = p + R r_B.
-      const A2 qx = R00 * rx + R01 * ry + R02 * rz;
+      // R r_B; the foot p_W = p + R r_B. Its y and z decide the contact.
       const A2 qy = R10 * rx + R11 * ry + R12 * rz;
       const A2 qz = R20 * rx + R21 * ry + R22 * rz;
       const A2 foot_y = py + qy;
@@ -99,29 +99,35 @@ class FastDynamics {
       for (int j = 0; j < 2; ++j)
         touch[j] = surface_ && (!beam_ || std::abs(foot_y(j)) <= half_width_) && z(j) < 0.0;
       if (!touch[0] && !touch[1]) continue;  // both feet in the air: no force, no velocity needed
-      // The feet's velocities v + R (w x r_B + J q_dot).
+      const bool both = touch[0] && touch[1];
+      const A2 qx = R00 * rx + R01 * ry + R02 * rz;
+      // The feet's velocities v + R (w x r_B + J q_dot); J q_dot from the products above.
       const A2 pd(x(StateLayout::qd_L + 3 * i0), x(StateLayout::qd_L + 3 * i1));
       const A2 gd(x(StateLayout::qd_L + 3 * i0 + 1), x(StateLayout::qd_L + 3 * i1 + 1));
       const A2 ld(x(StateLayout::qd_L + 3 * i0 + 2), x(StateLayout::qd_L + 3 * i1 + 2));
       const A2 ss_ = sphi * sgam, cs_ = cphi * sgam;
-      const A2 ux = (wy * rz - wz * ry) + ((-l * cc_) * pd + (l * ss_) * gd + -sc_ * ld);
-      const A2 uy = (wz * rx - wx * rz) + ((l * cgam) * gd + sgam * ld);
-      const A2 uz = (wx * ry - wy * rx) + ((l * sc_) * pd + (l * cs_) * gd + -cc_ * ld);
+      const A2 ux = (wy * rz - wz * ry) + (l * (ss_ * gd - cc_ * pd) - sc_ * ld);
+      const A2 uy = (wz * rx - wx * rz) + (l * (cgam * gd) + sgam * ld);
+      const A2 uz = (wx * ry - wy * rx) + (l * (sc_ * pd + cs_ * gd) - cc_ * ld);
       const A2 fvx = vx + (R00 * ux + R01 * uy + R02 * uz);
       const A2 fvy = vy + (R10 * ux + R11 * uy + R12 * uz);
       const A2 fvz = vz + (R20 * ux + R21 * uy + R22 * uz);
       // Ground: normal force (never pulling), friction on both axes; zero for a foot in the air.
       A2 u_z = -ground_.stiffness * z - ground_.damping * fvz;
-      for (int j = 0; j < 2; ++j)
-        if (!touch[j] || u_z(j) < 0.0) u_z(j) = 0.0;
+      if (!both || u_z(0) < 0.0 || u_z(1) < 0.0)
+        for (int j = 0; j < 2; ++j)
+          if (!touch[j] || u_z(j) < 0.0) u_z(j) = 0.0;
       A2 gx = ground_.friction(fvx, u_z), gy = ground_.friction(fvy, u_z);
-      for (int j = 0; j < 2; ++j)
-        if (!touch[j]) gx(j) = gy(j) = 0.0;
-      fx += gx.sum(); fy += gy.sum(); fz += u_z.sum();
-      mx += (qy * u_z - qz * gy).sum();
-      my += (qz * gx - qx * u_z).sum();
-      mz += (qx * gy - qy * gx).sum();
+      if (!both)
+        for (int j = 0; j < 2; ++j)
+          if (!touch[j]) gx(j) = gy(j) = 0.0;
+      fx2 += gx; fy2 += gy; fz2 += u_z;
+      mx2 += qy * u_z - qz * gy;
+      my2 += qz * gx - qx * u_z;
+      mz2 += qx * gy - qy * gx;
     }
+    double fx = fx2.sum(), fy = fy2.sum(), fz = fz2.sum();
+    const double mx = mx2.sum(), my = my2.sum(), mz = mz2.sum();
     // Torque into body axes, R^T m_W, plus the EDFs' torque; their force is along body z.
     const double mbx = (R00 * mx + R10 * my + R20 * mz) + edf.m_x;
     const double mby = (R01 * mx + R11 * my + R21 * mz) + edf.m_y;
