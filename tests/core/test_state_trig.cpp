@@ -37,10 +37,12 @@ TEST_CASE("StageTrigCache stays within 2e-15 of sin/cos over long random walks",
     for (int stage = 0; stage < 4; ++stage) {
       worst = std::max(worst, max_trig_error(cache.get(s), s));
       s = x;
-      for (int k = 0; k < StateTrig::n; ++k) s(StateTrig::kIndex[k]) += 4e-3 * u(rng);
+      // Offsets for the long series (up to 4e-3 rad) and, every other step, the short one (4e-4).
+      for (int k = 0; k < StateTrig::n; ++k) s(StateTrig::kIndex[k]) += (step % 2 ? 4e-3 : 4e-4) * u(rng);
     }
-    // Steps of up to 5e-3 rad, and now and then a jump past the series' range.
-    for (int k = 0; k < StateTrig::n; ++k) x(StateTrig::kIndex[k]) += (step % 997 == 0 ? 0.5 : 5e-3) * u(rng);
+    // Steps of up to 5e-3 or 4e-4 rad, and now and then a jump past the series' range.
+    const double h = step % 997 == 0 ? 0.5 : (step % 3 ? 4e-4 : 5e-3);
+    for (int k = 0; k < StateTrig::n; ++k) x(StateTrig::kIndex[k]) += h * u(rng);
   }
   INFO("max absolute error " << worst);
   CHECK(worst < 2e-15);

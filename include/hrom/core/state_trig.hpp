@@ -98,25 +98,36 @@ class StageTrigCache {
 
  private:
   using Angles = Eigen::Array<double, 12, 1>;
-  static constexpr double kMaxSeries = 1e-2;
+  static constexpr double kMaxSeries = 1e-2;    ///< largest |d| for the series
+  static constexpr double kShortSeries = 5e-4;  ///< largest |d| for the shorter one
 
   /// (s, c) = sines and cosines of the angles `a` from the base's by the series; false
   /// when some |a - base angle| is above kMaxSeries (those entries are then to be
   /// recomputed). Eigen array expressions: two angles to a register.
   bool rotate(const Angles& a, Angles& s, Angles& c) const {
-    // sin d = d - d^3/6 + d^5/120 (next term d^7/5040 <= 2e-18 for |d| <= 1e-2),
-    // cos d = 1 - d^2/2 + d^4/24 - d^6/720 (next term d^8/40320 <= 3e-21), Horner form.
     constexpr double s3 = 1.0 / 6, s5 = 1.0 / 120;
     constexpr double c2 = 0.5, c4 = 1.0 / 24, c6 = 1.0 / 720;
     const Angles d = a - base_angle_;
     const Angles d2 = d * d;
-    const Angles sd = d * (1.0 - d2 * (s3 - d2 * s5));
-    const Angles cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * c6));
+    const double d2_max = d2.maxCoeff();
+    Angles sd, cd;
+    if (d2_max <= kShortSeries * kShortSeries) {
+      // |d| <= 5e-4, the common case: sin d = d - d^3/6 (next term d^5/120 <= 3e-19),
+      // cos d = 1 - d^2/2 + d^4/24 (next term d^6/720 <= 3e-23).
+      sd = d * (1.0 - d2 * s3);
+      cd = 1.0 - d2 * (c2 - d2 * c4);
+    } else {
+      // |d| <= 1e-2: sin d = d - d^3/6 + d^5/120 (next term d^7/5040 <= 2e-18),
+      // cos d = 1 - d^2/2 + d^4/24 - d^6/720 (next term d^8/40320 <= 3e-21).
+      sd = d * (1.0 - d2 * (s3 - d2 * s5));
+      cd = 1.0 - d2 * (c2 - d2 * (c4 - d2 * c6));
+    }
     const Angles s_new = base_s_ * cd + base_c_ * sd;
     c = base_c_ * cd - base_s_ * sd;
     s = s_new;  // s may be base_s_
-    return !(d2.maxCoeff() > kMaxSeries * kMaxSeries);
+    return !(d2_max > kMaxSeries * kMaxSeries);
   }
+
   bool have_base_ = false, have_previous_ = false;
   int steps_since_exact_ = 0;
   Angles base_s_ = Angles::Zero(), base_c_ = Angles::Zero(), base_angle_ = Angles::Zero();
