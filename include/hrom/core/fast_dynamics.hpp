@@ -95,11 +95,14 @@ class FastDynamics {
       const A2 qz = R20 * rx + R21 * ry + R22 * rz;
       const A2 foot_y = py + qy;
       const A2 z = (pz + qz) - height_;
-      bool touch[2];
-      for (int j = 0; j < 2; ++j)
-        touch[j] = surface_ && (!beam_ || std::abs(foot_y(j)) <= half_width_) && z(j) < 0.0;
-      if (!touch[0] && !touch[1]) continue;  // both feet in the air: no force, no velocity needed
-      const bool both = touch[0] && touch[1];
+      // Contact as bits (lane j in bit j), without a branch per foot: below the surface
+      // height, and on the beam for a beam (Terrain::has_surface), never for `none`.
+      int contact = int(z(0) < 0.0) | int(z(1) < 0.0) << 1;
+      if (beam_) contact &= int(std::abs(foot_y(0)) <= half_width_) | int(std::abs(foot_y(1)) <= half_width_) << 1;
+      if (!surface_) contact = 0;
+      if (contact == 0) continue;  // both feet in the air: no force, no velocity needed
+      const bool touch[2] = {(contact & 1) != 0, (contact & 2) != 0};
+      const bool both = contact == 3;
       const A2 qx = R00 * rx + R01 * ry + R02 * rz;
       // The feet's velocities v + R (w x r_B + J q_dot); J q_dot from the products above.
       const A2 pd(x(StateLayout::qd_L + 3 * i0), x(StateLayout::qd_L + 3 * i1));
