@@ -23,12 +23,13 @@ long steps_per_period(double rate_hz, double dt) {
 
 /// Why the state counts as fallen, or FallReason::none.
 FallReason check_fall(const Config& cfg, const State& x, std::string& msg) {
-  // (x * 0).sum() is 0 exactly when every entry is finite: as x.allFinite(), vectorized.
-  if ((x.array() * 0.0).sum() == 0.0 && std::abs(x(4)) < kSingularPitch && x(2) - cfg.model.terrain.height >= cfg.fall.min_height &&
+  // (x * 0).sum() is 0 exactly when every entry is finite: x.allFinite(), vectorized.
+  const bool finite = (x.array() * 0.0).sum() == 0.0;
+  if (finite && std::abs(x(4)) < kSingularPitch && x(2) - cfg.model.terrain.height >= cfg.fall.min_height &&
       std::abs(x(5)) <= cfg.fall.max_roll && std::abs(x(4)) <= cfg.fall.max_pitch)
     return FallReason::none;  // the common case, without building any message
   std::ostringstream os;
-  if (!x.allFinite()) {
+  if (!finite) {
     msg = "the state is not finite (NaN or Inf)";
     return FallReason::not_finite;
   }

@@ -3,8 +3,9 @@
 /// loop (hrom-walk makes four of these per RK4 step, 140 000 per default walk). The
 /// generic dynamics<S>() in dynamics.hpp stays the reference and the only path for
 /// AD scalars; this one computes the same equations with the same terms and differs
-/// from it by round-off only (test_fast_dynamics.cpp checks 1e-12 relative). Why it
-/// is faster:
+/// from it by round-off only: test_fast_dynamics.cpp checks it against the reference's
+/// own spread under one-ulp changes of x (about 1e-12 relative, from the stiff friction)
+/// and 1e-11 relative. Why it is faster:
 /// - the model's constants are copied once into plain scalars (reciprocals of the
 ///   mass, v_s and eps; the beam's half width; the EDFs' wrench rows), and the EDFs'
 ///   wrench can be given once for all stages of a step (ThrustLoad);
@@ -14,7 +15,9 @@
 /// - the ground's torques are summed in world axes, sum (R r_i) x f_i, and turned into
 ///   body axes once, instead of R^T f_i per foot (R r_i is on the way to p_W anyway);
 /// - J q_dot is formed from the leg's products directly (J has a zero and repeats);
-/// - the legs go two at a time, one diagonal pair per Eigen::Array2d (SSE2 register).
+/// - the legs go two at a time, one diagonal pair per Eigen::Array2d (SSE2 register);
+///   a pair with both feet in the air, half the pairs in a swing, stops after the
+///   feet's heights.
 #include "hrom/core/ground.hpp"
 #include "hrom/core/model.hpp"
 #include "hrom/core/state.hpp"

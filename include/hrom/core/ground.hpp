@@ -83,7 +83,7 @@ struct GroundFast {
 
   /// friction_force(g, v, u_z) [N] for sliding velocity v [m/s] and normal force u_z [N]:
   /// the same formula with fast::exp / fast::tanh and the reciprocals, so it equals
-  /// friction_force to round-off (relative 1e-15 of each term; test_ground.cpp).
+  /// friction_force to round-off (1e-14 relative; test_fast_dynamics.cpp).
   double friction(double v, double u_z) const {
     const double r = v * inv_stribeck_velocity;
     const double s = mu_coulomb - mu_drop * fast::exp(-(r * r));

@@ -1,9 +1,10 @@
 #pragma once
 /// The sines and cosines of a state's 11 angles (yaw, pitch, roll, and phi, gamma of
-/// each leg): most of the cost of one dynamics evaluation. `StateTrig::exact(x)`
-/// computes them; `StageTrigCache` serves the RK4 stages, whose states differ by
-/// small angles, with the angle-addition formulas and a short series for the small
-/// differences (exact to round-off; a difference above 1e-2 rad falls back to sin/cos).
+/// each leg): as libm calls, a large part of the cost of one dynamics evaluation.
+/// `StateTrig::exact(x)` computes them; `StageTrigCache` serves the RK4 stages and
+/// steps, whose states differ by small angles, with the angle-addition formulas and a
+/// short series for the small differences (exact to round-off; a difference above
+/// 1e-2 rad falls back to sin/cos).
 #include <array>
 #include <cmath>
 
