@@ -8,9 +8,11 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/io/config.hpp"
 #include "hrom/io/output.hpp"
@@ -24,6 +26,7 @@ constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;   // could not finish: I/O error, internal error
 constexpr int kExitBadInput = 2;  // bad arguments or config; nothing was written
 constexpr int kExitFell = 3;      // the robot fell; the CSV holds the walk up to the fall
+constexpr int kExitOptimizer = 4; // the optimal controller's plan did not converge; nothing was written
 
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -56,10 +59,35 @@ class Progress {
   std::chrono::steady_clock::time_point start_, last_;
 };
 
-std::unique_ptr<hrom::ThrustController> make_controller(const std::string& name, const hrom::Config& cfg) {
-  if (name == "none") return std::make_unique<hrom::NoThrust>();
-  if (name == "pd") return std::make_unique<hrom::PdThrust>(cfg.model, cfg.pd);
-  throw BadInput("--controller: '" + name + "' is not one of none, pd");
+/// The controller named by --controller. `optimal` solves its plan here (this can take
+/// a while; the walk config it returns is the plan's, with the gait stretched to t_f).
+struct ControllerChoice {
+  std::unique_ptr<hrom::ThrustController> controller;
+  hrom::OptimalThrust* optimal = nullptr;
+  hrom::MpcThrust* mpc = nullptr;
+};
+
+void check_controller_name(const std::string& name) {
+  for (const char* known : {"none", "pd", "optimal", "mpc"})
+    if (name == known) return;
+  throw BadInput("--controller: '" + name + "' is not one of none, pd, optimal, mpc");
+}
+
+ControllerChoice make_controller(const std::string& name, const hrom::Config& cfg) {
+  ControllerChoice c;
+  if (name == "none") c.controller = std::make_unique<hrom::NoThrust>();
+  if (name == "pd") c.controller = std::make_unique<hrom::PdThrust>(cfg.model, cfg.pd);
+  if (name == "optimal") {
+    auto opt = std::make_unique<hrom::OptimalThrust>(cfg, cfg.ocp);
+    c.optimal = opt.get();
+    c.controller = std::move(opt);
+  }
+  if (name == "mpc") {
+    auto mpc = std::make_unique<hrom::MpcThrust>(cfg, cfg.ocp, cfg.mpc);
+    c.mpc = mpc.get();
+    c.controller = std::move(mpc);
+  }
+  return c;
 }
 
 }  // namespace
@@ -67,7 +95,7 @@ std::unique_ptr<hrom::ThrustController> make_controller(const std::string& name,
 int main(int argc, char** argv) {
   CLI::App app{"hrom-walk: thrust-assisted trot of the Husky Carbon reduced-order model on a narrow path.\n"
                "Writes the walk as CSV (SI units, radians) and, with --summary, one JSON line of metrics."};
-  std::string config_path, controller_name = "pd", output = "walk.csv";
+  std::string config_path, controller_name = "pd", output = "walk.csv", plan_path, solves_path;
   std::vector<std::string> sets;
   double duration = 3.5, rate = 200.0;
   bool summary = false, quiet = false;
@@ -75,7 +103,13 @@ int main(int argc, char** argv) {
   app.add_option("--set", sets, "Override any config key, KEY=VALUE (repeatable), e.g. --set terrain.width=0.05")
       ->type_size(1)
       ->allow_extra_args(false);
-  app.add_option("--controller", controller_name, "Thrust controller: none | pd")->capture_default_str();
+  app.add_option("--controller", controller_name,
+                 "Thrust controller: none | pd | optimal (one plan for the whole walk) | mpc (receding horizon)")
+      ->capture_default_str();
+  app.add_option("--plan", plan_path,
+                 "optimal/mpc: write the plan(s) as CSV (knot times, body states, wrench, EDF forces, t_f)");
+  app.add_option("--solves", solves_path, "optimal/mpc: write one CSV row per Ipopt solve (time, status, "
+                                          "iterations, wall time)");
   app.add_option("--duration", duration, "Walk duration [s] (default: the config's sim.duration, 3.5)");
   app.add_option("--output,-o", output, "CSV file, '-' for stdout")->capture_default_str();
   app.add_option("--rate", rate, "CSV rows per second [Hz] (default: the config's sim.output_rate, 200)");
@@ -92,7 +126,7 @@ int main(int argc, char** argv) {
   }
 
   hrom::Config cfg;
-  std::unique_ptr<hrom::ThrustController> controller;
+  ControllerChoice choice;
   std::string duration_set, rate_set;  // the overrides --duration and --rate became
   try {
     if (config_path.empty()) config_path = hrom::default_config_path();
@@ -109,9 +143,17 @@ int main(int argc, char** argv) {
     }
     overrides.insert(overrides.end(), sets.begin(), sets.end());
     cfg = hrom::load_config(config_path, overrides);
-    controller = make_controller(controller_name, cfg);
+    check_controller_name(controller_name);
+    if ((!plan_path.empty() || !solves_path.empty()) && controller_name != "optimal" && controller_name != "mpc")
+      throw BadInput(std::string(plan_path.empty() ? "--solves" : "--plan") + " needs --controller optimal or mpc (got '" +
+                     controller_name + "')");
     (void)hrom::make_gait(cfg);  // reachability of the whole gait, before anything is written
     hrom::AtomicFile::check_writable(output);
+    for (const std::string* p : {&plan_path, &solves_path})
+      if (!p->empty()) {
+        if (*p == "-" && output == "-") throw BadInput("--plan/--solves and --output cannot all be stdout ('-')");
+        hrom::AtomicFile::check_writable(*p);
+      }
   } catch (const hrom::ConfigError& e) {
     std::string msg = e.what();
     for (const auto& [set, option] : {std::pair{duration_set, std::string("--duration")}, std::pair{rate_set, std::string("--rate")}})
@@ -125,6 +167,21 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  // The optimal controller's plan is solved before anything is written: a plan that does
+  // not converge is an error of its own (exit 4), with no output files.
+  const bool show_progress = !quiet && isatty(STDERR_FILENO);
+  try {
+    if (show_progress && controller_name == "optimal")
+      std::fputs("hrom-walk: solving the optimal plan of the whole walk...\n", stderr);
+    choice = make_controller(controller_name, cfg);
+  } catch (const std::exception& e) {
+    std::cerr << "hrom-walk: error: " << e.what() << "\n";
+    return controller_name == "optimal" ? kExitOptimizer : kExitFailure;
+  }
+  hrom::ThrustController& controller = *choice.controller;
+  const hrom::Config& walk_cfg = choice.optimal ? choice.optimal->walk_config() : cfg;
+  if (choice.mpc) choice.mpc->keep_plans = !plan_path.empty();
+
   try {
     hrom::AtomicFile csv(output);
     std::ostream& os = csv.stream();
@@ -132,25 +189,57 @@ int main(int argc, char** argv) {
     os << fmt.header(hrom::walk_csv_columns()) << '\n';
     std::vector<double> values;
     std::string line;
-    Progress progress(cfg.sim.duration, !quiet && isatty(STDERR_FILENO));
-    const hrom::WalkResult r = hrom::run_walk(cfg, *controller, [&](const hrom::WalkSample& s) {
+    Progress progress(walk_cfg.sim.duration, show_progress);
+    if (choice.mpc)
+      choice.mpc->on_solve = [&](const hrom::SolveRecord& r) { progress.update(r.t); };
+    const hrom::WalkResult r = hrom::run_walk(walk_cfg, controller, [&](const hrom::WalkSample& s) {
       hrom::walk_csv_values(s, values);
       fmt.row(line, values.data(), values.size());
       os << line << '\n';
       progress.update(s.t);
     });
     progress.finish();
+    std::optional<hrom::OptimizerReport> report;
+    if (choice.optimal) report = choice.optimal->report();
+    if (choice.mpc) report = choice.mpc->report();
+    // The side files first, then the walk CSV: each is complete or not there at all.
+    std::unique_ptr<hrom::AtomicFile> plan_file, solves_file;
+    if (!plan_path.empty()) {
+      plan_file = std::make_unique<hrom::AtomicFile>(plan_path);
+      plan_file->stream() << fmt.header(hrom::plan_csv_columns()) << '\n';
+      if (choice.optimal)
+        hrom::write_plan_rows(plan_file->stream(), fmt, 0, choice.optimal->plan(), choice.optimal->plan_forces());
+      if (choice.mpc)
+        for (std::size_t k = 0; k < choice.mpc->plans().size(); ++k)
+          hrom::write_plan_rows(plan_file->stream(), fmt, static_cast<int>(k), choice.mpc->plans()[k],
+                                choice.mpc->plan_forces(choice.mpc->plans()[k]));
+    }
+    if (!solves_path.empty()) {
+      solves_file = std::make_unique<hrom::AtomicFile>(solves_path);
+      solves_file->stream() << fmt.header(hrom::solves_csv_columns()) << '\n';
+      hrom::write_solve_rows(solves_file->stream(), fmt,
+                             choice.optimal ? choice.optimal->solves() : choice.mpc->solves());
+    }
+    if (plan_file) plan_file->commit();
+    if (solves_file) solves_file->commit();
     csv.commit();
-    if (summary) (output == "-" ? std::cerr : std::cout) << hrom::walk_summary(r, controller->name()).str() << std::endl;
+    if (summary)
+      (output == "-" ? std::cerr : std::cout)
+          << hrom::walk_summary(r, controller.name(), report ? &*report : nullptr).str() << std::endl;
     if (r.fell) {
       std::cerr << "hrom-walk: fell at t = " << r.fall_time_s << " s: " << r.fall_message << " (CSV up to the fall in "
                 << output << ")\n";
       return kExitFell;
     }
-    if (!quiet)
-      std::cerr << "hrom-walk: " << controller->name() << ": walked " << r.distance_m << " m in " << r.duration_s
+    if (!quiet) {
+      std::cerr << "hrom-walk: " << controller.name() << ": walked " << r.distance_m << " m in " << r.duration_s
                 << " s, max |roll| " << r.max_abs_roll_deg << " deg, peak EDF force " << r.thrust_max_N << " N, "
                 << r.realtime_factor << "x real time" << (output == "-" ? "" : ", wrote " + output) << "\n";
+      if (report)
+        std::cerr << "hrom-walk: " << report->solve_count << " Ipopt solve(s), " << report->ipopt_status
+                  << ", median " << report->solve_ms_median << " ms, max " << report->solve_ms_max << " ms, "
+                  << report->fallback_count << " fallback(s) to PD\n";
+    }
     return kExitOk;
   } catch (const std::exception& e) {
     std::cerr << "hrom-walk: error: " << e.what() << "\n";

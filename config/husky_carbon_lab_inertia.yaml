@@ -83,3 +83,32 @@ fall:
   min_height: 0.25                # m, CoM above the surface below which the walk has fallen
   max_roll: 0.7854                # rad (45 deg)
   max_pitch: 0.7854               # rad (45 deg)
+
+ocp:
+  # The optimal thrust problem (NOTES 7, 11, 12): J = sum over knots of e'Q e + w'Q_rate w + u'R u,
+  # plus speed_weight (average forward speed - gait.velocity)^2; u = EDF wrench (f_z, m_x, m_y, m_z).
+  Q_attitude: [20000.0, 20000.0, 2000.0]   # 1/rad^2, roll, pitch, yaw (diagonal, or a 3x3 list) [est]
+  Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2, body rates [est]
+  R_wrench: [0.001, 1.0, 1.0, 1.0]         # 1/N^2 and 1/(N m)^2 (diagonal, or a 4x4 list) [est]
+  speed_weight: 100.0             # s^2/m^2 [est]
+  force_margin: 0.5               # N, headroom the plan leaves for the feedback on each EDF [est]
+  intervals: 175                  # offline plan: collocation intervals over the walk (20 ms) [est]
+  tf_min_ratio: 0.9               # shortest walk the plan may pick, x sim.duration [est]
+  tf_max_ratio: 1.1               # longest, x sim.duration [est]
+  smoothing:                      # the optimizer's smooth ground (the simulator keeps its own) [est]
+    penetration: 5.0e-4           # m, softplus width of the penetration
+    force: 0.5                    # N, softplus width of max(0, normal force)
+    edge: 2.0e-3                  # m, sigmoid width of the beam's edge
+    friction: 0.05                # m/s, eps of the friction's tanh(v/eps)
+  hessian: exact                  # exact | gauss_newton | limited_memory
+  max_iterations: 300
+  tolerance: 1.0e-6               # Ipopt tol
+
+mpc:
+  horizon: 0.5                    # s [issue]
+  intervals: 25                   # [issue]
+  period: 0.02                    # s, re-solve period [issue]
+  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see README]
+  max_iterations: 50
+  tolerance: 1.0e-2               # Ipopt tol per solve [measured: see README]
+  max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD

@@ -2,6 +2,7 @@
 target_sources(hrom PRIVATE
   config.cpp
   config_schema.cpp
+  config_schema_ocp.cpp
   config_value.cpp
   config_rules.cpp
   key_suggestion.cpp

@@ -97,6 +97,24 @@ std::optional<RuleViolation> duration_rule(const Config& c) {
                         {"sim.dt", "<= sim.duration = " + num(T) + " s (at least one RK4 step)"}}};
 }
 
+/// The optimal controllers' bounds and periods.
+std::optional<RuleViolation> ocp_rule(const Config& c) {
+  const ThrustOcpOptions& o = c.ocp;
+  if (!(o.tf_min_ratio <= o.tf_max_ratio))
+    return RuleViolation{{{"ocp.tf_min_ratio", "<= ocp.tf_max_ratio = " + num(o.tf_max_ratio)},
+                          {"ocp.tf_max_ratio", ">= ocp.tf_min_ratio = " + num(o.tf_min_ratio)}}};
+  const double max_force = c.model.thrusters.max_force;
+  if (!(2.0 * o.force_margin < max_force))
+    return RuleViolation{{{"ocp.force_margin", "< thrusters.max_force / 2 = " + num(0.5 * max_force) + " N"},
+                          {"thrusters.max_force", "> 2 ocp.force_margin = " + num(2.0 * o.force_margin) + " N"}}};
+  const double control_period = 1.0 / c.sim.control_rate;
+  if (c.mpc.period < control_period * (1.0 - 1e-9))
+    return RuleViolation{{{"mpc.period", ">= 1 / sim.control_rate = " + limit(control_period) +
+                                             " s (a solve starts at a control period)"},
+                          {"sim.control_rate", ">= 1 / mpc.period = " + limit(1.0 / c.mpc.period) + " Hz"}}};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
@@ -124,6 +142,7 @@ std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
   if (auto v = duration_rule(c)) return v;
   if (auto v = rate_rule("sim.control_rate", c.sim.control_rate, c.sim.dt, "the controller runs")) return v;
   if (auto v = rate_rule("sim.output_rate", c.sim.output_rate, c.sim.dt, "a row is written")) return v;
+  if (auto v = ocp_rule(c)) return v;
   return std::nullopt;
 }
 

@@ -174,7 +174,7 @@ namespace {
 
 /// The section tables, in the order their keys are listed (add ocp/mpc here).
 using SectionTable = void (*)(std::vector<KeySpec>&);
-constexpr SectionTable kSectionTables[] = {append_model_keys, append_walk_keys};
+constexpr SectionTable kSectionTables[] = {append_model_keys, append_walk_keys, append_ocp_keys};
 
 Schema build_schema() {
   Schema s;
@@ -204,6 +204,7 @@ Schema build_schema() {
 }  // namespace
 
 bool Range::contains(double v) const {
+  if (integer && v != std::floor(v)) return false;
   if (lo_open ? !(v > lo) : !(v >= lo)) return false;
   if (hi_open ? !(v < hi) : !(v <= hi)) return false;
   return true;

@@ -24,6 +24,7 @@ enum class Kind {
   vec3,          ///< list of 3 numbers
   vec3x4,        ///< list of 4 lists of 3 numbers (per leg / per EDF, FR HR FL HL)
   inertia,       ///< 3 diagonal values or a 3x3 list; symmetric positive definite
+  spd4,          ///< 4 diagonal values or a 4x4 list; symmetric positive definite
   list7,         ///< list of 7 numbers (Bezier control points)
   spin4,         ///< list of 4 numbers, each +1 or -1
   choice,        ///< one string out of KeySpec::choices
@@ -43,6 +44,7 @@ struct Range {
   bool lo_open = false;
   bool hi_open = false;
   std::string hi_name;  ///< how to say `hi` in messages when it has a name ("pi/2")
+  bool integer = false;  ///< whole numbers only (counts)
 
   bool contains(double v) const;
   /// "> 0", ">= 0", "in (0, pi/2 = 1.5707963267948966]" ...
@@ -77,6 +79,7 @@ const Schema& schema();
 /// Section tables; each appends its rows in the order the docs list them.
 void append_model_keys(std::vector<KeySpec>& out);   // body, legs, ground, terrain, thrusters
 void append_walk_keys(std::vector<KeySpec>& out);    // init, gait, joints, pd, sim, fall
+void append_ocp_keys(std::vector<KeySpec>& out);     // ocp, mpc
 
 // ---- row builders: `field` is a generic lambda `[](auto& c) -> auto& { return c.x; }`,
 // so one accessor serves both the setter and the getter.

@@ -43,6 +43,7 @@ std::string shape_phrase(const KeySpec& spec) {
     case Kind::spin4: return "a list of 4 numbers, each +1 or -1";
     case Kind::vec3x4: return "a list of 4 lists of 3 numbers (FR, HR, FL, HL)";
     case Kind::inertia: return "a list of 3 diagonal values or a 3x3 list of numbers";
+    case Kind::spd4: return "a list of 4 diagonal values or a 4x4 list of numbers";
     case Kind::choice: {
       std::string s = "one of ";
       for (std::size_t i = 0; i < spec.choices.size(); ++i) s += (i ? ", " : "") + spec.choices[i];
@@ -79,6 +80,7 @@ std::string element_name(const KeySpec& spec, std::size_t i) {
     case Kind::choice: return "";
     case Kind::vec3x4: return "[" + std::to_string(i / 3) + "][" + std::to_string(i % 3) + "]";
     case Kind::inertia: return "[" + std::to_string(i / 3) + "][" + std::to_string(i % 3) + "]";
+    case Kind::spd4: return "[" + std::to_string(i / 4) + "][" + std::to_string(i % 4) + "]";
     default: return "[" + std::to_string(i) + "]";
   }
 }
@@ -99,6 +101,11 @@ ConfigError value_error(const std::string& source, const std::string& key, const
 }
 
 std::string Range::describe() const {
+  if (integer) {
+    Range r = *this;
+    r.integer = false;
+    return "an integer " + r.describe();
+  }
   const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
   const std::string hi_text = hi_name.empty() ? format_double(hi) : hi_name + " = " + format_double(hi);
   if (has_lo && has_hi)
@@ -149,16 +156,20 @@ Value parse_value(const KeySpec& spec, const YAML::Node& node, const std::string
       for (std::size_t i = 0; i < 4; ++i)
         read_list(spec, node[i], 3, "[" + std::to_string(i) + "]", source, "a list of 3 numbers", v.numbers);
       break;
-    case Kind::inertia: {
-      if (!node.IsSequence() || node.size() != 3)
+    case Kind::inertia:
+    case Kind::spd4: {
+      const std::size_t n = spec.kind == Kind::inertia ? 3 : 4;
+      if (!node.IsSequence() || node.size() != n)
         throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
-      if (node[0].IsSequence()) {  // 3x3
-        for (std::size_t i = 0; i < 3; ++i)
-          read_list(spec, node[i], 3, "[" + std::to_string(i) + "]", source, "a list of 3 numbers (a row)", v.numbers);
+      if (node[0].IsSequence()) {  // n x n
+        for (std::size_t i = 0; i < n; ++i)
+          read_list(spec, node[i], n, "[" + std::to_string(i) + "]", source,
+                    "a list of " + std::to_string(n) + " numbers (a row)", v.numbers);
       } else {  // diagonal
         std::vector<double> d;
-        read_list(spec, node, 3, "", source, shape, d);
-        v.numbers = {d[0], 0.0, 0.0, 0.0, d[1], 0.0, 0.0, 0.0, d[2]};
+        read_list(spec, node, n, "", source, shape, d);
+        v.numbers.assign(n * n, 0.0);
+        for (std::size_t i = 0; i < n; ++i) v.numbers[i * n + i] = d[i];
       }
       break;
     }
@@ -187,25 +198,27 @@ std::optional<Problem> check_value(const KeySpec& spec, const Value& value) {
       for (std::size_t i = 0; i < x.size(); ++i)
         if (x[i] != 1.0 && x[i] != -1.0) return Problem{at(i), "+1 or -1"};
       break;
-    case Kind::inertia: {
-      Mat3<double> I;
-      for (int r = 0; r < 3; ++r)
-        for (int c = 0; c < 3; ++c) I(r, c) = x.at(static_cast<std::size_t>(3 * r + c));
-      for (std::size_t d : {0u, 4u, 8u})
-        if (!(x[d] > 0.0)) return Problem{at(d), "> 0 (a diagonal entry)"};
+    case Kind::inertia:
+    case Kind::spd4: {
+      const int n = spec.kind == Kind::inertia ? 3 : 4;
+      Eigen::MatrixXd I(n, n);
+      for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) I(r, c) = x.at(static_cast<std::size_t>(n * r + c));
+      for (int d = 0; d < n; ++d)
+        if (!(I(d, d) > 0.0)) return Problem{at(static_cast<std::size_t>(d * (n + 1))), "> 0 (a diagonal entry)"};
       const double scale = I.cwiseAbs().maxCoeff();
-      for (int r = 0; r < 3; ++r)
-        for (int c = r + 1; c < 3; ++c)
+      for (int r = 0; r < n; ++r)
+        for (int c = r + 1; c < n; ++c)
           if (std::abs(I(r, c) - I(c, r)) > 1e-12 * scale)
             return Problem{format_value(spec, value),
                            "symmetric (entry [" + std::to_string(r) + "][" + std::to_string(c) + "] = " +
                                format_double(I(r, c)) + " but [" + std::to_string(c) + "][" + std::to_string(r) +
                                "] = " + format_double(I(c, r)) + ")"};
-      const Eigen::SelfAdjointEigenSolver<Mat3<double>> eig(I, Eigen::EigenvaluesOnly);
-      const Vec3<double> ev = eig.eigenvalues();
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(I, Eigen::EigenvaluesOnly);
+      const Eigen::VectorXd ev = eig.eigenvalues();
       if (!(ev.minCoeff() > 0.0))
         return Problem{format_value(spec, value),
-                       "positive definite (its eigenvalues are " + join_numbers(ev.data(), 3) + ")"};
+                       "positive definite (its eigenvalues are " + join_numbers(ev.data(), static_cast<std::size_t>(n)) + ")"};
       break;
     }
     case Kind::choice: {
@@ -230,14 +243,19 @@ std::string format_value(const KeySpec& spec, const Value& value) {
       for (std::size_t i = 0; i < 4; ++i) s += (i ? ", " : "") + join_numbers(x.data() + 3 * i, 3);
       return s + "]";
     }
-    case Kind::inertia: {
-      const bool diagonal = x[1] == 0 && x[2] == 0 && x[3] == 0 && x[5] == 0 && x[6] == 0 && x[7] == 0;
+    case Kind::inertia:
+    case Kind::spd4: {
+      const std::size_t n = spec.kind == Kind::inertia ? 3 : 4;
+      bool diagonal = true;
+      for (std::size_t r = 0; r < n; ++r)
+        for (std::size_t c = 0; c < n; ++c) diagonal = diagonal && (r == c || x[r * n + c] == 0.0);
       if (diagonal) {
-        const double d[3] = {x[0], x[4], x[8]};
-        return join_numbers(d, 3);
+        std::vector<double> d;
+        for (std::size_t i = 0; i < n; ++i) d.push_back(x[i * n + i]);
+        return join_numbers(d.data(), n);
       }
       std::string s = "[";
-      for (std::size_t i = 0; i < 3; ++i) s += (i ? ", " : "") + join_numbers(x.data() + 3 * i, 3);
+      for (std::size_t i = 0; i < n; ++i) s += (i ? ", " : "") + join_numbers(x.data() + n * i, n);
       return s + "]";
     }
     default: return join_numbers(x.data(), x.size());

@@ -39,7 +39,7 @@ void walk_csv_values(const WalkSample& s, std::vector<double>& out) {
   for (int i = 0; i < 6; ++i) out.push_back(s.data.thrust_wrench_B(i));
 }
 
-JsonLine walk_summary(const WalkResult& r, const std::string& controller) {
+JsonLine walk_summary(const WalkResult& r, const std::string& controller, const OptimizerReport* opt) {
   JsonLine j;
   j.add("controller", controller)
       .add("duration_s", r.duration_s)
@@ -60,7 +60,67 @@ JsonLine walk_summary(const WalkResult& r, const std::string& controller) {
     j.add_null("fall_time_s").add_null("fall_reason");
   }
   j.add("wall_time_s", r.wall_time_s).add("realtime_factor", r.realtime_factor).add("steps", r.steps);
+  if (opt) {
+    j.add("ipopt_status", opt->ipopt_status)
+        .add("ipopt_iterations", opt->ipopt_iterations)
+        .add("t_f", opt->t_f)
+        .add("solve_count", opt->solve_count)
+        .add("solve_ms_median", opt->solve_ms_median)
+        .add("solve_ms_p95", opt->solve_ms_p95)
+        .add("solve_ms_max", opt->solve_ms_max)
+        .add("fallback_count", opt->fallback_count)
+        .add("plan_tracking_error_deg", opt->plan_tracking_error_deg)
+        .add("plan_tracking_rms_deg", opt->plan_tracking_rms_deg);
+  } else {
+    for (const char* k : {"ipopt_status", "ipopt_iterations", "t_f", "solve_count", "solve_ms_median", "solve_ms_p95",
+                          "solve_ms_max", "fallback_count", "plan_tracking_error_deg", "plan_tracking_rms_deg"})
+      j.add_null(k);
+  }
   return j;
+}
+
+const std::vector<std::string>& plan_csv_columns() {
+  static const std::vector<std::string> cols = {
+      "solve",   "knot",    "t",       "base_x",    "base_y",    "base_z",    "yaw",       "pitch",
+      "roll",    "base_vx", "base_vy", "base_vz",   "omega_x",   "omega_y",   "omega_z",   "sigma",
+      "wrench_fz", "wrench_mx", "wrench_my", "wrench_mz", "thrust_FR", "thrust_HR", "thrust_FL", "thrust_HL",
+      "t_f"};
+  return cols;
+}
+
+void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const collocation::Solution& plan,
+                     const Eigen::MatrixXd& forces) {
+  std::vector<double> v;
+  std::string line;
+  for (int j = 0; j <= plan.num_intervals(); ++j) {
+    v.clear();
+    v.push_back(solve);
+    v.push_back(j);
+    v.push_back(plan.times(j));
+    for (int i = 0; i < 13; ++i) v.push_back(plan.states(i, j));
+    for (int i = 0; i < 4; ++i) v.push_back(plan.controls(i, j));
+    for (int i = 0; i < 4; ++i) v.push_back(forces(i, j));
+    v.push_back(plan.final_time);
+    fmt.row(line, v.data(), v.size());
+    os << line << '\n';
+  }
+}
+
+const std::vector<std::string>& solves_csv_columns() {
+  static const std::vector<std::string> cols = {"t", "status", "iterations", "wall_ms", "cost", "success"};
+  return cols;
+}
+
+void write_solve_rows(std::ostream& os, const CsvFormatter& fmt, const std::vector<SolveRecord>& solves) {
+  std::string line;
+  for (const SolveRecord& s : solves) {
+    const double head[1] = {s.t};
+    fmt.row(line, head, 1);
+    os << line << ',' << s.status << ',' << s.iterations << ',';
+    const double tail[2] = {s.wall_ms, s.cost};
+    fmt.row(line, tail, 2);
+    os << line << ',' << (s.success ? 1 : 0) << '\n';
+  }
 }
 
 }  // namespace hrom

@@ -8,6 +8,7 @@
 /// `fun` is a generic callable `fun(const Matrix<S,NZ,1>& z, Matrix<S,NO,1>& out)`
 /// for every scalar S; `out` arrives sized (no) and zeroed.
 #include <Eigen/Core>
+#include <vector>
 
 #include "hrom/math/autodiff.hpp"
 
@@ -75,6 +76,58 @@ void point_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& 
     for (Eigen::Index i = 0; i < nz; ++i) {
       const auto& second = out(k).derivatives()(i).derivatives();
       if (second.size() == nz) hessian.row(i) += w(k) * second.transpose();
+    }
+  }
+  hessian = 0.5 * (hessian + hessian.transpose()).eval();
+}
+
+/// The same Hessian when fun depends on the entries `inputs` of z only (the others are
+/// held constant): second-order AD in inputs.size() directions instead of nz, so the
+/// cost per operation drops by (nz + 1)^2 / (n_inputs + 1)^2. Entries outside the
+/// inputs' rows and columns are zero. Falls back to the full Hessian when there are
+/// more inputs than kMaxFixedSecondOrderDirections.
+template <int NO, int NZ, class Fun>
+void point_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+                                   const Eigen::Matrix<double, NO, 1>& w, const std::vector<int>& inputs,
+                                   Eigen::Matrix<double, NZ, NZ>& hessian) {
+  constexpr int kMax = kMaxFixedSecondOrderDirections;
+  const Eigen::Index nz = z.size();
+  const Eigen::Index nd = static_cast<Eigen::Index>(inputs.size());
+  if (nd > kMax || nd == 0) {
+    if (nd == 0) {
+      hessian.setZero(nz, nz);
+      return;
+    }
+    point_weighted_hessian<NO, NZ>(fun, z, w, hessian);
+    return;
+  }
+  using D = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>;
+  using Inner = Eigen::AutoDiffScalar<D>;
+  using Outer = Eigen::AutoDiffScalar<Eigen::Matrix<Inner, Eigen::Dynamic, 1, 0, kMax, 1>>;
+  const D zero = D::Zero(nd);
+  Eigen::Matrix<Outer, NZ, 1> zz(nz);
+  for (Eigen::Index i = 0; i < nz; ++i) {
+    zz(i).value() = Inner(z(i), zero);
+    zz(i).derivatives().resize(nd);
+    for (Eigen::Index k = 0; k < nd; ++k) zz(i).derivatives()(k) = Inner(0.0, zero);
+  }
+  for (Eigen::Index k = 0; k < nd; ++k) {
+    const int i = inputs[static_cast<std::size_t>(k)];
+    zz(i).value().derivatives()(k) = 1.0;
+    zz(i).derivatives()(k).value() = 1.0;
+  }
+  const Eigen::Index no = w.size();
+  Eigen::Matrix<Outer, NO, 1> out(no);
+  for (Eigen::Index k = 0; k < no; ++k) out(k) = Outer(Inner(0.0, zero));
+  fun(zz, out);
+  hessian.setZero(nz, nz);
+  for (Eigen::Index k = 0; k < no; ++k) {
+    if (w(k) == 0.0 || out(k).derivatives().size() != nd) continue;
+    for (Eigen::Index a = 0; a < nd; ++a) {
+      const auto& second = out(k).derivatives()(a).derivatives();
+      if (second.size() != nd) continue;
+      for (Eigen::Index b = 0; b < nd; ++b)
+        hessian(inputs[static_cast<std::size_t>(a)], inputs[static_cast<std::size_t>(b)]) += w(k) * second(b);
     }
   }
   hessian = 0.5 * (hessian + hessian.transpose()).eval();

@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "hrom/math/types.hpp"
 
@@ -106,10 +107,19 @@ struct ProblemData {
   double tf_lower = 1.0, tf_upper = 1.0;
   Bounds state, initial_state, final_state;        ///< size nx each; state applies to interior knots
   Bounds control, initial_control, final_control;  ///< size nu each
-  int num_path = 0;      ///< size of g(x, u) >= 0, imposed at every knot
+  int num_path = 0;      ///< size of g(x, u), imposed at every knot within path_bounds
+  Bounds path_bounds;    ///< bounds on g (size num_path; default g >= 0)
   int num_boundary = 0;  ///< size of r(x_0, x_N, t_f)
   Bounds boundary;       ///< bounds on r (equal entries = equality)
   CostQuadrature quadrature = CostQuadrature::simpson;
+  /// Entries of the point z = (x, u, t) (indices 0 .. nx+nu) the running cost depends on;
+  /// empty = all. A declaration of structure, not a value: the Gauss-Newton Hessian
+  /// differentiates L in these directions only.
+  std::vector<int> running_cost_inputs;
+  /// Entries of (x, u) (indices 0 .. nx+nu-1) the path constraints depend on; empty =
+  /// all. The Jacobian's pattern has only these columns in the path rows (a linear
+  /// bound on the controls then adds no fill to the KKT matrix).
+  std::vector<int> path_constraint_inputs;
 
   ProblemData() = default;
   ProblemData(int nx_, int nu_, int N)
@@ -190,7 +200,25 @@ struct ProblemData {
       detail::require_size(b->upper, nu, name);
       detail::require_ordered(b->lower, b->upper, name);
     }
+    for (int i : running_cost_inputs)
+      if (i < 0 || i > nx + nu) {
+        std::ostringstream s;
+        s << "collocation: running_cost_inputs entry " << i << " is outside the point (x, u, t) of size "
+          << nx + nu + 1;
+        throw std::invalid_argument(s.str());
+      }
+    for (int i : path_constraint_inputs)
+      if (i < 0 || i >= nx + nu) {
+        std::ostringstream s;
+        s << "collocation: path_constraint_inputs entry " << i << " is outside (x, u) of size " << nx + nu;
+        throw std::invalid_argument(s.str());
+      }
     if (num_path < 0) throw std::invalid_argument("collocation: num_path < 0");
+    if (num_path > 0 || path_bounds.lower.size() > 0) {
+      detail::require_size(path_bounds.lower, num_path, "path constraint lower bounds");
+      detail::require_size(path_bounds.upper, num_path, "path constraint upper bounds");
+      detail::require_ordered(path_bounds.lower, path_bounds.upper, "path constraint");
+    }
     detail::require_size(boundary.lower, num_boundary, "boundary lower bounds");
     detail::require_size(boundary.upper, num_boundary, "boundary upper bounds");
     detail::require_ordered(boundary.lower, boundary.upper, "boundary constraint");
@@ -225,12 +253,14 @@ struct Problem : ProblemData {
         terminal_cost(std::move(phi)), path_constraint(std::move(g)),
         boundary_constraint(std::move(r)) {}
 
-  /// Same problem with running cost L and the given quadrature.
+  /// Same problem with running cost L and the given quadrature; `inputs` optionally
+  /// declares which entries of z = (x, u, t) L depends on (see running_cost_inputs).
   template <class L>
   Problem<NX, NU, Dynamics, L, TerminalCost, PathConstraint, BoundaryConstraint> with_running_cost(
-      L l, CostQuadrature q = CostQuadrature::simpson) const {
+      L l, CostQuadrature q = CostQuadrature::simpson, std::vector<int> inputs = {}) const {
     ProblemData data = *this;
     data.quadrature = q;
+    data.running_cost_inputs = std::move(inputs);
     return {data, dynamics, std::move(l), terminal_cost, path_constraint, boundary_constraint};
   }
   /// Same problem with terminal cost phi(x_N, t_f).
@@ -239,12 +269,16 @@ struct Problem : ProblemData {
       T phi) const {
     return {*this, dynamics, running_cost, std::move(phi), path_constraint, boundary_constraint};
   }
-  /// Same problem with num_path path inequalities g(x, u) >= 0 at every knot.
+  /// Same problem with num_path path inequalities g(x, u) >= 0 at every knot (other
+  /// bounds: set path_bounds on the result); `inputs`
+  /// optionally declares which entries of (x, u) g depends on (path_constraint_inputs).
   template <class G>
   Problem<NX, NU, Dynamics, RunningCost, TerminalCost, G, BoundaryConstraint> with_path_constraint(
-      G g, int num_path_) const {
+      G g, int num_path_, std::vector<int> inputs = {}) const {
     ProblemData data = *this;
     data.num_path = num_path_;
+    data.path_bounds = {Eigen::VectorXd::Zero(num_path_), Eigen::VectorXd::Constant(num_path_, kInfinity)};
+    data.path_constraint_inputs = std::move(inputs);
     return {data, dynamics, running_cost, terminal_cost, std::move(g), boundary_constraint};
   }
   /// Same problem with boundary constraint lo <= r(x_0, x_N, t_f) <= hi.

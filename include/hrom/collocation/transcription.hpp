@@ -34,6 +34,26 @@ enum class JacobianMode {
                       ///< (fmincon's default; a baseline, O(n) evaluations of c)
 };
 
+/// What hessian_values() returns.
+enum class LagrangianHessian {
+  exact,        ///< the exact Hessian of sigma f + lambda^T c (default)
+  /// Gauss-Newton: the cost's curvature only (sigma times the Hessian of the running and
+  /// terminal costs through the collocation points); the constraints' curvature is
+  /// dropped. Much cheaper (no second derivatives of the dynamics) and positive
+  /// semidefinite when the costs are convex; convergence becomes linear, which for
+  /// tracking costs near a warm start (receding horizon) is usually a few iterations.
+  gauss_newton
+};
+
+namespace detail {
+/// Whether a running cost is a sum of squares L = |r(x, u, t)|^2 that exposes r: it has
+/// `static constexpr int kResiduals` and `residual(x, u, t, r)` with r of that size.
+template <class L, class = void>
+struct has_residual : std::false_type {};
+template <class L>
+struct has_residual<L, std::void_t<decltype(L::kResiduals)>> : std::true_type {};
+}  // namespace detail
+
 template <class P>
 class Transcription final : public NlpInterface {
  public:
@@ -95,6 +115,29 @@ class Transcription final : public NlpInterface {
   const Eigen::VectorXd& tau() const { return tau_; }
   void set_jacobian_mode(JacobianMode mode) { jacobian_mode_ = mode; }
   JacobianMode jacobian_mode() const { return jacobian_mode_; }
+  /// The Hessian's pattern follows the model: Gauss-Newton with knot-sum costs couples
+  /// only the variables of one knot, so the pattern shrinks to the knot blocks.
+  void set_hessian_model(LagrangianHessian h) {
+    hessian_model_ = h;
+    build_hessian_structure();
+  }
+  LagrangianHessian hessian_model() const { return hessian_model_; }
+  /// Change the problem in place for a re-solve (a receding horizon: new initial state,
+  /// t0, cost parameters). `edit(P&)` must keep every size (nx, nu, N, path and boundary
+  /// counts); the problem is validated again and the cached evaluations dropped.
+  /// Throws std::invalid_argument when a size changed.
+  template <class Edit>
+  void modify(Edit&& edit) {
+    const Layout before = layout_;
+    edit(problem_);
+    problem_.validate();
+    if (problem_.nx != before.nx || problem_.nu != before.nu || problem_.num_intervals != before.N ||
+        problem_.num_path != before.ng || problem_.num_boundary != before.nr)
+      throw std::invalid_argument("collocation: modify() changed a problem size");
+    tau_ = problem_.knot_fractions();
+    y_values_.resize(0);
+    y_first_.resize(0);
+  }
   /// Start point from a guess (states nx x (N+1), controls nu x (N+1), t_f).
   void set_guess(const Guess& g) { start_ = pack_guess(layout_, g); }
   /// Start point as a whole decision vector (size n).
@@ -125,9 +168,10 @@ class Transcription final : public NlpInterface {
     yu(L.tf_index()) = problem_.tf_upper;
     cl.head(L.N * nx_).setZero();
     cu.head(L.N * nx_).setZero();
-    const int np = (L.N + 1) * L.ng;
-    cl.segment(L.path_row(0), np).setZero();
-    cu.segment(L.path_row(0), np).setConstant(kInfinity);
+    for (int j = 0; j <= L.N && L.ng > 0; ++j) {
+      cl.segment(L.path_row(j), L.ng) = problem_.path_bounds.lower;
+      cu.segment(L.path_row(j), L.ng) = problem_.path_bounds.upper;
+    }
     cl.segment(L.boundary_row(), L.nr) = problem_.boundary.lower;
     cu.segment(L.boundary_row(), L.nr) = problem_.boundary.upper;
   }
@@ -207,7 +251,7 @@ class Transcription final : public NlpInterface {
     }
     for (int j = 0; j <= L.N; ++j)
       for (int i = 0; i < L.ng; ++i)
-        for (int k = 0; k < nx_ + nu_; ++k) values(e++) = Gk_[j](i, k);
+        for (int k : path_columns_) values(e++) = Gk_[j](i, k);
     for (int i = 0; i < L.nr; ++i)
       for (int k = 0; k < nb_; ++k) values(e++) = R_(i, k);
   }
@@ -219,6 +263,10 @@ class Transcription final : public NlpInterface {
 
   void hessian_values(const ConstVecRef& y, double sigma, const ConstVecRef& lambda,
                       VecRef values) override {
+    if (hessian_model_ == LagrangianHessian::gauss_newton) {
+      gauss_newton_hessian(y, sigma, values);
+      return;
+    }
     update_first_order(y);
     const Layout& L = layout_;
     values.setZero();
@@ -286,6 +334,55 @@ class Transcription final : public NlpInterface {
     }
   }
 
+  /// sigma times the Hessian of the cost alone (LagrangianHessian::gauss_newton): at
+  /// each knot (and, for Simpson's rule, each midpoint through dz_c/dv, whose own
+  /// curvature is dropped) the running cost's Hessian, and the terminal cost's.
+  void gauss_newton_hessian(const ConstVecRef& y, double sigma, VecRef values) {
+    update_first_order(y);
+    const Layout& L = layout_;
+    values.setZero();
+    const bool simpson = problem_.quadrature == CostQuadrature::simpson;
+    const auto Lfun = running_function();
+    const Eigen::Matrix<double, 1, 1> w = Eigen::Matrix<double, 1, 1>::Constant(sigma);
+    MatZZ Hk(nz_, nz_);
+    std::vector<double> knot_weight(L.N + 1, simpson ? 0.0 : 1.0);
+    if (simpson) {
+      MatVV Hloc(nv_, nv_);
+      VecV r(nv_);
+      for (int j = 0; j < L.N; ++j) {
+        const double h = step(j, y), delta = tau_(j + 1) - tau_(j);
+        knot_weight[j] += h / 6.0;
+        knot_weight[j + 1] += h / 6.0;
+        running_cost_hessian(Lfun, zm_[j], w, Hk);
+        Hloc.noalias() = (4.0 * h / 6.0) * (Zc_[j].transpose() * Hk * Zc_[j]);
+        // The step h = Delta t_f multiplies the interval's cost: its first-order cross terms.
+        r = (delta / 6.0 * sigma) * dQ_[j].row(nx_).transpose();
+        Hloc.col(nv_ - 1) += r;
+        Hloc.row(nv_ - 1) += r.transpose();
+        const int* map = &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)];
+        for (int a = 0; a < nv_; ++a)
+          for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += Hloc(a, b);
+      }
+    }
+    for (int j = 0; j <= L.N; ++j) {
+      running_cost_hessian(Lfun, zk_[j], w, Hk);
+      Hk *= knot_weight[j];
+      Hk.row(nz_ - 1) *= tau_(j);
+      Hk.col(nz_ - 1) *= tau_(j);
+      const int* map = &knot_hmap_[static_cast<std::size_t>(j) * tri(nz_)];
+      for (int a = 0; a < nz_; ++a)
+        for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += Hk(a, b);
+    }
+    if (has_boundary_) {
+      Eigen::VectorXd wb = Eigen::VectorXd::Zero(L.nr + 1);
+      wb(L.nr) = sigma;
+      MatBB Hb(nb_, nb_);
+      point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb, Hb);
+      for (int a = 0; a < nb_; ++a)
+        for (int c = 0; c <= a; ++c) values(boundary_hmap_[tri(a) + c]) += Hb(a, c);
+    }
+  }
+
   // ---- access to the cached values (valid after any evaluation at y) ----
   /// f at knot j (nx) at the last evaluated point.
   Eigen::VectorXd knot_derivative(int j) const { return Fk_[j].head(nx_); }
@@ -308,6 +405,39 @@ class Transcription final : public NlpInterface {
       problem_.dynamics(x, u, t, xdot);
       out.head(nx_) = xdot;
       out(nx_) = problem_.running_cost(x, u, t);
+    };
+  }
+  /// sigma times the Hessian of L at z for the Gauss-Newton model: 2 J_r^T J_r when L is
+  /// a declared sum of squares |r|^2 (first derivatives only), else L's exact Hessian.
+  template <class Fun>
+  void running_cost_hessian(const Fun& Lfun, const VecZ& z, const Eigen::Matrix<double, 1, 1>& w, MatZZ& H) const {
+    using Cost = typename P::RunningCostType;
+    if constexpr (detail::has_residual<Cost>::value) {
+      constexpr int NR = Cost::kResiduals;
+      const auto rfun = [this](const auto& zz, auto& out) {
+        using S = typename std::decay_t<decltype(zz)>::Scalar;
+        const Eigen::Matrix<S, NX, 1> x = zz.head(nx_);
+        const Eigen::Matrix<S, NU, 1> u = zz.segment(nx_, nu_);
+        problem_.running_cost.residual(x, u, S(zz(nx_ + nu_)), out);
+      };
+      Eigen::Matrix<double, NR, 1> r;
+      Eigen::Matrix<double, NR, NZ> Jr;
+      point_jacobian<NR, NZ>(rfun, z, NR, r, Jr);
+      H.noalias() = (2.0 * w(0)) * (Jr.transpose() * Jr);
+      return;
+    }
+    if (problem_.running_cost_inputs.empty())
+      point_weighted_hessian<1, NZ>(Lfun, z, w, H);
+    else
+      point_weighted_hessian_subset<1, NZ>(Lfun, z, w, problem_.running_cost_inputs, H);
+  }
+  /// L(x, u, t) alone at a point z = (x, u, t), for the Gauss-Newton Hessian.
+  auto running_function() const {
+    return [this](const auto& z, auto& out) {
+      using S = typename std::decay_t<decltype(z)>::Scalar;
+      const Eigen::Matrix<S, NX, 1> x = z.head(nx_);
+      const Eigen::Matrix<S, NU, 1> u = z.segment(nx_, nu_);
+      out(0) = problem_.running_cost(x, u, S(z(nx_ + nu_)));
     };
   }
   /// g(x, u) at a point z = (x, u, t) (t unused).
@@ -456,9 +586,14 @@ class Transcription final : public NlpInterface {
     for (int j = 0; j < L.N; ++j)
       for (int i = 0; i < nx_; ++i)
         for (int k = 0; k < nv_; ++k) add(L.defect_row(j) + i, L.interval_variable(j, k));
+    path_columns_.clear();
+    if (problem_.path_constraint_inputs.empty())
+      for (int k = 0; k < nx_ + nu_; ++k) path_columns_.push_back(k);
+    else
+      path_columns_ = problem_.path_constraint_inputs;
     for (int j = 0; j <= L.N; ++j)
       for (int i = 0; i < L.ng; ++i)
-        for (int k = 0; k < nx_ + nu_; ++k) add(L.path_row(j) + i, L.knot_variable(j, k));
+        for (int k : path_columns_) add(L.path_row(j) + i, L.knot_variable(j, k));
     for (int i = 0; i < L.nr; ++i)
       for (int k = 0; k < nb_; ++k) add(L.boundary_row() + i, L.boundary_variable(k));
     // Per column, the entries it owns: the finite-difference mode fills them.
@@ -474,10 +609,18 @@ class Transcription final : public NlpInterface {
       const int r = std::max(a, b), c = std::min(a, b);
       return (static_cast<std::uint64_t>(r) << 32) | static_cast<std::uint32_t>(c);
     };
-    for (int j = 0; j < L.N; ++j)
-      for (int a = 0; a < nv_; ++a)
-        for (int b = 0; b <= a; ++b)
-          keys.push_back(key(L.interval_variable(j, a), L.interval_variable(j, b)));
+    const bool knot_blocks_only = hessian_model_ == LagrangianHessian::gauss_newton &&
+                                  problem_.quadrature == CostQuadrature::knot_sum;
+    if (knot_blocks_only) {
+      for (int j = 0; j <= L.N; ++j)
+        for (int a = 0; a < nz_; ++a)
+          for (int b = 0; b <= a; ++b) keys.push_back(key(L.knot_variable(j, a), L.knot_variable(j, b)));
+    } else {
+      for (int j = 0; j < L.N; ++j)
+        for (int a = 0; a < nv_; ++a)
+          for (int b = 0; b <= a; ++b)
+            keys.push_back(key(L.interval_variable(j, a), L.interval_variable(j, b)));
+    }
     if (has_boundary_)
       for (int a = 0; a < nb_; ++a)
         for (int b = 0; b <= a; ++b)
@@ -493,8 +636,8 @@ class Transcription final : public NlpInterface {
     auto index = [&](int a, int b) {
       return static_cast<int>(std::lower_bound(keys.begin(), keys.end(), key(a, b)) - keys.begin());
     };
-    interval_hmap_.resize(static_cast<std::size_t>(L.N) * tri(nv_));
-    for (int j = 0; j < L.N; ++j)
+    interval_hmap_.assign(knot_blocks_only ? 0 : static_cast<std::size_t>(L.N) * tri(nv_), 0);
+    for (int j = 0; j < L.N && !knot_blocks_only; ++j)
       for (int a = 0; a < nv_; ++a)
         for (int b = 0; b <= a; ++b)
           interval_hmap_[static_cast<std::size_t>(j) * tri(nv_) + tri(a) + b] =
@@ -546,9 +689,11 @@ class Transcription final : public NlpInterface {
   int nx_ = 0, nu_ = 0, nz_ = 0, nv_ = 0, nb_ = 0;
   bool has_boundary_ = false;
   JacobianMode jacobian_mode_ = JacobianMode::automatic;
+  LagrangianHessian hessian_model_ = LagrangianHessian::exact;
   Eigen::VectorXd start_;
 
   std::vector<int> jac_rows_, jac_cols_;
+  std::vector<int> path_columns_;  ///< point entries (x, u) the path constraints' rows have
   std::vector<std::vector<int>> fd_column_entries_;
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<int> interval_hmap_, knot_hmap_, boundary_hmap_;

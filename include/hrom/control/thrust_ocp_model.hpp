@@ -1,7 +1,5 @@
 #pragma once
-/// The HROM thrust problem's model for the optimizer (issue: optimal thrust
-/// controller; paper section Controls, NOTES 7-12). Work in progress: the model
-/// pieces below are built and tested; the controllers on top are not yet.
+/// The HROM thrust problem's model for the optimizer (paper section Controls, NOTES 7-12).
 ///
 /// State (13): p_W (3), Phi (3), v_W (3), w_B (3), sigma, where sigma is the gait's
 /// time scale (gait time advances sigma times as fast as time; sigma t_f = T_nominal
@@ -9,11 +7,86 @@
 /// (f_z, m_x, m_y, m_z), which the four EDFs span exactly. The legs follow the gait's
 /// joint table at gait time s = s0 + sigma (t - t0); ground contact is the smooth
 /// model of smooth_ground.hpp.
+///
+/// Cost of derivatives: the transcription differentiates this function to second
+/// order in 18 directions, so each scalar operation on an AD type costs hundreds of
+/// flops. Two things keep that down: the model's constants stay doubles (no
+/// Model::cast per call), and the legs, which depend on the one scalar s only, are
+/// evaluated in doubles with their first two s-derivatives and entered as the
+/// quadratic Taylor polynomial in s. That polynomial has the same value, gradient and
+/// Hessian at the point as the legs themselves, so the derivatives stay exact.
 #include "hrom/core/dynamics.hpp"
 #include "hrom/core/smooth_ground.hpp"
 #include "hrom/gait/joint_trajectory.hpp"
 
 namespace hrom {
+
+/// What the body sees of one leg at gait time s, in body axes: the foot's offset from
+/// the CoM r_B(s) [m] and its first three s-derivatives (r' = J(q) dq/ds is the foot's
+/// velocity relative to the body per unit gait time).
+struct LegTaylor {
+  std::array<Vec3<double>, 4> r, dr, ddr, dddr;
+};
+
+namespace detail {
+/// A truncated Taylor series a0 + a1 d + a2 d^2 + a3 d^3 in one variable d.
+struct Series3 {
+  double a[4] = {0, 0, 0, 0};
+};
+inline Series3 operator*(const Series3& f, const Series3& g) {
+  Series3 h;
+  for (int k = 0; k < 4; ++k)
+    for (int i = 0; i <= k; ++i) h.a[k] += f.a[i] * g.a[k - i];
+  return h;
+}
+/// sin and cos of a series: with e = f - f0, sin(f0 + e) = sin f0 cos e + cos f0 sin e,
+/// cos e = 1 - e^2/2 and sin e = e - e^3/6 to third order.
+inline void sin_cos(const Series3& f, Series3& s, Series3& c) {
+  Series3 e = f;
+  e.a[0] = 0.0;
+  const Series3 e2 = e * e, e3 = e2 * e;
+  Series3 ce, se;
+  for (int k = 0; k < 4; ++k) {
+    ce.a[k] = (k == 0 ? 1.0 : 0.0) - 0.5 * e2.a[k];
+    se.a[k] = e.a[k] - e3.a[k] / 6.0;
+  }
+  const double s0 = std::sin(f.a[0]), c0 = std::cos(f.a[0]);
+  for (int k = 0; k < 4; ++k) {
+    s.a[k] = s0 * ce.a[k] + c0 * se.a[k];
+    c.a[k] = c0 * ce.a[k] - s0 * se.a[k];
+  }
+}
+}  // namespace detail
+
+/// The legs' offsets r_B(s) and their s-derivatives at gait time s [s], from the joint
+/// table's Taylor coefficients through the leg's forward kinematics (kinematics.hpp).
+inline LegTaylor leg_taylor(const Model& model, const JointTrajectoryTable& table, double s) {
+  std::array<JointVec<double>, 4> qc;
+  table.taylor(s, qc);
+  LegTaylor out;
+  for (int i = 0; i < 4; ++i) {
+    detail::Series3 phi, gam, l;
+    for (int k = 0; k < 4; ++k) {
+      phi.a[k] = qc[k](3 * i);
+      gam.a[k] = qc[k](3 * i + 1);
+      l.a[k] = qc[k](3 * i + 2);
+    }
+    detail::Series3 sp, cp, sg, cg;
+    detail::sin_cos(phi, sp, cp);
+    detail::sin_cos(gam, sg, cg);
+    const detail::Series3 lcg = l * cg;
+    // p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
+    const detail::Series3 p[3] = {sp * lcg, l * sg, cp * lcg};
+    const double sign[3] = {-1.0, 1.0, -1.0};
+    for (int k = 0; k < 3; ++k) {
+      out.r[i](k) = model.hip_B[i](k) + sign[k] * p[k].a[0];
+      out.dr[i](k) = sign[k] * p[k].a[1];
+      out.ddr[i](k) = sign[k] * 2.0 * p[k].a[2];
+      out.dddr[i](k) = sign[k] * 6.0 * p[k].a[3];
+    }
+  }
+  return out;
+}
 
 struct ThrustOcpModel {
   static constexpr int nx = 13;
@@ -24,37 +97,49 @@ struct ThrustOcpModel {
   double t0 = 0.0;  ///< time at which the gait time is s0 [s]
   double s0 = 0.0;  ///< gait time at t0 [s]
 
+  /// x_dot (13) for x (13), wrench u (4) and time t [s].
   template <class S>
   void operator()(const Eigen::Matrix<S, nx, 1>& x, const Eigen::Matrix<S, nu, 1>& u, const S& t,
                   Eigen::Matrix<S, nx, 1>& xdot) const {
-    const ModelTpl<S> m = model.template cast<S>();
     const Vec3<S> p = x.template segment<3>(0), Phi = x.template segment<3>(3);
     const Vec3<S> v = x.template segment<3>(6), w = x.template segment<3>(9);
     const S sigma = x(12);
-    Eigen::Matrix<S, 12, 1> q, dq_ds;
     const S s_gait = S(s0) + sigma * (t - S(t0));
-    legs->evaluate<S>(s_gait, q, dq_ds);
+    const double s_val = value(s_gait);
+    const LegTaylor legs_s = leg_taylor(model, *legs, s_val);
+    const S ds = s_gait - S(s_val);  // zero in value; carries the derivatives of s
+    const S half_ds2 = S(0.5) * ds * ds;
     const EulerTrig<S> trig(Phi);
     const Mat3<S> R = trig.rotation();
+    const GroundTpl<S> ground = model.ground.template cast<S>();
     Vec3<S> f_W = Vec3<S>::Zero(), m_B = Vec3<S>::Zero();
     for (int i = 0; i < 4; ++i) {
-      Vec3<S> p_H;
-      Mat3<S> J;
-      leg_kinematics<S>(Vec3<S>(q.template segment<3>(3 * i)), p_H, J);
-      const Vec3<S> q_dot = dq_ds.template segment<3>(3 * i) * sigma;
-      const FootKinematics<S> foot = foot_kinematics<S>(m, i, p, R, v, w, p_H, J, q_dot);
-      const Vec3<S> f = smooth_ground_force(m.ground, smoothing, m.terrain, foot.p_W, foot.v_W);
+      Vec3<S> r_B, c_B;
+      for (int k = 0; k < 3; ++k) {
+        r_B(k) = S(legs_s.r[i](k)) + S(legs_s.dr[i](k)) * ds + S(legs_s.ddr[i](k)) * half_ds2;
+        c_B(k) = S(legs_s.dr[i](k)) + S(legs_s.ddr[i](k)) * ds + S(legs_s.dddr[i](k)) * half_ds2;
+      }
+      const Vec3<S> p_W = p + R * r_B;
+      const Vec3<S> v_W = v + R * (w.cross(r_B) + c_B * sigma);
+      const Vec3<S> f = smooth_ground_force(ground, smoothing, model.terrain, p_W, v_W);
       f_W += f;
-      m_B += foot.r_B.cross(R.transpose() * f);
+      m_B += r_B.cross(R.transpose() * f);
     }
     f_W += R.col(2) * u(0);
     m_B += u.template tail<3>();
-    Vec3<S> p_ddot, w_dot;
-    rigid_body_acceleration(m, w, f_W, m_B, p_ddot, w_dot);
+    const Mat3<double>& I = model.inertia_B();
+    const Mat3<double>& I_inv = model.inertia_inv_B();
+    const Vec3<S> Iw(S(I(0, 0)) * w(0) + S(I(0, 1)) * w(1) + S(I(0, 2)) * w(2),
+                     S(I(1, 0)) * w(0) + S(I(1, 1)) * w(1) + S(I(1, 2)) * w(2),
+                     S(I(2, 0)) * w(0) + S(I(2, 1)) * w(1) + S(I(2, 2)) * w(2));
+    const Vec3<S> tau = m_B - w.cross(Iw);
+    const S inv_m(1.0 / model.mass);
     xdot.template segment<3>(0) = v;
     xdot.template segment<3>(3) = trig.euler_rates(w);
-    xdot.template segment<3>(6) = p_ddot;
-    xdot.template segment<3>(9) = w_dot;
+    for (int k = 0; k < 3; ++k) {
+      xdot(6 + k) = S(model.gravity_W(k)) + f_W(k) * inv_m;
+      xdot(9 + k) = S(I_inv(k, 0)) * tau(0) + S(I_inv(k, 1)) * tau(1) + S(I_inv(k, 2)) * tau(2);
+    }
     xdot(12) = S(0);
   }
 };

@@ -2,6 +2,7 @@
 /// The gait's joint references as a table in gait time, evaluable for any scalar:
 /// the thrust optimizer differentiates the leg motion with respect to time (and so
 /// to t_f) through the same cubic Hermite interpolant the table stores.
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -32,6 +33,33 @@ class JointTrajectoryTable {
   }
 
   double step() const { return step_; }
+  /// Taylor coefficients of the interpolant at gait time s [s]: q(s + d) = sum_k c[k] d^k
+  /// exactly for |d| inside s's cubic piece (k = 0..3; 12 joints each). Outside the
+  /// table q is constant (c[1..3] = 0), as evaluate() holds it.
+  void taylor(double s, std::array<JointVec<double>, 4>& c) const {
+    const long last = static_cast<long>(q_.size()) - 1;
+    if (!(s > 0.0) || s >= duration()) {
+      c[0] = q_[s > 0.0 ? last : 0];
+      c[1].setZero();
+      c[2].setZero();
+      c[3].setZero();
+      return;
+    }
+    const long k = std::min(last - 1, static_cast<long>(s / step_));
+    const double u = (s - static_cast<double>(k) * step_) / step_, u2 = u * u;
+    const double h = step_;
+    for (int j = 0; j < 12; ++j) {
+      const double q0 = q_[k](j), q1 = q_[k + 1](j);
+      const double v0 = h * q_dot_[k](j), v1 = h * q_dot_[k + 1](j);
+      // p(u) = q0 + v0 u + a u^2 + b u^3 on this piece.
+      const double a = -3.0 * q0 - 2.0 * v0 + 3.0 * q1 - v1;
+      const double b = 2.0 * q0 + v0 - 2.0 * q1 + v1;
+      c[0](j) = q0 + u * (v0 + u * (a + u * b));
+      c[1](j) = (v0 + 2.0 * a * u + 3.0 * b * u2) / h;
+      c[2](j) = (a + 3.0 * b * u) / (h * h);
+      c[3](j) = b / (h * h * h);
+    }
+  }
   double duration() const { return step_ * static_cast<double>(q_.size() - 1); }
 
   /// Joints q(s) and their rates dq/ds (12 each) at gait time s [s], by the cubic

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hrom/control/control_options.hpp"
+#include "hrom/control/ocp_options.hpp"
 #include "hrom/core/model.hpp"
 #include "hrom/gait/gait_options.hpp"
 #include "hrom/sim/sim_options.hpp"
@@ -22,6 +23,8 @@ struct Config {
   PdThrustOptions pd;
   SimOptions sim;
   FallLimits fall;
+  ThrustOcpOptions ocp;  ///< the optimal controllers' problem (`ocp.*`)
+  MpcOptions mpc;        ///< the receding horizon (`mpc.*`)
 };
 
 /// A configuration error: `key` (dotted) and a message saying what is wrong.

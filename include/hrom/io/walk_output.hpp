@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "hrom/control/optimal_thrust.hpp"
 #include "hrom/io/output.hpp"
 #include "hrom/sim/walk.hpp"
 
@@ -17,7 +18,19 @@ const std::vector<std::string>& walk_csv_columns();
 /// The values of one sample in the order of walk_csv_columns(); `out` is resized.
 void walk_csv_values(const WalkSample& s, std::vector<double>& out);
 
-/// Summary of a walk as one JSON object (keys documented in the README).
-JsonLine walk_summary(const WalkResult& r, const std::string& controller);
+/// Summary of a walk as one JSON object (keys documented in the README). The optimizer
+/// keys (ipopt_status ... plan_tracking_error_deg) are null without a report.
+JsonLine walk_summary(const WalkResult& r, const std::string& controller, const OptimizerReport* optimizer = nullptr);
+
+/// The plan CSV's columns: solve, knot, t, the body state (as the walk CSV names it),
+/// sigma, the wrench, the EDF forces, t_f.
+const std::vector<std::string>& plan_csv_columns();
+/// Rows of one solved plan (index `solve`) with its EDF forces (4 x (N+1)).
+void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const collocation::Solution& plan,
+                     const Eigen::MatrixXd& forces);
+
+/// The solves CSV: t, status, iterations, wall_ms, cost, success.
+const std::vector<std::string>& solves_csv_columns();
+void write_solve_rows(std::ostream& os, const CsvFormatter& fmt, const std::vector<SolveRecord>& solves);
 
 }  // namespace hrom

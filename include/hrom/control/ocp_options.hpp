@@ -1,0 +1,56 @@
+#pragma once
+/// Options of the optimal thrust controllers (config keys under `ocp.` and `mpc.`).
+#include <string>
+
+#include "hrom/core/smooth_ground.hpp"
+#include "hrom/math/types.hpp"
+
+namespace hrom {
+
+/// How Ipopt gets the Hessian of the Lagrangian.
+enum class OcpHessian {
+  exact,          ///< exact, forward-over-forward AD through the dynamics
+  gauss_newton,   ///< the cost's curvature only (collocation::LagrangianHessian::gauss_newton)
+  limited_memory  ///< Ipopt's L-BFGS
+};
+const char* to_string(OcpHessian h);
+
+/// The thrust problem (NOTES 7, 11, 12) and the offline plan of the whole walk.
+///   J = sum_knots [ e^T Q e + w^T Q_rate w + u^T R u ] + w_v ((x_N - x_0) / t_f - v_ref)^2
+/// with e the attitude error from the rotation matrix (rotations.hpp: attitude_error,
+/// against the level reference), w the body rates, u = (f_z, m_x, m_y, m_z) and v_ref
+/// the gait's velocity reference.
+struct ThrustOcpOptions {
+  Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(2e4, 2e4, 2e3).asDiagonal());  ///< [1/rad^2]
+  Mat3<double> Q_rate = Mat3<double>(Vec3<double>(20.0, 20.0, 2.0).asDiagonal());   ///< [s^2/rad^2]
+  Mat4<double> R_wrench =
+      Mat4<double>(Vec4<double>(1e-3, 1.0, 1.0, 1.0).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
+  double speed_weight = 100.0;  ///< w_v [s^2/m^2]
+  /// Headroom the plan leaves at both ends of each EDF's range [N]: the plan keeps
+  /// every force in [margin, max_force - margin], so the tracking feedback on top of it
+  /// is not clipped by the EDF bounds.
+  double force_margin = 0.5;
+  /// Intervals of the offline plan over the whole walk.
+  int intervals = 175;
+  /// Bounds on the walk's duration t_f as multiples of sim.duration: the gait stretches
+  /// with t_f, so the optimizer also picks the walking speed.
+  double tf_min_ratio = 0.9, tf_max_ratio = 1.1;
+  GroundSmoothing smoothing;  ///< the optimizer's contact model (the simulator keeps its own)
+  OcpHessian hessian = OcpHessian::exact;
+  int max_iterations = 300;
+  double tolerance = 1e-6;  ///< Ipopt tol
+};
+
+/// The receding-horizon controller.
+struct MpcOptions {
+  double horizon = 0.5;  ///< [s]
+  int intervals = 25;
+  double period = 0.02;  ///< re-solve every period [s]; the plan is tracked in between
+  OcpHessian hessian = OcpHessian::gauss_newton;
+  int max_iterations = 50;
+  double tolerance = 1e-2;  ///< Ipopt tol (acceptable_tol is 10x)
+  /// Ipopt's max_cpu_time per solve [s]; a solve that needs longer falls back to PD.
+  double max_solve_time = 0.5;
+};
+
+}  // namespace hrom

@@ -1,0 +1,125 @@
+#pragma once
+/// The optimal thrust controllers (issue: optimal thrust controller; the paper's
+/// "further improvement"): `optimal` solves the thrust problem of thrust_ocp.hpp once
+/// for the whole walk and tracks the plan; `mpc` re-solves a receding horizon every
+/// period from the simulated state and tracks the latest solution in between.
+///
+/// Tracking, at the walk's control rate: the plan's wrench (linear between knots) as
+/// feed-forward plus the PD law of pd.* on the deviation from the plan's attitude and
+/// rates (cubic Hermite between knots), allocated to the four EDFs within their bounds.
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hrom/control/pd_thrust.hpp"
+#include "hrom/control/thrust_controller.hpp"
+#include "hrom/control/thrust_ocp.hpp"
+
+namespace hrom {
+
+/// One Ipopt solve of a controller.
+struct SolveRecord {
+  double t = 0.0;            ///< walk time of the solve's first knot [s]
+  std::string status;        ///< Ipopt's status name
+  int iterations = 0;
+  double wall_ms = 0.0;      ///< wall time of the solve [ms]
+  double cost = 0.0;
+  bool success = false;      ///< Solve_Succeeded or Solved_To_Acceptable_Level
+};
+
+/// What a controller's solves and tracking came to (the summary's optimizer keys).
+struct OptimizerReport {
+  std::string ipopt_status;    ///< offline: the solve's; MPC: the most frequent
+  long ipopt_iterations = 0;   ///< offline: the solve's; MPC: summed over all solves
+  double t_f = 0.0;            ///< offline: the plan's walk duration; MPC: the horizon [s]
+  double solve_ms_median = 0.0, solve_ms_p95 = 0.0, solve_ms_max = 0.0;
+  long solve_count = 0;
+  long fallback_count = 0;     ///< control periods that fell back to PD (MPC)
+  double plan_tracking_error_deg = 0.0;  ///< max rotation angle between plan and walk [deg]
+  double plan_tracking_rms_deg = 0.0;    ///< its RMS over the control periods [deg]
+};
+
+/// Feed-forward from a solution plus PD on the deviation from it.
+class PlanTracker {
+ public:
+  PlanTracker(const Model& model, const PdThrustOptions& feedback);
+  /// Command for walk state x at time t following `plan` (times in walk time).
+  ThrustCommand command(const collocation::Solution& plan, const State& x, double t);
+  /// Rotation angle between the plan's attitude at t and x's [rad].
+  static double deviation(const collocation::Solution& plan, const State& x, double t);
+
+ private:
+  Thrusters thrusters_;
+  PdThrustOptions feedback_;
+};
+
+/// Statistics of a series of solve times [ms]: median, 95th percentile, max.
+void solve_time_stats(const std::vector<SolveRecord>& solves, double& median, double& p95, double& max);
+
+class OptimalThrust final : public ThrustController {
+ public:
+  /// Solves the whole walk of cfg (initial guess: the PD walk's rollout). Throws
+  /// std::runtime_error when Ipopt does not converge (the message names the status).
+  OptimalThrust(const Config& cfg, const ThrustOcpOptions& options);
+  std::string name() const override { return "optimal"; }
+  ThrustCommand compute(const State& x, double t) override;
+
+  /// The plan: knot times, body states (13), wrenches (4), t_f.
+  const collocation::Solution& plan() const { return plan_; }
+  /// EDF forces of the plan's knots (4 x (N+1)).
+  Eigen::MatrixXd plan_forces() const { return ocp_->edf_forces(plan_.controls); }
+  /// The walk config to simulate the plan with: the gait stretched to t_f (sim.duration
+  /// = t_f; swing and pause times over sigma, velocity times sigma).
+  const Config& walk_config() const { return walk_cfg_; }
+  const std::vector<SolveRecord>& solves() const { return solves_; }
+  OptimizerReport report() const;
+
+ private:
+  std::unique_ptr<ThrustOcp> ocp_;
+  collocation::Solution plan_;
+  Config walk_cfg_;
+  PlanTracker tracker_;
+  std::vector<SolveRecord> solves_;
+  double max_dev_ = 0.0, sum_dev2_ = 0.0;
+  long n_dev_ = 0;
+};
+
+class MpcThrust final : public ThrustController {
+ public:
+  MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc);
+  std::string name() const override { return "mpc"; }
+  ThrustCommand compute(const State& x, double t) override;
+
+  const std::vector<SolveRecord>& solves() const { return solves_; }
+  OptimizerReport report() const;
+  /// Keep every successful solve's plan (for --plan); off by default.
+  bool keep_plans = false;
+  const std::vector<collocation::Solution>& plans() const { return plans_; }
+  Eigen::MatrixXd plan_forces(const collocation::Solution& plan) const { return ocp_->edf_forces(plan.controls); }
+  /// Called after each solve (for progress output); may be empty.
+  std::function<void(const SolveRecord&)> on_solve;
+
+ private:
+  void solve_at(const State& x, double t);
+
+  Config cfg_;
+  MpcOptions options_;
+  std::unique_ptr<ThrustOcp> ocp_;
+  PdThrust pd_;
+  PlanTracker tracker_;
+  collocation::Solution plan_;
+  bool have_plan_ = false;
+  bool fallback_ = false;  ///< the last solve failed: PD until the next one
+  double next_solve_ = 0.0;
+  std::vector<SolveRecord> solves_;
+  std::vector<collocation::Solution> plans_;
+  double max_dev_ = 0.0, sum_dev2_ = 0.0;
+  long n_dev_ = 0;
+};
+
+/// The config with its gait stretched so the walk lasts t_f [s] instead of
+/// sim.duration: the same steps, sigma = sim.duration / t_f times as fast.
+Config stretch_walk(const Config& cfg, double t_f);
+
+}  // namespace hrom

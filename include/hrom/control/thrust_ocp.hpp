@@ -1,0 +1,151 @@
+#pragma once
+/// The HROM thrust problem on the generic Hermite–Simpson transcription (issue:
+/// optimal thrust controller; NOTES 7-12): states are the body's 12 plus the gait's
+/// time scale sigma (thrust_ocp_model.hpp), controls the EDF wrench (f_z, m_x, m_y,
+/// m_z) in body axes, the four EDF forces it maps to within [0, max_force] at every
+/// knot (linear path constraints, NOTES 11), and
+///   J = sum_knots [ e^T Q e + w^T Q_rate w + u^T R u ] + w_v ((p_x,N - p_x,0) / t_f - v_ref)^2.
+/// Two horizons use it: the whole walk with t_f free (the gait stretches with it,
+/// sigma t_f = T_nominal), and the receding horizon with t_f and sigma = 1 fixed.
+#include <map>
+#include <memory>
+#include <string>
+
+#include "hrom/collocation/collocation.hpp"
+#include "hrom/control/ocp_options.hpp"
+#include "hrom/control/thrust_ocp_model.hpp"
+#include "hrom/io/config.hpp"
+
+namespace hrom {
+
+/// Running cost e^T Q e + w^T Q_rate w + u^T R u (the paper's, NOTES 7) with e the
+/// attitude error from the rotation matrix against the level reference, written as the
+/// sum of squares |r|^2 of r = (C_a^T e, C_w^T w, C_u^T u) with Q = C C^T (Cholesky), so
+/// the Gauss-Newton Hessian needs r's first derivatives only.
+struct ThrustRunningCost {
+  static constexpr int kResiduals = 10;
+  Mat3<double> C_attitude = Mat3<double>::Identity(), C_rate = Mat3<double>::Identity();
+  Mat4<double> C_wrench = Mat4<double>::Identity();
+
+  /// From the weights, each symmetric positive definite (std::invalid_argument otherwise).
+  static ThrustRunningCost from_weights(const Mat3<double>& Q_attitude, const Mat3<double>& Q_rate,
+                                        const Mat4<double>& R_wrench);
+
+  /// r (10) at body state x (13) and wrench u (4).
+  template <class X, class U, class S, class R>
+  void residual(const X& x, const U& u, const S& /*t*/, R& r) const {
+    const Mat3<S> Rot = rotation_zyx<S>(Vec3<S>(x.template segment<3>(3)));
+    const Vec3<S> e = attitude_error<S>(Mat3<S>::Identity(), Rot);
+    for (int i = 0; i < 3; ++i) {
+      S ra(0.0), rw(0.0);
+      for (int k = i; k < 3; ++k) {  // C^T is upper triangular
+        ra += S(C_attitude(k, i)) * e(k);
+        rw += S(C_rate(k, i)) * x(9 + k);
+      }
+      r(i) = ra;
+      r(3 + i) = rw;
+    }
+    for (int i = 0; i < 4; ++i) {
+      S ru(0.0);
+      for (int k = i; k < 4; ++k) ru += S(C_wrench(k, i)) * u(k);
+      r(6 + i) = ru;
+    }
+  }
+  template <class X, class U, class S>
+  S operator()(const X& x, const U& u, const S& t) const {
+    Eigen::Matrix<S, kResiduals, 1> r;
+    residual(x, u, t, r);
+    return S(r.squaredNorm());
+  }
+};
+
+/// Terminal cost on the average forward speed over the horizon.
+struct ThrustSpeedCost {
+  double weight = 0.0;    ///< [s^2/m^2]
+  double v_ref = 0.1;     ///< [m/s]
+  double x_start = 0.0;   ///< p_x at the first knot (fixed by the initial state) [m]
+  template <class X, class S>
+  S operator()(const X& x_N, const S& t_f) const {
+    const S dv = (x_N(0) - S(x_start)) / t_f - S(v_ref);
+    return S(S(weight) * dv * dv);
+  }
+};
+
+/// The EDF forces g = T = A^-1 u (4), bounded to [0, max_force] by the path bounds.
+struct EdfForces {
+  Mat4<double> wrench_to_forces = Mat4<double>::Identity();
+  template <class X, class U, class G>
+  void operator()(const X& /*x*/, const U& u, G& g) const {
+    using S = typename G::Scalar;
+    for (int i = 0; i < 4; ++i) {
+      S T(0.0);
+      for (int k = 0; k < 4; ++k) T += S(wrench_to_forces(i, k)) * u(k);
+      g(i) = T;
+    }
+  }
+};
+
+/// r = sigma t_f - T_nominal = 0: the whole gait is walked in the horizon (free t_f
+/// only; the fixed horizon has no boundary row).
+struct GaitTimeBoundary {
+  double gait_duration = 0.0;  ///< T_nominal [s]
+  template <class X, class S, class R>
+  void operator()(const X& x_0, const X& /*x_N*/, const S& t_f, R& r) const {
+    if (r.size() == 0) return;
+    r(0) = x_0(12) * t_f - S(gait_duration);
+  }
+};
+
+using ThrustProblem =
+    collocation::Problem<ThrustOcpModel::nx, ThrustOcpModel::nu, ThrustOcpModel, ThrustRunningCost,
+                         ThrustSpeedCost, EdfForces, GaitTimeBoundary>;
+using ThrustTranscription = collocation::Transcription<ThrustProblem>;
+
+/// Body state (13) of the optimizer from a 36-state: p, Phi, v, w, sigma.
+Eigen::Matrix<double, 13, 1> ocp_state(const State& x, double sigma = 1.0);
+
+/// One thrust problem, transcribed once and re-solvable (its own joint table, model and
+/// sparsity patterns). Not copyable: the transcription points into the table.
+class ThrustOcp {
+ public:
+  /// The whole walk of `cfg` (gait time 0 .. sim.duration) from its initial state,
+  /// t_f free in [tf_min_ratio, tf_max_ratio] sim.duration.
+  static std::unique_ptr<ThrustOcp> whole_walk(const Config& cfg, const ThrustOcpOptions& options);
+  /// A receding horizon: `intervals` intervals over `horizon` s with sigma = 1 and t_f
+  /// fixed; its start time and state are set by set_start_state before each solve.
+  static std::unique_ptr<ThrustOcp> receding(const Config& cfg, const ThrustOcpOptions& options,
+                                             double horizon, int intervals);
+
+  ThrustOcp(const ThrustOcp&) = delete;
+  ThrustOcp& operator=(const ThrustOcp&) = delete;
+
+  /// Pin the first knot to time t0 [s] and body state x0 (13; its sigma is ignored: the
+  /// time scale keeps its range). The legs are at gait time sigma t.
+  void set_start_state(double t0, const Eigen::Matrix<double, 13, 1>& x0);
+  /// Hessian mode, iteration limit and tolerance of the next solves; extra Ipopt options
+  /// (name -> value) are applied last.
+  void configure(OcpHessian hessian, int max_iterations, double tolerance,
+                 const std::map<std::string, collocation::IpoptOption>& extra = {});
+  /// Solve from a guess (states 13 x (N+1), wrenches 4 x (N+1), t_f).
+  collocation::Solution solve(const collocation::Guess& guess);
+  /// Solve from a primal-dual point (sizes of this transcription).
+  collocation::Solution solve(const collocation::WarmStart& warm);
+
+  ThrustTranscription& transcription() { return *transcription_; }
+  const ThrustProblem& problem() const { return transcription_->problem(); }
+  const Config& config() const { return cfg_; }
+  /// EDF forces (4 x K) of wrenches (4 x K).
+  Eigen::MatrixXd edf_forces(const Eigen::MatrixXd& wrenches) const { return A_inv_ * wrenches; }
+
+ private:
+  ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int intervals, double tf_lo, double tf_hi,
+            bool free_time_scale);
+
+  Config cfg_;
+  Mat4<double> A_inv_;
+  std::unique_ptr<JointTrajectoryTable> table_;
+  std::unique_ptr<ThrustTranscription> transcription_;
+  collocation::SolveOptions solve_options_;
+};
+
+}  // namespace hrom

@@ -1,0 +1,240 @@
+#include "hrom/control/optimal_thrust.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <stdexcept>
+
+#include "hrom/core/rotations.hpp"
+#include "hrom/sim/walk.hpp"
+
+namespace hrom {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+double rotation_angle(const Mat3<double>& A, const Mat3<double>& B) {
+  const double c = std::clamp(0.5 * ((A.transpose() * B).trace() - 1.0), -1.0, 1.0);
+  return std::acos(c);
+}
+
+SolveRecord record_of(const collocation::Solution& s, double t) {
+  SolveRecord r;
+  r.t = t;
+  r.status = s.status();
+  r.iterations = s.iterations();
+  r.wall_ms = 1e3 * s.nlp.total_seconds;
+  r.cost = s.cost;
+  r.success = s.success();
+  return r;
+}
+
+/// The PD walk of cfg as a guess on the knots of `ocp` (states, wrenches, t_f = T).
+collocation::Guess pd_rollout_guess(const Config& cfg, const ThrustOcp& ocp) {
+  Config c = cfg;
+  c.sim.output_rate = 1000.0;
+  PdThrust pd(cfg.model, cfg.pd);
+  const Mat4<double> A = cfg.model.thrusters.allocation_matrix();
+  std::vector<double> ts;
+  std::vector<Eigen::Matrix<double, 13, 1>> xs;
+  std::vector<Vec4<double>> us;
+  (void)run_walk(c, pd, [&](const WalkSample& s) {
+    if (!ts.empty() && s.t <= ts.back()) return;
+    ts.push_back(s.t);
+    xs.push_back(ocp_state(s.x));
+    us.push_back(A * s.thrust_N);
+  });
+  const Eigen::Index K = static_cast<Eigen::Index>(ts.size());
+  Eigen::VectorXd times(K);
+  Eigen::MatrixXd states(13, K), controls(4, K);
+  for (Eigen::Index k = 0; k < K; ++k) {
+    times(k) = ts[k];
+    states.col(k) = xs[k];
+    controls.col(k) = us[k];
+  }
+  return collocation::resample_guess(ocp.problem(), times, states, controls, cfg.sim.duration);
+}
+
+void add_deviation(double dev, double& max_dev, double& sum2, long& n) {
+  max_dev = std::max(max_dev, dev);
+  sum2 += dev * dev;
+  ++n;
+}
+
+}  // namespace
+
+Config stretch_walk(const Config& cfg, double t_f) {
+  const double sigma = cfg.sim.duration / t_f;
+  Config c = cfg;
+  c.sim.duration = t_f;
+  c.gait.swing_time /= sigma;
+  c.gait.pause_time /= sigma;
+  c.gait.velocity *= sigma;
+  return c;
+}
+
+PlanTracker::PlanTracker(const Model& model, const PdThrustOptions& feedback)
+    : thrusters_(model.thrusters), feedback_(feedback) {}
+
+double PlanTracker::deviation(const collocation::Solution& plan, const State& x, double t) {
+  const Eigen::VectorXd xp = plan.state(t);
+  return rotation_angle(rotation_zyx<double>(Vec3<double>(xp.segment<3>(3))), rotation_zyx<double>(euler(x)));
+}
+
+ThrustCommand PlanTracker::command(const collocation::Solution& plan, const State& x, double t) {
+  const Eigen::VectorXd xp = plan.state(t);
+  const Eigen::VectorXd up = plan.control(t);
+  const Mat3<double> R_plan = rotation_zyx<double>(Vec3<double>(xp.segment<3>(3)));
+  const Vec3<double> e = attitude_error(R_plan, rotation_zyx<double>(euler(x)));
+  const Vec3<double> de = omega(x) - Vec3<double>(xp.segment<3>(9));
+  const Vec3<double> m = -feedback_.kp.cwiseProduct(e) - feedback_.kd.cwiseProduct(de);
+  ThrustCommand c;
+  c.wanted = Vec4<double>(up(0), up(1) + m(0), up(2) + m(1), up(3) + m(2));
+  const Allocation a = allocate_thrust(thrusters_, c.wanted);
+  c.forces_N = a.forces_N;
+  c.saturated = a.saturated;
+  return c;
+}
+
+void solve_time_stats(const std::vector<SolveRecord>& solves, double& median, double& p95, double& max) {
+  median = p95 = max = 0.0;
+  if (solves.empty()) return;
+  std::vector<double> ms;
+  for (const SolveRecord& s : solves) ms.push_back(s.wall_ms);
+  std::sort(ms.begin(), ms.end());
+  const std::size_t n = ms.size();
+  median = n % 2 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+  p95 = ms[std::min(n - 1, static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(n))) - 1)];
+  max = ms.back();
+}
+
+// ---- offline ----
+
+OptimalThrust::OptimalThrust(const Config& cfg, const ThrustOcpOptions& options)
+    : ocp_(ThrustOcp::whole_walk(cfg, options)), tracker_(cfg.model, cfg.pd) {
+  plan_ = ocp_->solve(pd_rollout_guess(cfg, *ocp_));
+  solves_.push_back(record_of(plan_, 0.0));
+  if (!plan_.success())
+    throw std::runtime_error("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
+                             " after " + std::to_string(plan_.iterations()) + " iterations");
+  walk_cfg_ = stretch_walk(cfg, plan_.final_time);
+}
+
+ThrustCommand OptimalThrust::compute(const State& x, double t) {
+  add_deviation(PlanTracker::deviation(plan_, x, t), max_dev_, sum_dev2_, n_dev_);
+  return tracker_.command(plan_, x, t);
+}
+
+OptimizerReport OptimalThrust::report() const {
+  OptimizerReport r;
+  r.ipopt_status = plan_.status();
+  r.ipopt_iterations = plan_.iterations();
+  r.t_f = plan_.final_time;
+  solve_time_stats(solves_, r.solve_ms_median, r.solve_ms_p95, r.solve_ms_max);
+  r.solve_count = static_cast<long>(solves_.size());
+  r.plan_tracking_error_deg = max_dev_ * kRadToDeg;
+  r.plan_tracking_rms_deg = n_dev_ ? std::sqrt(sum_dev2_ / n_dev_) * kRadToDeg : 0.0;
+  return r;
+}
+
+// ---- receding horizon ----
+
+MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc)
+    : cfg_(cfg), options_(mpc), ocp_(ThrustOcp::receding(cfg, ocp, mpc.horizon, mpc.intervals)),
+      pd_(cfg.model, cfg.pd), tracker_(cfg.model, cfg.pd) {
+  ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance,
+                  {{"max_cpu_time", mpc.max_solve_time}});
+}
+
+void MpcThrust::solve_at(const State& x, double t) {
+  const Eigen::Matrix<double, 13, 1> x0 = ocp_state(x);
+  ocp_->set_start_state(t, x0);
+  const collocation::Layout& L = ocp_->transcription().layout();
+  const int N = L.N;
+  const double h = options_.horizon / N;
+  const long shift = std::lround((t - (have_plan_ ? plan_.times(0) : t)) / h);
+  collocation::Solution s;
+  if (have_plan_ && shift >= 0 && std::abs(shift * h - (t - plan_.times(0))) < 1e-9 && !fallback_) {
+    // The new knots are the old ones shifted by `shift`: shift primal and dual values,
+    // repeating the last knot at the end.
+    const collocation::WarmStart old = plan_.warm_start();
+    collocation::WarmStart w = old;
+    auto knot = [&](long j) { return static_cast<int>(std::min<long>(N, j + shift)); };
+    for (int j = 0; j <= N; ++j) {
+      for (auto* v : {&w.x, &w.z_lower, &w.z_upper}) {
+        const Eigen::VectorXd& src = v == &w.x ? old.x : (v == &w.z_lower ? old.z_lower : old.z_upper);
+        v->segment(L.state_index(j), L.nx) = src.segment(L.state_index(knot(j)), L.nx);
+        v->segment(L.control_index(j), L.nu) = src.segment(L.control_index(knot(j)), L.nu);
+      }
+    }
+    for (int j = 0; j < N; ++j)
+      w.lambda.segment(L.defect_row(j), L.nx) =
+          old.lambda.segment(L.defect_row(static_cast<int>(std::min<long>(N - 1, j + shift))), L.nx);
+    for (int j = 0; j <= N; ++j)
+      w.lambda.segment(L.path_row(j), L.ng) = old.lambda.segment(L.path_row(knot(j)), L.ng);
+    w.x.segment(L.state_index(0), L.nx) = x0;
+    s = ocp_->solve(w);
+  } else {
+    // Cold: the state held, moving forward at the gait's speed; PD's wrench.
+    collocation::Guess g;
+    g.final_time = options_.horizon;
+    g.states.resize(13, N + 1);
+    g.controls.resize(4, N + 1);
+    const Vec4<double> u0 = pd_.wanted_wrench(x);
+    for (int j = 0; j <= N; ++j) {
+      g.states.col(j) = x0;
+      g.states(0, j) += x0(6) * j * h;
+      g.controls.col(j) = have_plan_ ? plan_.control(t + j * h) : Eigen::VectorXd(u0);
+    }
+    s = ocp_->solve(g);
+  }
+  SolveRecord rec = record_of(s, t);
+  solves_.push_back(rec);
+  if (rec.success) {
+    if (keep_plans) plans_.push_back(s);
+    plan_ = std::move(s);
+    have_plan_ = true;
+    fallback_ = false;
+  } else {
+    fallback_ = true;
+  }
+  if (on_solve) on_solve(rec);
+}
+
+ThrustCommand MpcThrust::compute(const State& x, double t) {
+  if (t >= next_solve_ - 1e-12) {
+    solve_at(x, t);
+    next_solve_ = t + options_.period;
+  }
+  if (fallback_ || !have_plan_) {
+    return pd_.compute(x, t);
+  }
+  add_deviation(PlanTracker::deviation(plan_, x, t), max_dev_, sum_dev2_, n_dev_);
+  return tracker_.command(plan_, x, t);
+}
+
+OptimizerReport MpcThrust::report() const {
+  OptimizerReport r;
+  std::map<std::string, int> count;
+  for (const SolveRecord& s : solves_) {
+    ++count[s.status];
+    r.ipopt_iterations += s.iterations;
+  }
+  int best = -1;
+  for (const auto& [status, n] : count)
+    if (n > best) {
+      best = n;
+      r.ipopt_status = status;
+    }
+  r.t_f = options_.horizon;
+  solve_time_stats(solves_, r.solve_ms_median, r.solve_ms_p95, r.solve_ms_max);
+  r.solve_count = static_cast<long>(solves_.size());
+  r.fallback_count = 0;
+  for (const SolveRecord& s : solves_)
+    if (!s.success) ++r.fallback_count;
+  r.plan_tracking_error_deg = max_dev_ * kRadToDeg;
+  r.plan_tracking_rms_deg = n_dev_ ? std::sqrt(sum_dev2_ / n_dev_) * kRadToDeg : 0.0;
+  return r;
+}
+
+}  // namespace hrom

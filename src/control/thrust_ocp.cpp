@@ -1,0 +1,150 @@
+#include "hrom/control/thrust_ocp.hpp"
+
+#include <Eigen/Cholesky>
+#include <cstdlib>
+#include <algorithm>
+#include <stdexcept>
+
+#include "hrom/sim/walk.hpp"
+
+namespace hrom {
+
+const char* to_string(OcpHessian h) {
+  switch (h) {
+    case OcpHessian::exact: return "exact";
+    case OcpHessian::gauss_newton: return "gauss_newton";
+    case OcpHessian::limited_memory: return "limited_memory";
+  }
+  return "?";
+}
+
+namespace {
+template <int N>
+Eigen::Matrix<double, N, N> cholesky_factor(const Eigen::Matrix<double, N, N>& Q, const char* name) {
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> llt(Q);
+  const bool symmetric = (Q - Q.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Q.cwiseAbs().maxCoeff());
+  if (!symmetric || llt.info() != Eigen::Success)
+    throw std::invalid_argument(std::string("thrust OCP: ") + name + " must be symmetric positive definite");
+  return llt.matrixL();
+}
+}  // namespace
+
+ThrustRunningCost ThrustRunningCost::from_weights(const Mat3<double>& Q_attitude, const Mat3<double>& Q_rate,
+                                                  const Mat4<double>& R_wrench) {
+  ThrustRunningCost c;
+  c.C_attitude = cholesky_factor<3>(Q_attitude, "Q_attitude");
+  c.C_rate = cholesky_factor<3>(Q_rate, "Q_rate");
+  c.C_wrench = cholesky_factor<4>(R_wrench, "R_wrench");
+  return c;
+}
+
+Eigen::Matrix<double, 13, 1> ocp_state(const State& x, double sigma) {
+  Eigen::Matrix<double, 13, 1> b;
+  b << pos(x), euler(x), vel(x), omega(x), sigma;
+  return b;
+}
+
+ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int intervals, double tf_lo,
+                     double tf_hi, bool free_time_scale)
+    : cfg_(cfg), A_inv_(wrench_to_forces(cfg.model.thrusters)) {
+  if (intervals < 1) throw std::invalid_argument("ThrustOcp: need at least one interval");
+  const TrotGait gait = make_gait(cfg);
+  // The table covers the walk and a horizon past its end (the legs then stand still).
+  table_ = std::make_unique<JointTrajectoryTable>(gait, cfg.sim.duration);
+
+  ThrustOcpModel f;
+  f.model = cfg.model;
+  f.smoothing = options.smoothing;
+  f.legs = table_.get();
+  constexpr int nx = ThrustOcpModel::nx, nu = ThrustOcpModel::nu;
+  auto base = collocation::make_problem<nx, nu>(f, intervals);
+  const double T = cfg.sim.duration;
+  Eigen::VectorXd lo = Eigen::VectorXd::Constant(nx, -collocation::kInfinity);
+  Eigen::VectorXd hi = Eigen::VectorXd::Constant(nx, collocation::kInfinity);
+  if (free_time_scale) {
+    lo(12) = T / tf_hi;
+    hi(12) = T / tf_lo;
+  } else {
+    lo(12) = hi(12) = 1.0;
+  }
+  base.set_state_bounds(lo, hi);
+  base.set_final_time_bounds(tf_lo, tf_hi);
+
+  const ThrustRunningCost running =
+      ThrustRunningCost::from_weights(options.Q_attitude, options.Q_rate, options.R_wrench);
+  ThrustSpeedCost speed{options.speed_weight, cfg.gait.velocity, 0.0};
+  EdfForces edf{A_inv_};
+  // L depends on the attitude, the body rates and the wrench only.
+  const std::vector<int> cost_inputs = {3, 4, 5, 9, 10, 11, 13, 14, 15, 16};
+  auto problem = base.with_running_cost(running, collocation::CostQuadrature::knot_sum, cost_inputs)
+                     .with_terminal_cost(speed)
+                     .with_path_constraint(edf, 4, {13, 14, 15, 16});  // the wrench only
+  const double margin = std::min(options.force_margin, 0.25 * cfg.model.thrusters.max_force);
+  problem.path_bounds = {Eigen::VectorXd::Constant(4, margin),
+                         Eigen::VectorXd::Constant(4, cfg.model.thrusters.max_force - margin)};
+  Eigen::VectorXd zero = Eigen::VectorXd::Zero(free_time_scale ? 1 : 0);
+  ThrustProblem full = problem.with_boundary_constraint(GaitTimeBoundary{T}, zero, zero);
+  transcription_ = std::make_unique<ThrustTranscription>(full);
+  configure(options.hessian, options.max_iterations, options.tolerance);
+}
+
+std::unique_ptr<ThrustOcp> ThrustOcp::whole_walk(const Config& cfg, const ThrustOcpOptions& options) {
+  const double T = cfg.sim.duration;
+  std::unique_ptr<ThrustOcp> ocp(
+      new ThrustOcp(cfg, options, options.intervals, options.tf_min_ratio * T, options.tf_max_ratio * T, true));
+  ocp->set_start_state(0.0, ocp_state(initial_state(cfg)));
+  return ocp;
+}
+
+std::unique_ptr<ThrustOcp> ThrustOcp::receding(const Config& cfg, const ThrustOcpOptions& options, double horizon,
+                                               int intervals) {
+  std::unique_ptr<ThrustOcp> ocp(new ThrustOcp(cfg, options, intervals, horizon, horizon, false));
+  ocp->set_start_state(0.0, ocp_state(initial_state(cfg)));
+  return ocp;
+}
+
+void ThrustOcp::set_start_state(double t0, const Eigen::Matrix<double, 13, 1>& x0) {
+  transcription_->modify([&](ThrustProblem& p) {
+    p.t0 = t0;
+    Eigen::VectorXd lo = x0, hi = x0;
+    // The time scale keeps its range (free for the whole walk, 1 for the receding horizon).
+    lo(12) = p.state.lower(12);
+    hi(12) = p.state.upper(12);
+    p.initial_state = {lo, hi};
+    p.terminal_cost.x_start = x0(0);
+  });
+}
+
+void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double tolerance,
+                          const std::map<std::string, collocation::IpoptOption>& extra) {
+  solve_options_ = collocation::SolveOptions{};
+  solve_options_.hessian =
+      hessian == OcpHessian::limited_memory ? collocation::HessianMode::limited_memory : collocation::HessianMode::exact;
+  transcription_->set_hessian_model(hessian == OcpHessian::gauss_newton ? collocation::LagrangianHessian::gauss_newton
+                                                                        : collocation::LagrangianHessian::exact);
+  solve_options_.ipopt["max_iter"] = max_iterations;
+  solve_options_.ipopt["tol"] = tolerance;
+  solve_options_.ipopt["acceptable_tol"] = 10.0 * tolerance;
+  for (const auto& [k, v] : extra) solve_options_.ipopt[k] = v;
+  if (const char* e = std::getenv("TRIAL_PIV")) solve_options_.ipopt["mumps_pivot_order"] = std::atoi(e);  // TRIAL
+  if (const char* e = std::getenv("TRIAL_PS")) solve_options_.ipopt["mumps_permuting_scaling"] = std::atoi(e);  // TRIAL
+  if (const char* e = std::getenv("TRIAL_SC")) solve_options_.ipopt["mumps_scaling"] = std::atoi(e);  // TRIAL
+  if (std::getenv("TRIAL_MEH")) solve_options_.ipopt["mehrotra_algorithm"] = std::string("yes");  // TRIAL
+  if (std::getenv("TRIAL_TIM")) { solve_options_.ipopt["print_timing_statistics"] = std::string("yes"); solve_options_.ipopt["print_level"] = 5; } // TRIAL
+}
+
+collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
+  transcription_->set_guess(guess);
+  collocation::SolveOptions o = solve_options_;
+  o.warm_start = {};
+  return collocation::solve(*transcription_, o);
+}
+
+collocation::Solution ThrustOcp::solve(const collocation::WarmStart& warm) {
+  collocation::SolveOptions o = solve_options_;
+  o.warm_start = warm;
+  transcription_->set_start(warm.x);
+  return collocation::solve(*transcription_, o);
+}
+
+}  // namespace hrom

@@ -1,0 +1,113 @@
+/// Schema rows of the optimal thrust controllers: `ocp.*` (the problem and the offline
+/// plan) and `mpc.*` (the receding horizon).
+#include "config_schema.hpp"
+
+#include <cmath>
+
+namespace hrom::io_detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+Range positive() { return Range{0.0, kInf, true, false, {}}; }
+Range non_negative() { return Range{0.0, kInf, false, false, {}}; }
+Range count(double hi) { return Range{1.0, hi, false, false, {}, true}; }
+
+/// A symmetric positive-definite N x N weight (3 diagonal values or a full list).
+template <int N, class Field>
+KeySpec weight_key(std::string key, std::string unit, std::string desc, Field field) {
+  KeySpec s{std::move(key), std::move(unit), std::move(desc), N == 3 ? Kind::inertia : Kind::spd4, Range{}, {}, {}, {}};
+  s.set = [field](Config& c, const Value& v) {
+    auto& M = field(c);
+    for (int r = 0; r < N; ++r)
+      for (int k = 0; k < N; ++k) M(r, k) = v.numbers.at(static_cast<std::size_t>(N * r + k));
+  };
+  s.get = [field](const Config& c) {
+    const auto& M = field(c);
+    Value v;
+    for (int r = 0; r < N; ++r)
+      for (int k = 0; k < N; ++k) v.numbers.push_back(M(r, k));
+    return v;
+  };
+  return s;
+}
+
+/// An integer count stored as int.
+template <class Field>
+KeySpec count_key(std::string key, std::string desc, double hi, Field field) {
+  KeySpec s{std::move(key), "-", std::move(desc), Kind::scalar, count(hi), {}, {}, {}};
+  s.set = [field](Config& c, const Value& v) { field(c) = static_cast<int>(v.numbers.at(0)); };
+  s.get = [field](const Config& c) { return number_value(static_cast<double>(field(c))); };
+  return s;
+}
+
+OcpHessian hessian_from_string(const std::string& s) {
+  if (s == "exact") return OcpHessian::exact;
+  if (s == "gauss_newton") return OcpHessian::gauss_newton;
+  return OcpHessian::limited_memory;
+}
+
+template <class Field>
+KeySpec hessian_key(std::string key, Field field) {
+  KeySpec s{std::move(key), "",
+            "Hessian of the Lagrangian Ipopt gets: exact (second-order AD through the dynamics), gauss_newton "
+            "(the cost's curvature only), limited_memory (Ipopt's L-BFGS)",
+            Kind::choice, Range{}, {"exact", "gauss_newton", "limited_memory"}, {}, {}};
+  s.set = [field](Config& c, const Value& v) { field(c) = hessian_from_string(v.text); };
+  s.get = [field](const Config& c) { return Value{{}, to_string(field(c))}; };
+  return s;
+}
+
+}  // namespace
+
+void append_ocp_keys(std::vector<KeySpec>& out) {
+  out.push_back(weight_key<3>("ocp.Q_attitude", "1/rad^2",
+                              "weight Q on the attitude error (roll, pitch, yaw about body x, y, z): 3 diagonal "
+                              "values or a 3x3 list, symmetric positive definite",
+                              [](auto& c) -> auto& { return c.ocp.Q_attitude; }));
+  out.push_back(weight_key<3>("ocp.Q_rate", "s^2/rad^2", "weight on the body rates omega_B: 3 diagonal values or 3x3",
+                              [](auto& c) -> auto& { return c.ocp.Q_rate; }));
+  out.push_back(weight_key<4>("ocp.R_wrench", "1/N^2, 1/(N m)^2",
+                              "weight R on the EDF wrench (f_z, m_x, m_y, m_z): 4 diagonal values or a 4x4 list",
+                              [](auto& c) -> auto& { return c.ocp.R_wrench; }));
+  out.push_back(scalar_key("ocp.speed_weight", "s^2/m^2",
+                           "weight on (average forward speed - gait.velocity)^2 over the horizon", non_negative(),
+                           [](auto& c) -> auto& { return c.ocp.speed_weight; }));
+  out.push_back(scalar_key("ocp.force_margin", "N",
+                           "headroom the plan leaves below max_force and above 0 on each EDF, for the feedback",
+                           non_negative(), [](auto& c) -> auto& { return c.ocp.force_margin; }));
+  out.push_back(count_key("ocp.intervals", "collocation intervals of the offline plan over the whole walk", 5000,
+                          [](auto& c) -> auto& { return c.ocp.intervals; }));
+  out.push_back(scalar_key("ocp.tf_min_ratio", "-", "shortest walk the plan may pick, as a multiple of sim.duration",
+                           positive(), [](auto& c) -> auto& { return c.ocp.tf_min_ratio; }));
+  out.push_back(scalar_key("ocp.tf_max_ratio", "-", "longest walk the plan may pick, as a multiple of sim.duration",
+                           positive(), [](auto& c) -> auto& { return c.ocp.tf_max_ratio; }));
+  out.push_back(scalar_key("ocp.smoothing.penetration", "m", "optimizer's ground: softplus width of the penetration",
+                           positive(), [](auto& c) -> auto& { return c.ocp.smoothing.penetration; }));
+  out.push_back(scalar_key("ocp.smoothing.force", "N", "optimizer's ground: softplus width of max(0, normal force)",
+                           positive(), [](auto& c) -> auto& { return c.ocp.smoothing.force; }));
+  out.push_back(scalar_key("ocp.smoothing.edge", "m", "optimizer's ground: sigmoid width of the beam's edge",
+                           positive(), [](auto& c) -> auto& { return c.ocp.smoothing.edge; }));
+  out.push_back(scalar_key("ocp.smoothing.friction", "m/s", "optimizer's ground: eps of the friction's tanh(v/eps)",
+                           positive(), [](auto& c) -> auto& { return c.ocp.smoothing.friction; }));
+  out.push_back(hessian_key("ocp.hessian", [](auto& c) -> auto& { return c.ocp.hessian; }));
+  out.push_back(count_key("ocp.max_iterations", "Ipopt iteration limit of the offline plan", 1e6,
+                          [](auto& c) -> auto& { return c.ocp.max_iterations; }));
+  out.push_back(scalar_key("ocp.tolerance", "-", "Ipopt tol of the offline plan (acceptable_tol is 10x)", positive(),
+                           [](auto& c) -> auto& { return c.ocp.tolerance; }));
+
+  out.push_back(scalar_key("mpc.horizon", "s", "receding horizon length", positive(),
+                           [](auto& c) -> auto& { return c.mpc.horizon; }));
+  out.push_back(count_key("mpc.intervals", "collocation intervals over the horizon", 5000,
+                          [](auto& c) -> auto& { return c.mpc.intervals; }));
+  out.push_back(scalar_key("mpc.period", "s", "re-solve period, at least 1/sim.control_rate", positive(),
+                           [](auto& c) -> auto& { return c.mpc.period; }));
+  out.push_back(hessian_key("mpc.hessian", [](auto& c) -> auto& { return c.mpc.hessian; }));
+  out.push_back(count_key("mpc.max_iterations", "Ipopt iteration limit per solve", 1e6,
+                          [](auto& c) -> auto& { return c.mpc.max_iterations; }));
+  out.push_back(scalar_key("mpc.tolerance", "-", "Ipopt tol per solve (acceptable_tol is 10x)", positive(),
+                           [](auto& c) -> auto& { return c.mpc.tolerance; }));
+  out.push_back(scalar_key("mpc.max_solve_time", "s", "Ipopt max_cpu_time per solve; a slower solve falls back to PD",
+                           positive(), [](auto& c) -> auto& { return c.mpc.max_solve_time; }));
+}
+
+}  // namespace hrom::io_detail
