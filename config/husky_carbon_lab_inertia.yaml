@@ -92,15 +92,16 @@ ocp:
   R_wrench: [0.001, 1.0, 1.0, 1.0]         # 1/N^2 and 1/(N m)^2 (diagonal, or a 4x4 list) [est]
   speed_weight: 100.0             # s^2/m^2 [est]
   force_margin: 0.5               # N, headroom the plan leaves for the feedback on each EDF [est]
+  force_budget: 19.6              # N, most the plan may ask of one EDF (also at most max_force - force_margin) [est]
   intervals: 175                  # offline plan: collocation intervals over the walk (20 ms) [est]
-  tf_min_ratio: 0.9               # shortest walk the plan may pick, x sim.duration [est]
-  tf_max_ratio: 1.1               # longest, x sim.duration [est]
+  tf_min_ratio: 1.0               # shortest walk the plan may pick, x sim.duration (1 and 1: t_f fixed;
+  tf_max_ratio: 1.0               #   free t_f did not converge on the default walk, see README)
   smoothing:                      # the optimizer's smooth ground (the simulator keeps its own) [est]
     penetration: 5.0e-4           # m, softplus width of the penetration
     force: 0.5                    # N, softplus width of max(0, normal force)
     edge: 2.0e-3                  # m, sigmoid width of the beam's edge
     friction: 0.05                # m/s, eps of the friction's tanh(v/eps)
-  hessian: exact                  # exact | gauss_newton | limited_memory
+  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see README]
   max_iterations: 300
   tolerance: 1.0e-6               # Ipopt tol
 

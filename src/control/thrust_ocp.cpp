@@ -80,8 +80,8 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
                      .with_terminal_cost(speed)
                      .with_path_constraint(edf, 4, {13, 14, 15, 16});  // the wrench only
   const double margin = std::min(options.force_margin, 0.25 * cfg.model.thrusters.max_force);
-  problem.path_bounds = {Eigen::VectorXd::Constant(4, margin),
-                         Eigen::VectorXd::Constant(4, cfg.model.thrusters.max_force - margin)};
+  const double upper = std::min(cfg.model.thrusters.max_force - margin, options.force_budget);
+  problem.path_bounds = {Eigen::VectorXd::Constant(4, margin), Eigen::VectorXd::Constant(4, upper)};
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(free_time_scale ? 1 : 0);
   ThrustProblem full = problem.with_boundary_constraint(GaitTimeBoundary{T}, zero, zero);
   transcription_ = std::make_unique<ThrustTranscription>(full);
@@ -126,11 +126,6 @@ void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double toleran
   solve_options_.ipopt["tol"] = tolerance;
   solve_options_.ipopt["acceptable_tol"] = 10.0 * tolerance;
   for (const auto& [k, v] : extra) solve_options_.ipopt[k] = v;
-  if (const char* e = std::getenv("TRIAL_PIV")) solve_options_.ipopt["mumps_pivot_order"] = std::atoi(e);  // TRIAL
-  if (const char* e = std::getenv("TRIAL_PS")) solve_options_.ipopt["mumps_permuting_scaling"] = std::atoi(e);  // TRIAL
-  if (const char* e = std::getenv("TRIAL_SC")) solve_options_.ipopt["mumps_scaling"] = std::atoi(e);  // TRIAL
-  if (std::getenv("TRIAL_MEH")) solve_options_.ipopt["mehrotra_algorithm"] = std::string("yes");  // TRIAL
-  if (std::getenv("TRIAL_TIM")) { solve_options_.ipopt["print_timing_statistics"] = std::string("yes"); solve_options_.ipopt["print_level"] = 5; } // TRIAL
 }
 
 collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {

@@ -1,5 +1,6 @@
 #pragma once
 /// Options of the optimal thrust controllers (config keys under `ocp.` and `mpc.`).
+#include <limits>
 #include <string>
 
 #include "hrom/core/smooth_ground.hpp"
@@ -30,13 +31,20 @@ struct ThrustOcpOptions {
   /// every force in [margin, max_force - margin], so the tracking feedback on top of it
   /// is not clipped by the EDF bounds.
   double force_margin = 0.5;
+  /// Thrust budget of the plan: each EDF force at most this [N] (and at most
+  /// max_force - force_margin).
+  double force_budget = 19.6;
   /// Intervals of the offline plan over the whole walk.
   int intervals = 175;
   /// Bounds on the walk's duration t_f as multiples of sim.duration: the gait stretches
   /// with t_f, so the optimizer also picks the walking speed.
-  double tf_min_ratio = 0.9, tf_max_ratio = 1.1;
+  /// Default 1 and 1 (t_f fixed): with t_f free the default walk's plan did not converge
+  /// (README, "Optimal thrust controllers").
+  double tf_min_ratio = 1.0, tf_max_ratio = 1.0;
   GroundSmoothing smoothing;  ///< the optimizer's contact model (the simulator keeps its own)
-  OcpHessian hessian = OcpHessian::exact;
+  /// Gauss-Newton by default: from the PD guess the exact Hessian is indefinite far from
+  /// the optimum and Ipopt stalls (README, "Optimal thrust controllers").
+  OcpHessian hessian = OcpHessian::gauss_newton;
   int max_iterations = 300;
   double tolerance = 1e-6;  ///< Ipopt tol
 };
