@@ -18,3 +18,7 @@ target_link_libraries(hrom-bench-core PRIVATE hrom::hrom hrom_warnings)
 # hrom-bench-collocation: Kelly's cart-pole swing-up; exact vs limited-memory vs FD derivatives.
 add_executable(hrom-bench-collocation bench_collocation.cpp)
 target_link_libraries(hrom-bench-collocation PRIVATE hrom::hrom CLI11::CLI11 hrom_warnings)
+
+# hrom-bench-mpc: the receding-horizon controller's solve times; exact vs FD derivatives.
+add_executable(hrom-bench-mpc bench_mpc.cpp)
+target_link_libraries(hrom-bench-mpc PRIVATE hrom::hrom CLI11::CLI11 hrom_warnings)

@@ -1,0 +1,194 @@
+/// hrom-bench-mpc: the receding-horizon thrust controller's solve-time distribution
+/// over the default walk, and in the same run the same receding problem solved from
+/// states of a PD walk with the exact (AD) Jacobian and with a dense central-difference
+/// Jacobian and gradient, so the ratio of the two solve times is measured on the
+/// problem the controller actually solves. Times are medians (the machine is shared).
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "hrom/control/optimal_thrust.hpp"
+#include "hrom/control/pd_thrust.hpp"
+#include "hrom/control/thrust_ocp.hpp"
+#include "hrom/io/config.hpp"
+#include "hrom/sim/walk.hpp"
+
+namespace {
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+/// Nearest-rank percentile (as hrom::solve_time_stats computes p95).
+double percentile(std::vector<double> v, double p) {
+  if (v.empty()) return 0.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  const auto rank = static_cast<std::size_t>(std::ceil(p * static_cast<double>(n)));
+  return v[std::min(n - 1, rank == 0 ? 0 : rank - 1)];
+}
+
+/// "name xcount, ..." of the statuses.
+std::string status_counts(const std::vector<std::string>& statuses) {
+  std::map<std::string, int> counts;
+  for (const std::string& s : statuses) ++counts[s];
+  std::string out;
+  for (const auto& [name, count] : counts) {
+    if (!out.empty()) out += ", ";
+    out += name + " x" + std::to_string(count);
+  }
+  return out;
+}
+
+struct FdRow {
+  double t = 0.0;
+  int exact_iterations = 0, fd_iterations = 0;
+  double exact_ms = 0.0, fd_ms = 0.0;
+  std::string exact_status, fd_status;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Receding-horizon thrust controller: solve-time distribution, exact vs FD derivatives"};
+  int fd_states = 5;  // ~5 s per FD solve here: 5 keeps the run near 40 s
+  bool skip_fd = false;
+  app.add_option("--fd-states", fd_states,
+                 "PD-walk states (t = 0.2, 0.5, ...) the exact / FD comparison solves from")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--skip-fd", skip_fd, "leave out the finite-difference comparison");
+  CLI11_PARSE(app, argc, argv);
+
+  const hrom::Config cfg = hrom::load_config(hrom::default_config_path());
+
+  // ---- the MPC walk ----
+  hrom::MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
+  const hrom::WalkResult r = hrom::run_walk(cfg, mpc);
+  const std::vector<hrom::SolveRecord>& solves = mpc.solves();
+  std::vector<double> ms, ms_warm, iterations;
+  int successes = 0, under_period = 0;
+  const double period_ms = 1e3 * cfg.mpc.period;
+  for (std::size_t i = 0; i < solves.size(); ++i) {
+    const hrom::SolveRecord& s = solves[i];
+    ms.push_back(s.wall_ms);
+    if (i > 0) ms_warm.push_back(s.wall_ms);
+    iterations.push_back(s.iterations);
+    if (s.success) ++successes;
+    if (s.wall_ms < period_ms) ++under_period;
+  }
+  const double n_solves = static_cast<double>(std::max<std::size_t>(1, solves.size()));
+
+  std::printf("MPC thrust controller over the default walk (%s):\n"
+              "horizon %.3f s, %d intervals, period %.3f s, max %d iterations, tol %g;\n"
+              "walk %.2f s simulated%s, realtime factor %.3f.\n\n",
+              hrom::default_config_path().c_str(), cfg.mpc.horizon, cfg.mpc.intervals,
+              cfg.mpc.period, cfg.mpc.max_iterations, cfg.mpc.tolerance, r.duration_s,
+              r.fell ? (std::string(" (fell: ") + r.fall_message + ")").c_str() : "",
+              r.realtime_factor);
+  std::printf("%-40s %12s\n", "quantity", "value");
+  std::printf("%-40s %12zu\n", "solves", solves.size());
+  std::printf("%-40s %12d\n", "successes", successes);
+  std::printf("%-40s %12.1f\n", "iterations median", median(iterations));
+  std::printf("%-40s %12.3f\n", "solve time median [ms]", median(ms));
+  std::printf("%-40s %12.3f\n", "solve time median w/o first solve [ms]", median(ms_warm));
+  std::printf("%-40s %12.3f\n", "solve time p90 [ms]", percentile(ms, 0.90));
+  std::printf("%-40s %12.3f\n", "solve time p95 [ms]", percentile(ms, 0.95));
+  std::printf("%-40s %12.3f\n", "solve time max [ms]",
+              ms.empty() ? 0.0 : *std::max_element(ms.begin(), ms.end()));
+  std::printf("%-40s %12.3f\n", "solve time min [ms]",
+              ms.empty() ? 0.0 : *std::min_element(ms.begin(), ms.end()));
+  std::printf("%-40s %12.3f\n", "first (cold) solve [ms]", ms.empty() ? 0.0 : ms.front());
+  std::printf("%-40s %12.3f\n", "fraction of solves under the period",
+              under_period / n_solves);
+  std::printf("%-40s %12.3f\n", "walk realtime factor", r.realtime_factor);
+  std::printf("\nmedian solve vs period: %.3f ms of %.3f ms\n", median(ms), period_ms);
+  std::printf("Ipopt statuses: %s\n", status_counts([&] {
+                std::vector<std::string> s;
+                for (const hrom::SolveRecord& rec : solves) s.push_back(rec.status);
+                return s;
+              }()).c_str());
+
+  if (skip_fd) return 0;
+
+  // ---- exact vs finite-difference derivatives on the same receding problem ----
+  struct StartState {
+    double t = 0.0;
+    hrom::State x = hrom::State::Zero();
+    hrom::Vec4<double> wrench = hrom::Vec4<double>::Zero();
+  };
+  std::vector<StartState> starts;
+  {
+    const hrom::Mat4<double> A = cfg.model.thrusters.allocation_matrix();
+    hrom::PdThrust pd(cfg.model, cfg.pd);
+    double next = 0.2;
+    hrom::run_walk(cfg, pd, [&](const hrom::WalkSample& s) {
+      if (static_cast<int>(starts.size()) >= fd_states || s.t + 1e-9 < next) return;
+      starts.push_back({s.t, s.x, A * s.thrust_N});
+      next += 0.3;
+    });
+  }
+
+  auto ocp = hrom::ThrustOcp::receding(cfg, cfg.ocp, cfg.mpc.horizon, cfg.mpc.intervals);
+  ocp->configure(cfg.mpc.hessian, cfg.mpc.max_iterations, cfg.mpc.tolerance);
+  const int N = cfg.mpc.intervals;
+  auto& tr = ocp->transcription();
+  std::vector<FdRow> rows;
+  for (const StartState& st : starts) {
+    const Eigen::Matrix<double, 13, 1> x0 = hrom::ocp_state(st.x);
+    ocp->set_start_state(st.t, x0);
+    hrom::collocation::Guess guess;
+    guess.states = x0.replicate(1, N + 1);
+    guess.controls = Eigen::Vector4d(st.wrench).replicate(1, N + 1);
+    guess.final_time = cfg.mpc.horizon;
+    FdRow row;
+    row.t = st.t;
+    tr.set_jacobian_mode(hrom::collocation::JacobianMode::automatic);
+    const hrom::collocation::Solution exact = ocp->solve(guess);
+    row.exact_ms = 1e3 * exact.nlp.total_seconds;
+    row.exact_iterations = exact.iterations();
+    row.exact_status = exact.status();
+    tr.set_jacobian_mode(hrom::collocation::JacobianMode::central_differences);
+    const hrom::collocation::Solution fd = ocp->solve(guess);
+    row.fd_ms = 1e3 * fd.nlp.total_seconds;
+    row.fd_iterations = fd.iterations();
+    row.fd_status = fd.status();
+    rows.push_back(row);
+  }
+  tr.set_jacobian_mode(hrom::collocation::JacobianMode::automatic);
+
+  std::printf("\nThe same receding problem from %zu PD-walk states (guess: x0 held, PD wrench),\n"
+              "exact AD Jacobian vs dense central-difference Jacobian and gradient:\n\n",
+              rows.size());
+  std::printf("%7s  %6s %11s  %-28s %6s %11s  %s\n", "t [s]", "iter", "exact [ms]", "exact status",
+              "iter", "FD [ms]", "FD status");
+  std::vector<double> exact_ms, fd_ms, exact_it, fd_it;
+  std::vector<std::string> exact_st, fd_st;
+  for (const FdRow& row : rows) {
+    std::printf("%7.3f  %6d %11.2f  %-28s %6d %11.2f  %s\n", row.t, row.exact_iterations,
+                row.exact_ms, row.exact_status.c_str(), row.fd_iterations, row.fd_ms,
+                row.fd_status.c_str());
+    exact_ms.push_back(row.exact_ms);
+    fd_ms.push_back(row.fd_ms);
+    exact_it.push_back(row.exact_iterations);
+    fd_it.push_back(row.fd_iterations);
+    exact_st.push_back(row.exact_status);
+    fd_st.push_back(row.fd_status);
+  }
+  std::printf("\n%-22s %12s %12s  %s\n", "mode", "median [ms]", "median iter", "statuses");
+  std::printf("%-22s %12.2f %12.1f  %s\n", "exact (automatic)", median(exact_ms), median(exact_it),
+              status_counts(exact_st).c_str());
+  std::printf("%-22s %12.2f %12.1f  %s\n", "central differences", median(fd_ms), median(fd_it),
+              status_counts(fd_st).c_str());
+  const double exact_median = median(exact_ms);
+  std::printf("\nfinite-difference solve / exact solve (medians) = %.1fx\n",
+              exact_median > 0.0 ? median(fd_ms) / exact_median : 0.0);
+  return 0;
+}
