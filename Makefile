@@ -32,6 +32,8 @@ test: build
 
 bench: build
 	$(BUILD)/apps/hrom-bench-core
+	$(BUILD)/apps/hrom-bench-collocation
+	$(BUILD)/apps/hrom-bench-mpc
 
 clean:
 	rm -rf $(BUILD) $(OUT)

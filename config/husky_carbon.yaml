@@ -89,10 +89,11 @@ ocp:
   # plus speed_weight (average forward speed - gait.velocity)^2; u = EDF wrench (f_z, m_x, m_y, m_z).
   Q_attitude: [20000.0, 20000.0, 2000.0]   # 1/rad^2, roll, pitch, yaw (diagonal, or a 3x3 list) [est]
   Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2, body rates [est]
-  R_wrench: [0.001, 1.0, 1.0, 1.0]         # 1/N^2 and 1/(N m)^2 (diagonal, or a 4x4 list) [est]
+  R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2 (diagonal, or a 4x4 list) [est]
   speed_weight: 100.0             # s^2/m^2 [est]
   force_margin: 0.5               # N, headroom the plan leaves for the feedback on each EDF [est]
-  force_budget: 19.6              # N, most the plan may ask of one EDF (also at most max_force - force_margin) [est]
+  force_budget: 3.9               # N, most optimal/mpc ask of one EDF, plan and feedback (at most max_force);
+                                  #   the PD walk's peak is 3.96 N: the comparison is at equal peak thrust [measured]
   intervals: 175                  # offline plan: collocation intervals over the walk (20 ms) [est]
   tf_min_ratio: 1.0               # shortest walk the plan may pick, x sim.duration (1 and 1: t_f fixed;
   tf_max_ratio: 1.0               #   free t_f did not converge on the default walk, see README)

@@ -73,8 +73,10 @@ Config stretch_walk(const Config& cfg, double t_f) {
   return c;
 }
 
-PlanTracker::PlanTracker(const Model& model, const PdThrustOptions& feedback)
-    : thrusters_(model.thrusters), feedback_(feedback) {}
+PlanTracker::PlanTracker(const Model& model, const PdThrustOptions& feedback, double force_budget)
+    : thrusters_(model.thrusters), feedback_(feedback) {
+  thrusters_.max_force = std::min(thrusters_.max_force, force_budget);
+}
 
 double PlanTracker::deviation(const collocation::Solution& plan, const State& x, double t) {
   const Eigen::VectorXd xp = plan.state(t);
@@ -111,7 +113,7 @@ void solve_time_stats(const std::vector<SolveRecord>& solves, double& median, do
 // ---- offline ----
 
 OptimalThrust::OptimalThrust(const Config& cfg, const ThrustOcpOptions& options)
-    : ocp_(ThrustOcp::whole_walk(cfg, options)), tracker_(cfg.model, cfg.pd) {
+    : ocp_(ThrustOcp::whole_walk(cfg, options)), tracker_(cfg.model, cfg.pd, options.force_budget) {
   plan_ = ocp_->solve(pd_rollout_guess(cfg, *ocp_));
   solves_.push_back(record_of(plan_, 0.0));
   if (!plan_.success())
@@ -141,7 +143,7 @@ OptimizerReport OptimalThrust::report() const {
 
 MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc)
     : cfg_(cfg), options_(mpc), ocp_(ThrustOcp::receding(cfg, ocp, mpc.horizon, mpc.intervals)),
-      pd_(cfg.model, cfg.pd), tracker_(cfg.model, cfg.pd) {
+      pd_(cfg.model, cfg.pd), tracker_(cfg.model, cfg.pd, ocp.force_budget) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance,
                   {{"max_cpu_time", mpc.max_solve_time}});
 }

@@ -80,7 +80,7 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
                      .with_terminal_cost(speed)
                      .with_path_constraint(edf, 4, {13, 14, 15, 16});  // the wrench only
   const double margin = std::min(options.force_margin, 0.25 * cfg.model.thrusters.max_force);
-  const double upper = std::min(cfg.model.thrusters.max_force - margin, options.force_budget);
+  const double upper = std::min(cfg.model.thrusters.max_force, options.force_budget) - margin;
   problem.path_bounds = {Eigen::VectorXd::Constant(4, margin), Eigen::VectorXd::Constant(4, upper)};
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(free_time_scale ? 1 : 0);
   ThrustProblem full = problem.with_boundary_constraint(GaitTimeBoundary{T}, zero, zero);

@@ -107,9 +107,9 @@ std::optional<RuleViolation> ocp_rule(const Config& c) {
   if (!(2.0 * o.force_margin < max_force))
     return RuleViolation{{{"ocp.force_margin", "< thrusters.max_force / 2 = " + num(0.5 * max_force) + " N"},
                           {"thrusters.max_force", "> 2 ocp.force_margin = " + num(2.0 * o.force_margin) + " N"}}};
-  if (!(o.force_budget > o.force_margin))
-    return RuleViolation{{{"ocp.force_budget", "> ocp.force_margin = " + num(o.force_margin) + " N"},
-                          {"ocp.force_margin", "< ocp.force_budget = " + num(o.force_budget) + " N"}}};
+  if (!(o.force_budget > 2.0 * o.force_margin))
+    return RuleViolation{{{"ocp.force_budget", "> 2 ocp.force_margin = " + num(2.0 * o.force_margin) + " N"},
+                          {"ocp.force_margin", "< ocp.force_budget / 2 = " + num(0.5 * o.force_budget) + " N"}}};
   const double control_period = 1.0 / c.sim.control_rate;
   if (c.mpc.period < control_period * (1.0 - 1e-9))
     return RuleViolation{{{"mpc.period", ">= 1 / sim.control_rate = " + limit(control_period) +

@@ -76,7 +76,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            "headroom the plan leaves below max_force and above 0 on each EDF, for the feedback",
                            non_negative(), [](auto& c) -> auto& { return c.ocp.force_margin; }));
   out.push_back(scalar_key("ocp.force_budget", "N",
-                           "thrust budget of the plan: each EDF force at most this (and at most thrusters.max_force - ocp.force_margin)",
+                           "thrust budget of optimal/mpc: each EDF force at most this, plan and feedback (the plan stays force_margin below)",
                            positive(), [](auto& c) -> auto& { return c.ocp.force_budget; }));
   out.push_back(count_key("ocp.intervals", "collocation intervals of the offline plan over the whole walk", 5000,
                           [](auto& c) -> auto& { return c.ocp.intervals; }));

@@ -25,15 +25,16 @@ struct ThrustOcpOptions {
   Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(2e4, 2e4, 2e3).asDiagonal());  ///< [1/rad^2]
   Mat3<double> Q_rate = Mat3<double>(Vec3<double>(20.0, 20.0, 2.0).asDiagonal());   ///< [s^2/rad^2]
   Mat4<double> R_wrench =
-      Mat4<double>(Vec4<double>(1e-3, 1.0, 1.0, 1.0).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
+      Mat4<double>(Vec4<double>(1e-3, 0.1, 0.1, 0.1).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
   double speed_weight = 100.0;  ///< w_v [s^2/m^2]
   /// Headroom the plan leaves at both ends of each EDF's range [N]: the plan keeps
   /// every force in [margin, max_force - margin], so the tracking feedback on top of it
   /// is not clipped by the EDF bounds.
   double force_margin = 0.5;
-  /// Thrust budget of the plan: each EDF force at most this [N] (and at most
-  /// max_force - force_margin).
-  double force_budget = 19.6;
+  /// Thrust budget of the optimal controllers: each EDF force at most this [N], plan and
+  /// feedback together (the plan keeps force_margin below it, and below max_force). The
+  /// default is the PD walk's peak (3.96 N), so the comparison is at equal peak thrust.
+  double force_budget = 3.9;
   /// Intervals of the offline plan over the whole walk.
   int intervals = 175;
   /// Bounds on the walk's duration t_f as multiples of sim.duration: the gait stretches

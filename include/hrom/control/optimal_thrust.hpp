@@ -43,7 +43,8 @@ struct OptimizerReport {
 /// Feed-forward from a solution plus PD on the deviation from it.
 class PlanTracker {
  public:
-  PlanTracker(const Model& model, const PdThrustOptions& feedback);
+  /// EDF forces are allocated within [0, min(max_force, force_budget)].
+  PlanTracker(const Model& model, const PdThrustOptions& feedback, double force_budget);
   /// Command for walk state x at time t following `plan` (times in walk time).
   ThrustCommand command(const collocation::Solution& plan, const State& x, double t);
   /// Rotation angle between the plan's attitude at t and x's [rad].
