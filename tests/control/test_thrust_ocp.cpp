@@ -1,0 +1,210 @@
+/// Thrust OCP pieces: the legs' Taylor expansion, the joint table's Taylor
+/// coefficients, the running cost from weights, second derivatives of the thrust
+/// model, a receding-horizon solve with its warm start, and stretch_walk.
+#include <catch2/catch.hpp>
+#include <random>
+#include <stdexcept>
+
+#include "hrom/collocation/point_derivatives.hpp"
+#include "hrom/control/optimal_thrust.hpp"
+#include "hrom/control/thrust_ocp.hpp"
+#include "hrom/control/thrust_ocp_model.hpp"
+#include "hrom/core/kinematics.hpp"
+#include "hrom/core/rotations.hpp"
+#include "hrom/io/config.hpp"
+#include "hrom/sim/walk.hpp"
+#include "support/derivative_check.hpp"
+
+using namespace hrom;
+
+namespace {
+
+/// Foot positions in body axes r_B(s) = hip_B[i] + p_H(q_i(s)) from the table.
+std::array<Vec3<double>, 4> feet(const Model& model, const JointTrajectoryTable& table, double s) {
+  Eigen::Matrix<double, 12, 1> q, qd;
+  table.evaluate<double>(s, q, qd);
+  std::array<Vec3<double>, 4> r;
+  for (int i = 0; i < 4; ++i) {
+    Vec3<double> p_H;
+    Mat3<double> J;
+    leg_kinematics<double>(Vec3<double>(q.segment<3>(3 * i)), p_H, J);
+    r[i] = model.hip_B[i] + p_H;
+  }
+  return r;
+}
+
+double rel_err(const Vec3<double>& a, const Vec3<double>& b) {
+  return (a - b).norm() / std::max(1.0, b.norm());
+}
+
+Mat3<double> random_spd3(std::mt19937& rng) {
+  std::uniform_real_distribution<double> a(-1, 1);
+  Mat3<double> M;
+  for (int i = 0; i < 9; ++i) M(i) = a(rng);
+  return M * M.transpose() + 0.5 * Mat3<double>::Identity();
+}
+Mat4<double> random_spd4(std::mt19937& rng) {
+  std::uniform_real_distribution<double> a(-1, 1);
+  Mat4<double> M;
+  for (int i = 0; i < 16; ++i) M(i) = a(rng);
+  return M * M.transpose() + 0.5 * Mat4<double>::Identity();
+}
+
+}  // namespace
+
+TEST_CASE("leg_taylor matches central differences of the table's foot positions", "[control][taylor]") {
+  const Config cfg = load_config(default_config_path());
+  const TrotGait gait = make_gait(cfg);
+  const JointTrajectoryTable table(gait, cfg.sim.duration);
+  // The table is a cubic per sample step (1 ms) and only C1 across samples, so the
+  // expansion points sit a quarter step past a sample and every stencil stays inside
+  // one cubic piece (|offset| <= 2e-4 < 7.5e-4).
+  for (double s0 : {0.8, 1.6, 2.35}) {
+    const double s = s0 + 0.25 * table.step();
+    const LegTaylor T = leg_taylor(cfg.model, table, s);
+    const auto r0 = feet(cfg.model, table, s);
+    const double h1 = 1e-6, h = 1e-4;
+    const auto rp1 = feet(cfg.model, table, s + h1), rm1 = feet(cfg.model, table, s - h1);
+    const auto rp = feet(cfg.model, table, s + h), rm = feet(cfg.model, table, s - h);
+    const auto rp2 = feet(cfg.model, table, s + 2 * h), rm2 = feet(cfg.model, table, s - 2 * h);
+    double moving = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      INFO("s = " << s << ", leg " << i);
+      CHECK(rel_err(T.r[i], r0[i]) < 1e-12);
+      // dr: O(h^2) truncation ~1e-12 and roundoff eps |r| / h ~ 1e-10.
+      CHECK(rel_err(T.dr[i], (rp1[i] - rm1[i]) / (2 * h1)) < 1e-7);
+      // ddr: roundoff eps |r| / h^2 ~ 1e-8, truncation h^2 r'''' / 12 (r'''' of the
+      // nonlinear kinematics of a cubic q) is small: 1e-5 leaves a wide margin.
+      CHECK(rel_err(T.ddr[i], (rp[i] - 2 * r0[i] + rm[i]) / (h * h)) < 1e-5);
+      // dddr: roundoff eps |r| / h^3 ~ 1e-4 dominates.
+      CHECK(rel_err(T.dddr[i], (rp2[i] - 2 * rp[i] + 2 * rm[i] - rm2[i]) / (2 * h * h * h)) < 2e-3);
+      moving = std::max(moving, T.dr[i].norm());
+    }
+    CHECK(moving > 1e-3);  // inside a swing: some foot moves
+  }
+}
+
+TEST_CASE("JointTrajectoryTable::taylor agrees with evaluate", "[control][taylor]") {
+  const Config cfg = load_config(default_config_path());
+  const JointTrajectoryTable table(make_gait(cfg), cfg.sim.duration);
+  for (double s : {0.3, 0.8004, 1.6, 2.3517}) {
+    std::array<JointVec<double>, 4> c;
+    table.taylor(s, c);
+    Eigen::Matrix<double, 12, 1> q, qd;
+    table.evaluate<double>(s, q, qd);
+    CHECK((c[0] - q).cwiseAbs().maxCoeff() < 1e-12);
+    CHECK((c[1] - qd).cwiseAbs().maxCoeff() < 1e-9 * std::max(1.0, qd.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST_CASE("ThrustRunningCost::from_weights reproduces the quadratic cost", "[control][cost]") {
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> a(-1, 1);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Mat3<double> Qa = random_spd3(rng), Qw = random_spd3(rng);
+    const Mat4<double> R = random_spd4(rng);
+    const ThrustRunningCost cost = ThrustRunningCost::from_weights(Qa, Qw, R);
+    Eigen::Matrix<double, 13, 1> x;
+    for (int i = 0; i < 13; ++i) x(i) = 0.5 * a(rng);
+    Vec4<double> u;
+    for (int i = 0; i < 4; ++i) u(i) = 3.0 * a(rng);
+    const Vec3<double> e = attitude_error<double>(Mat3<double>::Identity(),
+                                                  rotation_zyx<double>(Vec3<double>(x.segment<3>(3))));
+    const Vec3<double> w = x.segment<3>(9);
+    const double expected = e.dot(Qa * e) + w.dot(Qw * w) + u.dot(R * u);
+    CHECK(cost(x, u, 0.3) == Approx(expected).epsilon(1e-12));
+  }
+  const Mat3<double> I3 = Mat3<double>::Identity();
+  const Mat4<double> I4 = Mat4<double>::Identity();
+  Mat3<double> indefinite = I3;
+  indefinite(1, 1) = -1.0;
+  Mat3<double> unsymmetric = I3;
+  unsymmetric(0, 1) = 0.3;
+  Mat4<double> indefinite4 = I4;
+  indefinite4(3, 3) = 0.0;
+  CHECK_THROWS_AS(ThrustRunningCost::from_weights(indefinite, I3, I4), std::invalid_argument);
+  CHECK_THROWS_AS(ThrustRunningCost::from_weights(I3, unsymmetric, I4), std::invalid_argument);
+  CHECK_THROWS_AS(ThrustRunningCost::from_weights(I3, I3, indefinite4), std::invalid_argument);
+  CHECK_NOTHROW(ThrustRunningCost::from_weights(I3, I3, I4));
+}
+
+TEST_CASE("thrust OCP model: weighted Hessian equals differences of the AD Jacobian", "[control][derivatives]") {
+  const Config cfg;
+  const TrotGait gait = make_gait(cfg);
+  const JointTrajectoryTable table(gait, 3.5);
+  ThrustOcpModel f;
+  f.model = cfg.model;
+  f.legs = &table;
+  constexpr int nx = ThrustOcpModel::nx, nu = ThrustOcpModel::nu, nz = nx + nu + 1;
+  const auto fun = [&f](const auto& z, auto& out) {
+    using S = typename std::decay_t<decltype(z)>::Scalar;
+    const Eigen::Matrix<S, nx, 1> x = z.template head<nx>();
+    const Eigen::Matrix<S, nu, 1> u = z.template segment<nu>(nx);
+    Eigen::Matrix<S, nx, 1> xd;
+    f(x, u, S(z(nz - 1)), xd);
+    out = xd;
+  };
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> a(-1, 1);
+  for (int trial = 0; trial < 4; ++trial) {
+    Eigen::Matrix<double, nz, 1> z;
+    z << 0.01 * a(rng), 0.005 * a(rng), 0.4675 + 0.001 * a(rng), 0.02 * a(rng), 0.02 * a(rng), 0.02 * a(rng),
+        0.1 + 0.02 * a(rng), 0.01 * a(rng), 0.01 * a(rng), 0.1 * a(rng), 0.1 * a(rng), 0.1 * a(rng),
+        1.0 + 0.05 * a(rng), 10.0 + a(rng), 0.3 * a(rng), 0.3 * a(rng), 0.01 * a(rng), 0.2 + 3.0 * std::abs(a(rng));
+    Eigen::Matrix<double, nx, 1> w;
+    for (int i = 0; i < nx; ++i) w(i) = a(rng);
+    Eigen::Matrix<double, nz, nz> H;
+    collocation::point_weighted_hessian<nx, nz>(fun, z, w, H);
+    CHECK((H - H.transpose()).cwiseAbs().maxCoeff() < 1e-12 * std::max(1.0, H.cwiseAbs().maxCoeff()));
+    auto gradient = [&](const Eigen::VectorXd& zz, Eigen::VectorXd& g) {
+      Eigen::Matrix<double, nx, 1> value;
+      Eigen::Matrix<double, nx, nz> J;
+      collocation::point_jacobian<nx, nz>(fun, Eigen::Matrix<double, nz, 1>(zz), nx, value, J);
+      g = J.transpose() * w;
+    };
+    // The smooth contact bends on a 0.5 mm scale and the Hessian is its second
+    // derivative: central differences of the Jacobian carry a relative truncation error
+    // around 1e-4 (as in the Jacobian test) amplified by the stiffness; 2e-3 is loose.
+    test::check_jacobian(gradient, Eigen::VectorXd(z), Eigen::MatrixXd(H), 2e-3, "thrust OCP model Hessian");
+  }
+}
+
+TEST_CASE("receding-horizon thrust OCP solves within the force margins and warm-starts", "[control][ocp]") {
+  const Config cfg = load_config(default_config_path());
+  const int N = 25;
+  auto ocp = ThrustOcp::receding(cfg, cfg.ocp, 0.5, N);
+  const Eigen::Matrix<double, 13, 1> x0 = ocp_state(initial_state(cfg));
+  ocp->set_start_state(0.0, x0);
+  collocation::Guess guess;
+  guess.states = x0.replicate(1, N + 1);
+  guess.controls = Eigen::MatrixXd::Zero(4, N + 1);
+  guess.controls.row(0).setConstant(0.25 * cfg.model.mass * 9.81);
+  guess.final_time = 0.5;
+  const collocation::Solution sol = ocp->solve(guess);
+  INFO("status after " << sol.iterations() << " iterations");
+  REQUIRE(sol.success());
+  const Eigen::MatrixXd T = ocp->edf_forces(sol.controls);
+  CHECK(T.rows() == 4);
+  CHECK(T.cols() == N + 1);
+  CHECK(T.minCoeff() >= cfg.ocp.force_margin - 1e-6);
+  CHECK(T.maxCoeff() <= cfg.model.thrusters.max_force - cfg.ocp.force_margin + 1e-6);
+  const collocation::Solution again = ocp->solve(sol.warm_start());
+  CHECK(again.success());
+  CHECK(again.iterations() <= 3);
+}
+
+TEST_CASE("stretch_walk runs the same gait sigma times as fast", "[control][stretch]") {
+  const Config cfg = load_config(default_config_path());
+  const double t_f = 3.8;
+  const double sigma = cfg.sim.duration / t_f;
+  const Config stretched = stretch_walk(cfg, t_f);
+  const TrotGait a = make_gait(stretched), b = make_gait(cfg);
+  for (double t = 0.0; t <= t_f; t += 0.0937) {
+    for (int i = 0; i < 4; ++i) {
+      const JointReference ra = a.joints(i, t), rb = b.joints(i, sigma * t);
+      INFO("t = " << t << ", leg " << i);
+      CHECK((ra.q - rb.q).cwiseAbs().maxCoeff() < 1e-9);
+      CHECK((ra.q_dot - sigma * rb.q_dot).cwiseAbs().maxCoeff() < 1e-9 * std::max(1.0, rb.q_dot.norm()));
+    }
+  }
+}
