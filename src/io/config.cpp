@@ -126,7 +126,11 @@ class Loader {
     if (const KeySpec* spec = s.find(path)) {
       if (!seen_.insert(path).second)
         throw ConfigError(path, origin.source + ": key '" + path + "' is given twice");
-      spec->set(config_, parse_value(*spec, node, origin.source));
+      const Value value = parse_value(*spec, node, origin.source);
+      // Whole-number keys are stored as int: check before the value would be truncated.
+      if (spec->range.integer)
+        if (auto p = check_value(*spec, value)) throw value_error(origin.source, path, p->value, p->allowed, spec->unit);
+      spec->set(config_, value);
       origins_[path] = origin;
       return;
     }

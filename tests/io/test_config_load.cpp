@@ -67,7 +67,12 @@ TEST_CASE("the schema has exactly the keys of config/husky_carbon.yaml") {
       "gait.stance_width", "gait.swing_forward", "gait.swing_lateral", "gait.swing_vertical",
       "joints.kp", "joints.kd", "pd.kp", "pd.kd", "pd.lift_share",
       "sim.dt", "sim.duration", "sim.control_rate", "sim.output_rate",
-      "fall.min_height", "fall.max_roll", "fall.max_pitch"};
+      "fall.min_height", "fall.max_roll", "fall.max_pitch",
+      "ocp.Q_attitude", "ocp.Q_rate", "ocp.R_wrench", "ocp.speed_weight", "ocp.force_margin", "ocp.force_budget",
+      "ocp.intervals", "ocp.tf_min_ratio", "ocp.tf_max_ratio", "ocp.smoothing.penetration", "ocp.smoothing.force",
+      "ocp.smoothing.edge", "ocp.smoothing.friction", "ocp.hessian", "ocp.max_iterations", "ocp.tolerance",
+      "mpc.horizon", "mpc.intervals", "mpc.period", "mpc.hessian", "mpc.max_iterations", "mpc.tolerance",
+      "mpc.max_solve_time"};
   std::set<std::string> schema_keys;
   for (const auto& k : config_keys()) {
     schema_keys.insert(k.key);

@@ -258,7 +258,7 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
       args_row("a later --set wins, still bad", "--set body.mass=5 --set body.mass=-5", {"--set body.mass=-5", "-5"}),
       // The optimal controllers' keys.
       args_row("ocp.intervals not a whole number", "--set ocp.intervals=2.5",
-               {"--set ocp.intervals=2.5", "2.5", "an integer >= 1"}),
+               {"--set ocp.intervals=2.5", "2.5", "an integer in [1, 5000]"}),
       args_row("ocp.Q_attitude not positive", "--set 'ocp.Q_attitude=[1, -1, 1]'",
                {"key 'ocp.Q_attitude'", "[1] = -1", "> 0 (a diagonal entry)"}),
       args_row("ocp.R_wrench of 3 values", "--set 'ocp.R_wrench=[1, 2, 3]'",
@@ -272,7 +272,7 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
                {"ocp.force_margin", "< thrusters.max_force / 2 = 9.8 N"}),
       args_row("mpc.period shorter than a control period", "--set mpc.period=0.0001",
                {"mpc.period", ">= 1 / sim.control_rate = 0.001 s"}),
-      args_row("mpc.intervals 0", "--set mpc.intervals=0", {"key 'mpc.intervals'", "an integer >= 1"}),
+      args_row("mpc.intervals 0", "--set mpc.intervals=0", {"key 'mpc.intervals'", "0 is not allowed", "an integer in [1, 5000]"}),
   };
   REQUIRE(rows.size() >= 20);
   run_rows("set", rows);
