@@ -25,48 +25,6 @@ std::string temp_file(const std::string& stem) {
       .string();
 }
 
-/// Nonlinear, time-varying dynamics touching every column type (x, u, t).
-struct Wobbly {
-  template <class S>
-  void operator()(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u, const S& t,
-                  Eigen::Matrix<S, 3, 1>& xdot) const {
-    using std::cos;
-    using std::exp;
-    using std::sin;
-    xdot(0) = x(1) * cos(x(2)) + u(0) * t;
-    xdot(1) = sin(x(0) * x(2)) - 0.3 * x(1) * x(1) + u(1) * u(0);
-    xdot(2) = exp(0.2 * x(0)) * u(1) + sin(t) * x(2);
-  }
-};
-struct WobblyCost {
-  template <class X, class U, class S>
-  S operator()(const X& x, const U& u, const S& t) const {
-    using std::sin;
-    return S(u(0) * u(0) + 0.5 * u(1) * u(1) * x(0) + sin(x(1) * t) + x(2) * x(2) * x(0));
-  }
-};
-struct WobblyTerminal {
-  template <class X, class S>
-  S operator()(const X& x, const S& tf) const {
-    return S(x(0) * x(0) * tf + x(1) * x(2));
-  }
-};
-struct WobblyPath {
-  template <class X, class U, class G>
-  void operator()(const X& x, const U& u, G& g) const {
-    g(0) = 4.0 - x(0) * x(0) - u(0) * u(1);
-    g(1) = x(1) * u(1) + x(2);
-  }
-};
-struct WobblyBoundary {
-  template <class X, class S, class R>
-  void operator()(const X& x0, const X& xN, const S& tf, R& r) const {
-    using std::cos;
-    r(0) = x0(0) * xN(1) - tf;
-    r(1) = cos(xN(2)) * tf * tf + x0(2);
-  }
-};
-
 template <class P>
 void check_derivatives_at_random_points(Transcription<P>& tr, unsigned seed) {
   std::mt19937 rng(seed);

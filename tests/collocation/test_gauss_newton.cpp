@@ -9,38 +9,14 @@
 #include "hrom/collocation/point_derivatives.hpp"
 #include "hrom/collocation/problem.hpp"
 #include "hrom/collocation/transcription.hpp"
+#include "collocation/problems.hpp"
 #include "support/derivative_check.hpp"
 
 using namespace hrom::collocation;
+using namespace hrom::collocation::test;
 
 namespace {
 
-/// Same nonlinear, time-varying dynamics / costs as test_derivatives.cpp.
-struct Wobbly {
-  template <class S>
-  void operator()(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 2, 1>& u, const S& t,
-                  Eigen::Matrix<S, 3, 1>& xdot) const {
-    using std::cos;
-    using std::exp;
-    using std::sin;
-    xdot(0) = x(1) * cos(x(2)) + u(0) * t;
-    xdot(1) = sin(x(0) * x(2)) - 0.3 * x(1) * x(1) + u(1) * u(0);
-    xdot(2) = exp(0.2 * x(0)) * u(1) + sin(t) * x(2);
-  }
-};
-struct WobblyCost {
-  template <class X, class U, class S>
-  S operator()(const X& x, const U& u, const S& t) const {
-    using std::sin;
-    return S(u(0) * u(0) + 0.5 * u(1) * u(1) * x(0) + sin(x(1) * t) + x(2) * x(2) * x(0));
-  }
-};
-struct WobblyTerminal {
-  template <class X, class S>
-  S operator()(const X& x, const S& tf) const {
-    return S(x(0) * x(0) * tf + x(1) * x(2));
-  }
-};
 /// Path constraint depending on x(0) and u(1) only (entries 0 and 4 of (x, u)).
 struct SparsePath {
   template <class X, class U, class G>

@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <set>
+#include <vector>
 #include <sstream>
 
 #include "hrom/io/config.hpp"
@@ -25,28 +26,37 @@ std::string read_text(const std::string& path) {
   return ss.str();
 }
 
-/// The name at the start of `s` ([a-z_]+) when a ':' follows it, else "".
+/// The name at the start of `s` ([A-Za-z_]+) when a ':' follows it, else "".
 std::string name_before_colon(const std::string& s) {
   std::size_t n = 0;
-  while (n < s.size() && (std::islower(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
+  while (n < s.size() && (std::isalpha(static_cast<unsigned char>(s[n])) || s[n] == '_')) ++n;
   return n > 0 && n < s.size() && s[n] == ':' ? s.substr(0, n) : "";
 }
 
-/// Dotted keys of a two-level YAML file like config/husky_carbon.yaml, by its lines:
-/// "name:" at column 0 opens a section, an indented "name: value" is one of its keys.
+/// Dotted keys of a block-style YAML file like config/husky_carbon.yaml, by its lines:
+/// a "name:" with nothing after it (but a comment) opens a section one level deeper
+/// than its indent, any other "name: value" is a key of the innermost open section.
 std::set<std::string> keys_in_file(const std::string& path) {
   std::ifstream in(path);
-  std::string line, section;
+  std::string line;
+  std::vector<std::pair<std::size_t, std::string>> open;  // (indent, name) of the open sections
   std::set<std::string> keys;
   while (std::getline(in, line)) {
     const std::size_t indent = line.find_first_not_of(' ');
     if (indent == std::string::npos || line[indent] == '#') continue;
     const std::string name = name_before_colon(line.substr(indent));
     if (name.empty()) continue;
-    if (indent == 0)
-      section = name;
+    while (!open.empty() && open.back().first >= indent) open.pop_back();
+    std::string rest = line.substr(indent + name.size() + 1);
+    const std::size_t hash = rest.find('#');
+    if (hash != std::string::npos) rest = rest.substr(0, hash);
+    const bool section = rest.find_first_not_of(' ') == std::string::npos;
+    std::string dotted;
+    for (const auto& level : open) dotted += level.second + ".";
+    if (section)
+      open.emplace_back(indent, name);
     else
-      keys.insert(section + "." + name);
+      keys.insert(dotted + name);
   }
   return keys;
 }
