@@ -1,22 +1,12 @@
 #include "hrom/control/thrust_ocp.hpp"
 
 #include <Eigen/Cholesky>
-#include <cstdlib>
 #include <algorithm>
 #include <stdexcept>
 
 #include "hrom/sim/walk.hpp"
 
 namespace hrom {
-
-const char* to_string(OcpHessian h) {
-  switch (h) {
-    case OcpHessian::exact: return "exact";
-    case OcpHessian::gauss_newton: return "gauss_newton";
-    case OcpHessian::limited_memory: return "limited_memory";
-  }
-  return "?";
-}
 
 namespace {
 template <int N>

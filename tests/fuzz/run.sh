@@ -46,7 +46,7 @@ fi
 
 # ---- build ------------------------------------------------------------------
 # The io layer and what it uses; everything else of the library is headers here.
-sources=(src/io/config.cpp src/io/config_schema.cpp src/io/config_value.cpp src/io/config_rules.cpp
+sources=(src/io/config.cpp src/io/config_schema.cpp src/io/config_schema_ocp.cpp src/io/config_value.cpp src/io/config_rules.cpp
          src/io/key_suggestion.cpp src/io/format.cpp src/io/output.cpp src/core/instantiate.cpp)
 san=(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 flags=(-std=c++17 -O1 -g "${san[@]}" -Iinclude -Isrc/io $(pkg-config --cflags eigen3 yaml-cpp)

@@ -14,7 +14,14 @@ enum class OcpHessian {
   gauss_newton,   ///< the cost's curvature only (collocation::LagrangianHessian::gauss_newton)
   limited_memory  ///< Ipopt's L-BFGS
 };
-const char* to_string(OcpHessian h);
+inline const char* to_string(OcpHessian h) {
+  switch (h) {
+    case OcpHessian::exact: return "exact";
+    case OcpHessian::gauss_newton: return "gauss_newton";
+    case OcpHessian::limited_memory: return "limited_memory";
+  }
+  return "?";
+}
 
 /// The thrust problem (NOTES 7, 11, 12) and the offline plan of the whole walk.
 ///   J = sum_knots [ e^T Q e + w^T Q_rate w + u^T R u ] + w_v ((x_N - x_0) / t_f - v_ref)^2
