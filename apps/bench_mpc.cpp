@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
     });
   }
 
-  auto ocp = hrom::ThrustOcp::receding(cfg, cfg.ocp, cfg.mpc.horizon, cfg.mpc.intervals);
+  auto ocp = hrom::ThrustOcp::receding(cfg, hrom::receding_problem_options(cfg.ocp, cfg.mpc), cfg.mpc.horizon, cfg.mpc.intervals);
   ocp->configure(cfg.mpc.hessian, cfg.mpc.max_iterations, cfg.mpc.tolerance);
   const int N = cfg.mpc.intervals;
   auto& tr = ocp->transcription();

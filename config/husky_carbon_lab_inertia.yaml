@@ -87,11 +87,11 @@ fall:
 ocp:
   # The optimal thrust problem (NOTES 7, 11, 12): J = sum over knots of e'Q e + w'Q_rate w + u'R u,
   # plus speed_weight (average forward speed - gait.velocity)^2; u = EDF wrench (f_z, m_x, m_y, m_z).
-  Q_attitude: [20000.0, 20000.0, 2000.0]   # 1/rad^2, roll, pitch, yaw (diagonal, or a 3x3 list) [est]
+  Q_attitude: [30000.0, 60000.0, 60000.0]  # 1/rad^2, roll, pitch, yaw (diagonal, or a 3x3 list) [measured: README]
   Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2, body rates [est]
   R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2 (diagonal, or a 4x4 list) [est]
   speed_weight: 100.0             # s^2/m^2 [est]
-  force_margin: 0.5               # N, headroom the plan leaves for the feedback on each EDF [est]
+  force_margin: 0.3               # N, headroom the plan leaves for the feedback on each EDF [measured: README]
   force_budget: 3.9               # N, most optimal/mpc ask of one EDF, plan and feedback (at most max_force);
                                   #   the PD walk's peak is 3.96 N: the comparison is at equal peak thrust [measured]
   intervals: 175                  # offline plan: collocation intervals over the walk (20 ms) [est]
@@ -107,6 +107,11 @@ ocp:
   tolerance: 1.0e-6               # Ipopt tol
 
 mpc:
+  # The receding horizon solves the ocp problem with its own weights (the plan's made its
+  # solves slower and some fail) [measured: README]
+  Q_attitude: [20000.0, 30000.0, 40000.0]  # 1/rad^2
+  Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2
+  R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2
   horizon: 0.5                    # s [issue]
   intervals: 25                   # [issue]
   period: 0.02                    # s, re-solve period [issue]

@@ -3,6 +3,9 @@ include(Catch)
 
 # One Catch2 main, compiled once and shared by every test program.
 add_library(hrom_test_main OBJECT main.cpp)
+# Catch2's runner is large and its speed does not matter: -O0 (last -O wins) cuts its
+# compile time several-fold, most of all under the sanitizers.
+set_source_files_properties(main.cpp PROPERTIES COMPILE_OPTIONS -O0)
 target_link_libraries(hrom_test_main PUBLIC Catch2::Catch2)
 
 # hrom_add_test(<name> <sources...>): one test program per subsystem, each

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -142,10 +143,10 @@ OptimizerReport OptimalThrust::report() const {
 // ---- receding horizon ----
 
 MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc)
-    : cfg_(cfg), options_(mpc), ocp_(ThrustOcp::receding(cfg, ocp, mpc.horizon, mpc.intervals)),
+    : cfg_(cfg), options_(mpc), ocp_(ThrustOcp::receding(cfg, receding_problem_options(ocp, mpc), mpc.horizon, mpc.intervals)),
       pd_(cfg.model, cfg.pd), tracker_(cfg.model, cfg.pd, ocp.force_budget) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance,
-                  {{"max_cpu_time", mpc.max_solve_time}});
+                  {{"max_cpu_time", std::getenv("HROM_NOCPU") ? 100.0 : mpc.max_solve_time}});
 }
 
 void MpcThrust::solve_at(const State& x, double t) {

@@ -93,6 +93,8 @@ std::unique_ptr<ThrustOcp> ThrustOcp::receding(const Config& cfg, const ThrustOc
   return ocp;
 }
 
+ThrustOcp::~ThrustOcp() = default;
+
 void ThrustOcp::set_start_state(double t0, const Eigen::Matrix<double, 13, 1>& x0) {
   transcription_->modify([&](ThrustProblem& p) {
     p.t0 = t0;

@@ -98,6 +98,13 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
   out.push_back(scalar_key("ocp.tolerance", "-", "Ipopt tol of the offline plan (acceptable_tol is 10x)", positive(),
                            [](auto& c) -> auto& { return c.ocp.tolerance; }));
 
+  out.push_back(weight_key<3>("mpc.Q_attitude", "1/rad^2",
+                              "the receding horizon's ocp.Q_attitude (3 diagonal values or a 3x3 list)",
+                              [](auto& c) -> auto& { return c.mpc.Q_attitude; }));
+  out.push_back(weight_key<3>("mpc.Q_rate", "s^2/rad^2", "the receding horizon's ocp.Q_rate",
+                              [](auto& c) -> auto& { return c.mpc.Q_rate; }));
+  out.push_back(weight_key<4>("mpc.R_wrench", "1/N^2, 1/(N m)^2", "the receding horizon's ocp.R_wrench",
+                              [](auto& c) -> auto& { return c.mpc.R_wrench; }));
   out.push_back(scalar_key("mpc.horizon", "s", "receding horizon length", positive(),
                            [](auto& c) -> auto& { return c.mpc.horizon; }));
   out.push_back(count_key("mpc.intervals", "collocation intervals over the horizon", 5000,

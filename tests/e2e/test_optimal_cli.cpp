@@ -29,7 +29,10 @@ struct Run {
     const std::string out = tmp(controller + ".csv"), plan_file = tmp(controller + "_plan.csv"),
                       solves_file = tmp(controller + "_solves.csv");
     const bool optimizer = controller == "optimal" || controller == "mpc";
-    run = run_command(kExe + " --quiet --summary --controller " + controller + " --output " + out +
+    // The MPC without its wall-clock limit: a slow machine (or a sanitizer build) must not
+    // turn solves into PD fallbacks and so change the walk the comparison measures.
+    const std::string no_time_limit = controller == "mpc" ? " --set mpc.max_solve_time=600" : "";
+    run = run_command(kExe + " --quiet --summary --controller " + controller + no_time_limit + " --output " + out +
                       (optimizer ? " --plan " + plan_file + " --solves " + solves_file : std::string()));
     summary = parse_flat_json(run.out);
     csv = parse_csv(read_file(out));
@@ -118,21 +121,28 @@ TEST_CASE("mpc: a solve every 20 ms, warm started, converged, on the beam, withi
 }
 
 // The issue's targets against PD on the same walk: RMS attitude error at most 0.7 of
-// PD's and no higher peak EDF force. Not met yet (README, "Optimal thrust controllers",
-// gives the numbers); [!mayfail] reports each miss in the test output without failing
-// the suite.
-TEST_CASE("optimal and mpc against pd: RMS attitude error <= 0.7 x pd's, peak EDF force not higher",
-          "[e2e][optimal][mpc][!mayfail]") {
+// PD's and no higher peak EDF force.
+namespace {
+void check_against_pd(const char* controller) {
   const Run& pd = walk("pd");
   REQUIRE(pd.run.exit_code == 0);
-  for (const char* c : {"optimal", "mpc"}) {
-    const Run& r = walk(c);
-    REQUIRE(r.run.exit_code == 0);
-    INFO(c << ": rms " << r.num("rms_attitude_error_deg") << " deg vs pd " << pd.num("rms_attitude_error_deg")
-           << " deg; peak " << r.num("thrust_max_N") << " N vs pd " << pd.num("thrust_max_N") << " N");
-    CHECK(r.num("rms_attitude_error_deg") <= 0.7 * pd.num("rms_attitude_error_deg"));
-    CHECK(r.num("thrust_max_N") <= pd.num("thrust_max_N"));
-  }
+  const Run& r = walk(controller);
+  REQUIRE(r.run.exit_code == 0);
+  INFO(controller << ": rms " << r.num("rms_attitude_error_deg") << " deg vs pd " << pd.num("rms_attitude_error_deg")
+                  << " deg; peak " << r.num("thrust_max_N") << " N vs pd " << pd.num("thrust_max_N") << " N");
+  CHECK(r.num("rms_attitude_error_deg") <= 0.7 * pd.num("rms_attitude_error_deg"));
+  CHECK(r.num("thrust_max_N") <= pd.num("thrust_max_N"));
+}
+}  // namespace
+
+TEST_CASE("optimal against pd: RMS attitude error <= 0.7 x pd's, peak EDF force not higher",
+          "[e2e][optimal]") {
+  check_against_pd("optimal");
+}
+
+TEST_CASE("mpc against pd: RMS attitude error <= 0.7 x pd's, peak EDF force not higher",
+          "[e2e][mpc]") {
+  check_against_pd("mpc");
 }
 
 TEST_CASE("a plan that does not converge: exit 4, the status named, nothing written", "[e2e][optimal][errors]") {

@@ -302,9 +302,7 @@ class Transcription final : public NlpInterface {
       r = (-delta / 6.0) * g_ab - (2.0 * delta / 3.0) * g_c - (h * delta / 12.0) * g_d;
       Hloc.col(nv_ - 1) += r;
       Hloc.row(nv_ - 1) += r.transpose();
-      const int* map = &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)];
-      for (int a = 0; a < nv_; ++a)
-        for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += Hloc(a, b);
+      add_lower(Hloc, &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)], values);
     }
     MatZZ Hk(nz_, nz_), Hg(nz_, nz_);
     Eigen::Matrix<double, Eigen::Dynamic, 1> lg(L.ng);
@@ -315,12 +313,7 @@ class Transcription final : public NlpInterface {
         point_weighted_hessian<Eigen::Dynamic, NZ>(path_function(), zk_[j], lg, Hg);
         Hk += Hg;
       }
-      // t = t0 + tau_j t_f: the t row/column scale by tau_j onto t_f.
-      Hk.row(nz_ - 1) *= tau_(j);
-      Hk.col(nz_ - 1) *= tau_(j);
-      const int* map = &knot_hmap_[static_cast<std::size_t>(j) * tri(nz_)];
-      for (int a = 0; a < nz_; ++a)
-        for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += Hk(a, b);
+      add_knot_hessian(j, Hk, values);
     }
     if (has_boundary_) {
       Eigen::VectorXd wb(L.nr + 1);
@@ -329,8 +322,7 @@ class Transcription final : public NlpInterface {
       VecB b = boundary_point(y);
       MatBB Hb(nb_, nb_);
       point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), b, wb, Hb);
-      for (int a = 0; a < nb_; ++a)
-        for (int c = 0; c <= a; ++c) values(boundary_hmap_[tri(a) + c]) += Hb(a, c);
+      add_lower(Hb, boundary_hmap_.data(), values);
     }
   }
 
@@ -359,27 +351,20 @@ class Transcription final : public NlpInterface {
         r = (delta / 6.0 * sigma) * dQ_[j].row(nx_).transpose();
         Hloc.col(nv_ - 1) += r;
         Hloc.row(nv_ - 1) += r.transpose();
-        const int* map = &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)];
-        for (int a = 0; a < nv_; ++a)
-          for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += Hloc(a, b);
+        add_lower(Hloc, &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)], values);
       }
     }
     for (int j = 0; j <= L.N; ++j) {
       running_cost_hessian(Lfun, zk_[j], w, Hk);
       Hk *= knot_weight[j];
-      Hk.row(nz_ - 1) *= tau_(j);
-      Hk.col(nz_ - 1) *= tau_(j);
-      const int* map = &knot_hmap_[static_cast<std::size_t>(j) * tri(nz_)];
-      for (int a = 0; a < nz_; ++a)
-        for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += Hk(a, b);
+      add_knot_hessian(j, Hk, values);
     }
     if (has_boundary_) {
       Eigen::VectorXd wb = Eigen::VectorXd::Zero(L.nr + 1);
       wb(L.nr) = sigma;
       MatBB Hb(nb_, nb_);
       point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb, Hb);
-      for (int a = 0; a < nb_; ++a)
-        for (int c = 0; c <= a; ++c) values(boundary_hmap_[tri(a) + c]) += Hb(a, c);
+      add_lower(Hb, boundary_hmap_.data(), values);
     }
   }
 
@@ -389,6 +374,19 @@ class Transcription final : public NlpInterface {
 
  private:
   static int tri(int a) { return a * (a + 1) / 2; }
+  /// values(map[tri(a) + b]) += H(a, b) over the lower triangle b <= a of the square H.
+  template <class M>
+  static void add_lower(const M& H, const int* map, VecRef values) {
+    for (int a = 0; a < H.rows(); ++a)
+      for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += H(a, b);
+  }
+  /// Adds the Hessian Hk (nz x nz) of a point function at knot j in (x_j, u_j, t): with
+  /// t = t0 + tau_j t_f, its t row and column scale by tau_j onto t_f. Hk is scaled in place.
+  void add_knot_hessian(int j, MatZZ& Hk, VecRef values) const {
+    Hk.row(nz_ - 1) *= tau_(j);
+    Hk.col(nz_ - 1) *= tau_(j);
+    add_lower(Hk, &knot_hmap_[static_cast<std::size_t>(j) * tri(nz_)], values);
+  }
 
   double step(int j, const ConstVecRef& y) const {
     return (tau_(j + 1) - tau_(j)) * y(layout_.tf_index());

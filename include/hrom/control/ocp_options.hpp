@@ -29,7 +29,7 @@ inline const char* to_string(OcpHessian h) {
 /// against the level reference), w the body rates, u = (f_z, m_x, m_y, m_z) and v_ref
 /// the gait's velocity reference.
 struct ThrustOcpOptions {
-  Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(2e4, 2e4, 2e3).asDiagonal());  ///< [1/rad^2]
+  Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(3e4, 6e4, 6e4).asDiagonal());  ///< [1/rad^2]
   Mat3<double> Q_rate = Mat3<double>(Vec3<double>(20.0, 20.0, 2.0).asDiagonal());   ///< [s^2/rad^2]
   Mat4<double> R_wrench =
       Mat4<double>(Vec4<double>(1e-3, 0.1, 0.1, 0.1).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
@@ -37,7 +37,7 @@ struct ThrustOcpOptions {
   /// Headroom the plan leaves at both ends of each EDF's range [N]: the plan keeps
   /// every force in [margin, max_force - margin], so the tracking feedback on top of it
   /// is not clipped by the EDF bounds.
-  double force_margin = 0.5;
+  double force_margin = 0.3;
   /// Thrust budget of the optimal controllers: each EDF force at most this [N], plan and
   /// feedback together (the plan keeps force_margin below it, and below max_force). The
   /// default is the PD walk's peak (3.96 N), so the comparison is at equal peak thrust.
@@ -57,8 +57,14 @@ struct ThrustOcpOptions {
   double tolerance = 1e-6;  ///< Ipopt tol
 };
 
-/// The receding-horizon controller.
+/// The receding-horizon controller. It solves the problem of ThrustOcpOptions with its
+/// own weights: the offline plan's (heavier) weights made the short horizon's solves
+/// slower and some fail (README, "Optimal thrust controllers").
 struct MpcOptions {
+  Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(2e4, 3e4, 4e4).asDiagonal());  ///< [1/rad^2]
+  Mat3<double> Q_rate = Mat3<double>(Vec3<double>(20.0, 20.0, 2.0).asDiagonal());   ///< [s^2/rad^2]
+  Mat4<double> R_wrench =
+      Mat4<double>(Vec4<double>(1e-3, 0.1, 0.1, 0.1).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
   double horizon = 0.5;  ///< [s]
   int intervals = 25;
   double period = 0.02;  ///< re-solve every period [s]; the plan is tracked in between
@@ -68,5 +74,13 @@ struct MpcOptions {
   /// Ipopt's max_cpu_time per solve [s]; a solve that needs longer falls back to PD.
   double max_solve_time = 0.5;
 };
+
+/// The receding horizon's problem: `ocp` with the weights of `mpc`.
+inline ThrustOcpOptions receding_problem_options(ThrustOcpOptions ocp, const MpcOptions& mpc) {
+  ocp.Q_attitude = mpc.Q_attitude;
+  ocp.Q_rate = mpc.Q_rate;
+  ocp.R_wrench = mpc.R_wrench;
+  return ocp;
+}
 
 }  // namespace hrom

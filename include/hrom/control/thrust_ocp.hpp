@@ -116,6 +116,10 @@ class ThrustOcp {
   static std::unique_ptr<ThrustOcp> receding(const Config& cfg, const ThrustOcpOptions& options,
                                              double horizon, int intervals);
 
+  /// Out of line: the destructor needs the transcription's vtable, which instantiates every
+  /// virtual member (the AD Jacobian and Hessian); defined once in thrust_ocp.cpp, so the
+  /// files that only hold a ThrustOcp do not compile them again.
+  ~ThrustOcp();
   ThrustOcp(const ThrustOcp&) = delete;
   ThrustOcp& operator=(const ThrustOcp&) = delete;
 
