@@ -137,7 +137,10 @@ int main(int argc, char** argv) {
   }
 
   auto ocp = hrom::ThrustOcp::receding(cfg, hrom::receding_problem_options(cfg.ocp, cfg.mpc), cfg.mpc.horizon, cfg.mpc.intervals);
-  ocp->configure(cfg.mpc.hessian, cfg.mpc.max_iterations, cfg.mpc.tolerance);
+  // The controller's options, without its time limit (the FD solves take seconds).
+  auto options = hrom::mpc_ipopt_options(cfg.mpc);
+  options.erase("max_cpu_time");
+  ocp->configure(cfg.mpc.hessian, cfg.mpc.max_iterations, cfg.mpc.tolerance, options);
   const int N = cfg.mpc.intervals;
   auto& tr = ocp->transcription();
   std::vector<FdRow> rows;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <map>
 #include <stdexcept>
 
@@ -142,11 +141,29 @@ OptimizerReport OptimalThrust::report() const {
 
 // ---- receding horizon ----
 
+std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc) {
+  // Measured on the default walk (README, "Optimal thrust controllers"): stop at the
+  // first acceptable iterate (Ipopt waits for 15 in a row by default, more than a warm
+  // solve takes); start the EDF-force slacks and the barrier a little inside (a shifted
+  // solution sits on its active bounds, and from 1e-9 inside the first steps were cut to
+  // a few percent); give MUMPS the workspace it otherwise grows to by refactorizing
+  // (10 % -> 80 %, about two extra factorizations per solve). Together: 2081 -> 1244
+  // iterations over the walk, the same RMS attitude error.
+  return {{"max_cpu_time", mpc.max_solve_time},
+          {"acceptable_iter", 1},
+          {"warm_start_slack_bound_push", 1e-3},
+          {"warm_start_slack_bound_frac", 1e-3},
+          {"mu_init", 1e-4},
+          {"mumps_mem_percent", 100}};
+}
+
 MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc)
-    : cfg_(cfg), options_(mpc), ocp_(ThrustOcp::receding(cfg, receding_problem_options(ocp, mpc), mpc.horizon, mpc.intervals)),
-      pd_(cfg.model, cfg.pd), tracker_(cfg.model, cfg.pd, ocp.force_budget) {
-  ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance,
-                  {{"max_cpu_time", std::getenv("HROM_NOCPU") ? 100.0 : mpc.max_solve_time}});
+    : cfg_(cfg),
+      options_(mpc),
+      ocp_(ThrustOcp::receding(cfg, receding_problem_options(ocp, mpc), mpc.horizon, mpc.intervals)),
+      pd_(cfg.model, cfg.pd),
+      tracker_(cfg.model, cfg.pd, ocp.force_budget) {
+  ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance, mpc_ipopt_options(mpc));
 }
 
 void MpcThrust::solve_at(const State& x, double t) {

@@ -8,6 +8,7 @@
 /// feed-forward plus the PD law of pd.* on the deviation from the plan's attitude and
 /// rates (cubic Hermite between knots), allocated to the four EDFs within their bounds.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -85,6 +86,10 @@ class OptimalThrust final : public ThrustController {
   double max_dev_ = 0.0, sum_dev2_ = 0.0;
   long n_dev_ = 0;
 };
+
+/// The Ipopt options of the receding horizon's solves besides iterations and tolerance:
+/// its time limit and the warm-start settings measured for it.
+std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc);
 
 class MpcThrust final : public ThrustController {
  public:
