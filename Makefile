@@ -15,8 +15,12 @@ all: build
 deps:
 	@scripts/install-deps
 
+# Ninja when it is there, for a new build folder only (CMake keeps a folder's generator):
+# it compiles every target's files in parallel, where make waits for each library target.
+GENERATOR ?= $(if $(wildcard $(BUILD)/CMakeCache.txt),,$(if $(shell command -v ninja 2>/dev/null),-G Ninja,))
+
 configure: deps
-	@cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
+	@cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)

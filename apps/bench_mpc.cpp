@@ -136,7 +136,8 @@ int main(int argc, char** argv) {
     });
   }
 
-  auto ocp = hrom::ThrustOcp::receding(cfg, hrom::receding_problem_options(cfg.ocp, cfg.mpc), cfg.mpc.horizon, cfg.mpc.intervals);
+  auto ocp = hrom::ThrustOcp::receding(cfg, hrom::receding_problem_options(cfg.ocp, cfg.mpc), cfg.mpc.horizon,
+                                       cfg.mpc.intervals);
   // The controller's options, without its time limit (the FD solves take seconds).
   auto options = hrom::mpc_ipopt_options(cfg.mpc);
   options.erase("max_cpu_time");

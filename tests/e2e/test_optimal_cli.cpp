@@ -29,8 +29,8 @@ struct Run {
     const std::string out = tmp(controller + ".csv"), plan_file = tmp(controller + "_plan.csv"),
                       solves_file = tmp(controller + "_solves.csv");
     const bool optimizer = controller == "optimal" || controller == "mpc";
-    // The MPC without its wall-clock limit: a slow machine (or a sanitizer build) must not
-    // turn solves into PD fallbacks and so change the walk the comparison measures.
+    // The MPC without its time limit (mpc.max_solve_time): a slow machine or a sanitizer
+    // build must not turn solves into PD fallbacks and so change the walk being compared.
     const std::string no_time_limit = controller == "mpc" ? " --set mpc.max_solve_time=600" : "";
     run = run_command(kExe + " --quiet --summary --controller " + controller + no_time_limit + " --output " + out +
                       (optimizer ? " --plan " + plan_file + " --solves " + solves_file : std::string()));
