@@ -272,6 +272,10 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
                {"ocp.force_margin", "< thrusters.max_force / 2 = 9.8 N"}),
       args_row("mpc.period shorter than a control period", "--set mpc.period=0.0001",
                {"mpc.period", ">= 1 / sim.control_rate = 0.001 s"}),
+      args_row("mpc.Q_attitude not positive", "--set 'mpc.Q_attitude=[1, -1, 1]'",
+               {"key 'mpc.Q_attitude'", "[1][1] = -1", "> 0 (a diagonal entry)"}),
+      args_row("mpc.R_wrench of 3 values", "--set 'mpc.R_wrench=[1, 2, 3]'",
+               {"key 'mpc.R_wrench'", "4 diagonal values or a 4x4 list"}),
       args_row("mpc.intervals 0", "--set mpc.intervals=0", {"key 'mpc.intervals'", "0 is not allowed", "an integer in [1, 5000]"}),
   };
   REQUIRE(rows.size() >= 20);
