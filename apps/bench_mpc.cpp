@@ -73,7 +73,7 @@ int main(int argc, char** argv) {
   hrom::MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
   const hrom::WalkResult r = hrom::run_walk(cfg, mpc);
   const std::vector<hrom::SolveRecord>& solves = mpc.solves();
-  std::vector<double> ms, ms_warm, iterations;
+  std::vector<double> ms, ms_warm, iterations, function_ms, derivative_ms;
   int successes = 0, under_period = 0;
   const double period_ms = 1e3 * cfg.mpc.period;
   for (std::size_t i = 0; i < solves.size(); ++i) {
@@ -81,6 +81,8 @@ int main(int argc, char** argv) {
     ms.push_back(s.wall_ms);
     if (i > 0) ms_warm.push_back(s.wall_ms);
     iterations.push_back(s.iterations);
+    function_ms.push_back(s.function_ms);
+    derivative_ms.push_back(s.derivative_ms);
     if (s.success) ++successes;
     if (s.wall_ms < period_ms) ++under_period;
   }
@@ -106,6 +108,8 @@ int main(int argc, char** argv) {
   std::printf("%-40s %12.3f\n", "solve time min [ms]",
               ms.empty() ? 0.0 : *std::min_element(ms.begin(), ms.end()));
   std::printf("%-40s %12.3f\n", "first (cold) solve [ms]", ms.empty() ? 0.0 : ms.front());
+  std::printf("%-40s %12.3f\n", "of a solve: values median [ms]", median(function_ms));
+  std::printf("%-40s %12.3f\n", "of a solve: derivatives median [ms]", median(derivative_ms));
   std::printf("%-40s %12.3f\n", "fraction of solves under the period",
               under_period / n_solves);
   std::printf("%-40s %12.3f\n", "walk realtime factor", r.realtime_factor);

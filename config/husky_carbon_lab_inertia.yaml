@@ -117,5 +117,5 @@ mpc:
   period: 0.02                    # s, re-solve period [issue]
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see README]
   max_iterations: 50
-  tolerance: 1.0e-2               # Ipopt tol per solve [measured: see README]
+  tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see README]
   max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD

@@ -24,6 +24,8 @@ SolveRecord record_of(const collocation::Solution& s, double t) {
   r.status = s.status();
   r.iterations = s.iterations();
   r.wall_ms = 1e3 * s.nlp.total_seconds;
+  r.function_ms = 1e3 * s.nlp.function_seconds;
+  r.derivative_ms = 1e3 * s.nlp.derivative_seconds;
   r.cost = s.cost;
   r.success = s.success();
   return r;
@@ -142,14 +144,23 @@ OptimizerReport OptimalThrust::report() const {
 // ---- receding horizon ----
 
 std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc) {
-  // Measured on the default walk (README, "Optimal thrust controllers"): stop at the
-  // first acceptable iterate (Ipopt waits for 15 in a row by default, more than a warm
-  // solve takes); start the EDF-force slacks and the barrier a little inside (a shifted
-  // solution sits on its active bounds, and from 1e-9 inside the first steps were cut to
-  // a few percent); give MUMPS the workspace it otherwise grows to by refactorizing
-  // (10 % -> 80 %, about two extra factorizations per solve). Together: 2081 -> 1244
-  // iterations over the walk, the same RMS attitude error.
+  // Measured on the default walk (README, "Optimal thrust controllers"):
+  // - keep the constraints' regularization on from the start: the time scale is fixed in
+  //   the receding horizon, so its defect rows are empty and every solve's first KKT
+  //   factorization failed as singular (525 failed factorizations a walk) before Ipopt
+  //   turned it on; -30 % solve time, the same iterates;
+  // - no iterative refinement unless the residual asks for it: the iterates stay the
+  //   same, one back-solve less per step;
+  // - stop at the first acceptable iterate (Ipopt waits for 15 in a row by default, more
+  //   than a warm solve takes);
+  // - start the EDF-force slacks and the barrier a little inside (a shifted solution
+  //   sits on its active bounds, and from 1e-9 inside the first steps were cut to a few
+  //   percent);
+  // - give MUMPS the workspace it otherwise grows to by refactorizing (10 % -> 80 %,
+  //   about two extra factorizations per solve).
   return {{"max_cpu_time", mpc.max_solve_time},
+          {"perturb_always_cd", std::string("yes")},
+          {"min_refinement_steps", 0},
           {"acceptable_iter", 1},
           {"warm_start_slack_bound_push", 1e-3},
           {"warm_start_slack_bound_frac", 1e-3},

@@ -107,7 +107,8 @@ void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const
 }
 
 const std::vector<std::string>& solves_csv_columns() {
-  static const std::vector<std::string> cols = {"t", "status", "iterations", "wall_ms", "cost", "success"};
+  static const std::vector<std::string> cols = {"t",           "status",        "iterations", "wall_ms",
+                                                "function_ms", "derivative_ms", "cost",       "success"};
   return cols;
 }
 
@@ -117,8 +118,8 @@ void write_solve_rows(std::ostream& os, const CsvFormatter& fmt, const std::vect
     const double head[1] = {s.t};
     fmt.row(line, head, 1);
     os << line << ',' << s.status << ',' << s.iterations << ',';
-    const double tail[2] = {s.wall_ms, s.cost};
-    fmt.row(line, tail, 2);
+    const double tail[4] = {s.wall_ms, s.function_ms, s.derivative_ms, s.cost};
+    fmt.row(line, tail, 4);
     os << line << ',' << (s.success ? 1 : 0) << '\n';
   }
 }

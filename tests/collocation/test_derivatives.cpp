@@ -118,6 +118,60 @@ TEST_CASE("Jacobian and Hessian match central differences (cart-pole, fixed t_f)
   check_derivatives_at_random_points(tr, 3u);
 }
 
+namespace {
+/// The dense lower-triangle-completed Hessian of tr at (y, sigma, lambda).
+template <class P>
+Eigen::MatrixXd dense_hessian(Transcription<P>& tr, const Eigen::VectorXd& y, double sigma,
+                              const Eigen::VectorXd& lambda) {
+  IndexVec rows, cols;
+  tr.hessian_structure(rows, cols);
+  Eigen::VectorXd hv(rows.size());
+  tr.hessian_values(y, sigma, lambda, hv);
+  const int n = tr.num_variables();
+  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index e = 0; e < rows.size(); ++e) {
+    H(rows(e), cols(e)) += hv(e);
+    if (rows(e) != cols(e)) H(cols(e), rows(e)) += hv(e);
+  }
+  return H;
+}
+}  // namespace
+
+TEST_CASE("declared boundary inputs: the same Hessian on a smaller pattern", "[collocation][derivatives]") {
+  // b = (x_0, x_N, t_f) with nx = 3: the terminal cost reads x_N and t_f, the boundary
+  // constraint x_0(0), x_0(2), x_N(1), x_N(2) and t_f; x_0(1) (entry 1) is not read.
+  auto declared = wobbly_problem(3, CostQuadrature::simpson);
+  declared.boundary_inputs = {6, 0, 2, 3, 4, 5};  // any order
+  Transcription all(wobbly_problem(3, CostQuadrature::simpson));
+  Transcription tr(declared);
+  // x_0 meets x_N in the boundary block only (N = 3): x_0(1)'s three pairs with x_N go.
+  CHECK(tr.hessian_nonzeros() == all.hessian_nonzeros() - 3);
+  check_derivatives_at_random_points(tr, 6u);
+  const int n = tr.num_variables(), m = tr.num_constraints();
+  const Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(n, -0.7, 0.8).array() + 0.1;
+  Eigen::VectorXd yy = y;
+  yy(tr.layout().tf_index()) = 1.6;
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(m, 0.9, -0.6);
+  for (LagrangianHessian h : {LagrangianHessian::exact, LagrangianHessian::gauss_newton}) {
+    tr.set_hessian_model(h);
+    all.set_hessian_model(h);
+    const Eigen::MatrixXd Hd = dense_hessian(tr, yy, 0.8, lambda), Ha = dense_hessian(all, yy, 0.8, lambda);
+    CHECK((Hd - Ha).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Ha.cwiseAbs().maxCoeff()));
+  }
+}
+
+TEST_CASE("boundary inputs are checked and fixed by the pattern", "[collocation][derivatives]") {
+  auto p = wobbly_problem(2, CostQuadrature::simpson);
+  p.boundary_inputs = {0, 7};  // 2 nx + 1 = 7 entries: 7 is outside
+  CHECK_THROWS_WITH(p.validate(), Catch::Contains("boundary_inputs entry 7 is outside"));
+  p.boundary_inputs = {3, 3};
+  CHECK_THROWS_WITH(p.validate(), Catch::Contains("boundary_inputs entry 3 is repeated"));
+  p.boundary_inputs = {};
+  Transcription tr(p);
+  CHECK_THROWS_WITH(tr.modify([](auto& q) { q.boundary_inputs = {0, 1}; }),
+                    Catch::Contains("changed declared inputs"));
+}
+
 TEST_CASE("finite-difference Jacobian mode agrees with AD", "[collocation][derivatives]") {
   Transcription tr(wobbly_problem(3, CostQuadrature::simpson));
   const int n = tr.num_variables();

@@ -85,8 +85,15 @@ void check_walks_on_the_beam(const Run& r) {
     }
   // The solves CSV: a header and one row per solve, as many as the summary counts.
   REQUIRE(r.solves.size() >= 2);
-  CHECK(r.solves.front() == std::vector<std::string>{"t", "status", "iterations", "wall_ms", "cost", "success"});
+  CHECK(r.solves.front() == std::vector<std::string>{"t", "status", "iterations", "wall_ms", "function_ms",
+                                                          "derivative_ms", "cost", "success"});
   CHECK(static_cast<double>(r.solves.size() - 1) == r.num("solve_count"));
+  for (std::size_t i = 1; i < r.solves.size(); ++i) {  // the evaluations are parts of the solve
+    const double wall = std::stod(r.solves[i][3]), fun = std::stod(r.solves[i][4]), der = std::stod(r.solves[i][5]);
+    CHECK(fun > 0.0);
+    CHECK(der > 0.0);
+    CHECK(fun + der <= wall);
+  }
   CHECK(r.num("solve_ms_median") > 0.0);
   CHECK(r.num("solve_ms_max") >= r.num("solve_ms_p95"));
   CHECK(r.num("solve_ms_p95") >= r.num("solve_ms_median"));

@@ -14,6 +14,7 @@
 ///   boundary:  void operator()(const Matrix<S,NX,1>& x_0, const Matrix<S,NX,1>& x_N,
 ///                              const S& t_f, VecX<S>& r) const  // lower <= r <= upper
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -120,6 +121,12 @@ struct ProblemData {
   /// all. The Jacobian's pattern has only these columns in the path rows (a linear
   /// bound on the controls then adds no fill to the KKT matrix).
   std::vector<int> path_constraint_inputs;
+  /// Entries of the boundary point b = (x_0, x_N, t_f) (indices 0 .. 2 nx) the terminal
+  /// cost and the boundary constraint depend on; empty = all. The Hessian's boundary
+  /// block then has only these pairs, computed by second-order AD in these directions:
+  /// a cost on one entry of x_N otherwise costs 2 nx + 1 directions and a dense block
+  /// coupling x_0 with x_N.
+  std::vector<int> boundary_inputs;
 
   ProblemData() = default;
   ProblemData(int nx_, int nu_, int N)
@@ -213,6 +220,15 @@ struct ProblemData {
         s << "collocation: path_constraint_inputs entry " << i << " is outside (x, u) of size " << nx + nu;
         throw std::invalid_argument(s.str());
       }
+    for (int i : boundary_inputs) {
+      std::ostringstream s;
+      if (i < 0 || i > 2 * nx)
+        s << "collocation: boundary_inputs entry " << i << " is outside the boundary point (x_0, x_N, t_f) of size "
+          << 2 * nx + 1;
+      else if (std::count(boundary_inputs.begin(), boundary_inputs.end(), i) > 1)
+        s << "collocation: boundary_inputs entry " << i << " is repeated";
+      if (!s.str().empty()) throw std::invalid_argument(s.str());
+    }
     if (num_path < 0) throw std::invalid_argument("collocation: num_path < 0");
     if (num_path > 0 || path_bounds.lower.size() > 0) {
       detail::require_size(path_bounds.lower, num_path, "path constraint lower bounds");

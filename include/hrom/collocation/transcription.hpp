@@ -124,16 +124,20 @@ class Transcription final : public NlpInterface {
   LagrangianHessian hessian_model() const { return hessian_model_; }
   /// Change the problem in place for a re-solve (a receding horizon: new initial state,
   /// t0, cost parameters). `edit(P&)` must keep every size (nx, nu, N, path and boundary
-  /// counts); the problem is validated again and the cached evaluations dropped.
-  /// Throws std::invalid_argument when a size changed.
+  /// counts and the declared path and boundary inputs); the problem is validated again
+  /// and the cached evaluations dropped. Throws std::invalid_argument when one changed.
   template <class Edit>
   void modify(Edit&& edit) {
     const Layout before = layout_;
+    const std::vector<int> path_inputs = problem_.path_constraint_inputs,
+                           boundary_inputs = problem_.boundary_inputs;
     edit(problem_);
     problem_.validate();
     if (problem_.nx != before.nx || problem_.nu != before.nu || problem_.num_intervals != before.N ||
         problem_.num_path != before.ng || problem_.num_boundary != before.nr)
       throw std::invalid_argument("collocation: modify() changed a problem size");
+    if (problem_.path_constraint_inputs != path_inputs || problem_.boundary_inputs != boundary_inputs)
+      throw std::invalid_argument("collocation: modify() changed declared inputs (the sparsity pattern)");
     tau_ = problem_.knot_fractions();
     y_values_.resize(0);
     y_first_.resize(0);
@@ -319,10 +323,7 @@ class Transcription final : public NlpInterface {
       Eigen::VectorXd wb(L.nr + 1);
       wb.head(L.nr) = lambda.segment(L.boundary_row(), L.nr);
       wb(L.nr) = sigma;
-      VecB b = boundary_point(y);
-      MatBB Hb(nb_, nb_);
-      point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), b, wb, Hb);
-      add_lower(Hb, boundary_hmap_.data(), values);
+      add_boundary_hessian(y, wb, values);
     }
   }
 
@@ -362,9 +363,7 @@ class Transcription final : public NlpInterface {
     if (has_boundary_) {
       Eigen::VectorXd wb = Eigen::VectorXd::Zero(L.nr + 1);
       wb(L.nr) = sigma;
-      MatBB Hb(nb_, nb_);
-      point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb, Hb);
-      add_lower(Hb, boundary_hmap_.data(), values);
+      add_boundary_hessian(y, wb, values);
     }
   }
 
@@ -379,6 +378,21 @@ class Transcription final : public NlpInterface {
   static void add_lower(const M& H, const int* map, VecRef values) {
     for (int a = 0; a < H.rows(); ++a)
       for (int b = 0; b <= a; ++b) values(map[tri(a) + b]) += H(a, b);
+  }
+  /// Adds the Hessian of wb^T [r; phi] at the boundary point of y, in the directions of
+  /// boundary_inputs_ only.
+  void add_boundary_hessian(const ConstVecRef& y, const Eigen::VectorXd& wb, VecRef values) const {
+    MatBB Hb(nb_, nb_);
+    if (problem_.boundary_inputs.empty())
+      point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb, Hb);
+    else
+      point_weighted_hessian_subset<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb,
+                                                        problem_.boundary_inputs, Hb);
+    const std::size_t ni = boundary_inputs_.size();
+    for (std::size_t a = 0; a < ni; ++a)
+      for (std::size_t b = 0; b <= a; ++b)
+        values(boundary_hmap_[tri(static_cast<int>(a)) + static_cast<int>(b)]) +=
+            Hb(boundary_inputs_[a], boundary_inputs_[b]);
   }
   /// Adds the Hessian Hk (nz x nz) of a point function at knot j in (x_j, u_j, t): with
   /// t = t0 + tau_j t_f, its t row and column scale by tau_j onto t_f. Hk is scaled in place.
@@ -619,10 +633,13 @@ class Transcription final : public NlpInterface {
           for (int b = 0; b <= a; ++b)
             keys.push_back(key(L.interval_variable(j, a), L.interval_variable(j, b)));
     }
-    if (has_boundary_)
-      for (int a = 0; a < nb_; ++a)
-        for (int b = 0; b <= a; ++b)
-          keys.push_back(key(L.boundary_variable(a), L.boundary_variable(b)));
+    boundary_inputs_ = problem_.boundary_inputs;
+    if (boundary_inputs_.empty())
+      for (int k = 0; k < nb_; ++k) boundary_inputs_.push_back(k);
+    const int ni = has_boundary_ ? static_cast<int>(boundary_inputs_.size()) : 0;
+    auto boundary_var = [&](int a) { return L.boundary_variable(boundary_inputs_[static_cast<std::size_t>(a)]); };
+    for (int a = 0; a < ni; ++a)
+      for (int b = 0; b <= a; ++b) keys.push_back(key(boundary_var(a), boundary_var(b)));
     std::sort(keys.begin(), keys.end());
     keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
     hess_rows_.resize(keys.size());
@@ -646,11 +663,9 @@ class Transcription final : public NlpInterface {
         for (int b = 0; b <= a; ++b)
           knot_hmap_[static_cast<std::size_t>(j) * tri(nz_) + tri(a) + b] =
               index(L.knot_variable(j, a), L.knot_variable(j, b));
-    boundary_hmap_.assign(has_boundary_ ? tri(nb_) : 0, 0);
-    if (has_boundary_)
-      for (int a = 0; a < nb_; ++a)
-        for (int b = 0; b <= a; ++b)
-          boundary_hmap_[tri(a) + b] = index(L.boundary_variable(a), L.boundary_variable(b));
+    boundary_hmap_.assign(tri(ni), 0);
+    for (int a = 0; a < ni; ++a)
+      for (int b = 0; b <= a; ++b) boundary_hmap_[tri(a) + b] = index(boundary_var(a), boundary_var(b));
   }
 
   void fd_jacobian(const ConstVecRef& y, VecRef values) {
@@ -695,6 +710,8 @@ class Transcription final : public NlpInterface {
   std::vector<std::vector<int>> fd_column_entries_;
   std::vector<int> hess_rows_, hess_cols_;
   std::vector<int> interval_hmap_, knot_hmap_, boundary_hmap_;
+  /// The boundary point's entries in the Hessian: the declared boundary_inputs, or all.
+  std::vector<int> boundary_inputs_;
 
   // Value level (refreshed when Y changes).
   Eigen::VectorXd y_values_;

@@ -70,7 +70,7 @@ struct MpcOptions {
   double period = 0.02;  ///< re-solve every period [s]; the plan is tracked in between
   OcpHessian hessian = OcpHessian::gauss_newton;
   int max_iterations = 50;
-  double tolerance = 1e-2;  ///< Ipopt tol (acceptable_tol is 10x)
+  double tolerance = 0.1;  ///< Ipopt tol (acceptable_tol is 10x)
   /// Ipopt's max_cpu_time per solve [s]; a solve that needs longer falls back to PD.
   double max_solve_time = 0.5;
 };

@@ -25,6 +25,8 @@ struct SolveRecord {
   std::string status;        ///< Ipopt's status name
   int iterations = 0;
   double wall_ms = 0.0;      ///< wall time of the solve [ms]
+  double function_ms = 0.0;  ///< of it, in cost and constraint values [ms]
+  double derivative_ms = 0.0;  ///< of it, in gradients, Jacobians and Hessians [ms]
   double cost = 0.0;
   bool success = false;      ///< Solve_Succeeded or Solved_To_Acceptable_Level
 };

@@ -29,7 +29,7 @@ const std::vector<std::string>& plan_csv_columns();
 void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const collocation::Solution& plan,
                      const Eigen::MatrixXd& forces);
 
-/// The solves CSV: t, status, iterations, wall_ms, cost, success.
+/// The solves CSV: t, status, iterations, wall_ms, function_ms, derivative_ms, cost, success.
 const std::vector<std::string>& solves_csv_columns();
 void write_solve_rows(std::ostream& os, const CsvFormatter& fmt, const std::vector<SolveRecord>& solves);
 
