@@ -95,7 +95,7 @@ ControllerChoice make_controller(const std::string& name, const hrom::Config& cf
 int main(int argc, char** argv) {
   CLI::App app{"hrom-walk: thrust-assisted trot of the Husky Carbon reduced-order model on a narrow path.\n"
                "Writes the walk as CSV (SI units, radians) and, with --summary, one JSON line of metrics."};
-  std::string config_path, controller_name = "pd", output = "walk.csv", plan_path, solves_path;
+  std::string config_path, controller_name = "mpc", output = "walk.csv", plan_path, solves_path;
   std::vector<std::string> sets;
   double duration = 3.5, rate = 200.0;
   bool summary = false, quiet = false;
@@ -104,12 +104,13 @@ int main(int argc, char** argv) {
       ->type_size(1)
       ->allow_extra_args(false);
   app.add_option("--controller", controller_name,
-                 "Thrust controller: none | pd | optimal (one plan for the whole walk) | mpc (receding horizon)")
+                 "Thrust controller: none | pd (the paper's PD wrench) | optimal (one plan for the whole walk) | "
+                 "mpc (receding horizon)")
       ->capture_default_str();
   app.add_option("--plan", plan_path,
                  "optimal/mpc: write the plan(s) as CSV (knot times, body states, wrench, EDF forces, t_f)");
   app.add_option("--solves", solves_path, "optimal/mpc: write one CSV row per Ipopt solve (time, status, "
-                                          "iterations, wall time)");
+                                          "iterations, wall time and its parts)");
   app.add_option("--duration", duration, "Walk duration [s] (default: the config's sim.duration, 3.5)");
   app.add_option("--output,-o", output, "CSV file, '-' for stdout")->capture_default_str();
   app.add_option("--rate", rate, "CSV rows per second [Hz] (default: the config's sim.output_rate, 200)");

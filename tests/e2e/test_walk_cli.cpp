@@ -17,7 +17,7 @@ std::string tmp(const std::string& name) {
   return std::string(HROM_TEST_TMP) + "/" + std::to_string(getpid()) + "_" + name;
 }
 
-/// The default walk, run once and shared by the checks below.
+/// The default walk under pd, run once and shared by the checks below.
 struct DefaultWalk {
   CommandResult run;
   std::map<std::string, std::string> summary;
@@ -26,7 +26,7 @@ struct DefaultWalk {
   DefaultWalk() {
     const std::string out = tmp("default_walk.csv");
     std::remove(out.c_str());
-    run = run_command(kExe + " --quiet --summary --output " + out);
+    run = run_command(kExe + " --quiet --summary --controller pd --output " + out);
     summary = parse_flat_json(run.out);
     csv_text = read_file(out);
     csv = parse_csv(csv_text);
@@ -39,7 +39,7 @@ struct DefaultWalk {
 
 }  // namespace
 
-TEST_CASE("default walk: pd on the 0.10 m beam walks 0.25-0.40 m in 3.5 s without falling", "[e2e][walk]") {
+TEST_CASE("the default config under pd: on the 0.10 m beam walks 0.25-0.40 m in 3.5 s without falling", "[e2e][walk]") {
   const auto& w = DefaultWalk::get();
   INFO(w.run.out);
   REQUIRE(w.run.exit_code == 0);
@@ -116,9 +116,20 @@ TEST_CASE("CSV header: the documented columns in order", "[e2e][csv]") {
 TEST_CASE("the same config gives a byte-identical CSV", "[e2e][determinism]") {
   const auto& w = DefaultWalk::get();
   const std::string out = tmp("again.csv");
-  const CommandResult r = run_command(kExe + " --quiet --output " + out);
+  const CommandResult r = run_command(kExe + " --quiet --controller pd --output " + out);
   REQUIRE(r.exit_code == 0);
   CHECK(read_file(out) == w.csv_text);
+}
+
+TEST_CASE("the default controller is mpc", "[e2e][walk]") {
+  // 0.1 s: five solves, one per 20 ms period.
+  const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.1 --output " + tmp("mpc.csv"));
+  INFO(r.out);
+  REQUIRE(r.exit_code == 0);
+  const auto s = parse_flat_json(r.out);
+  CHECK(s.at("controller") == "mpc");
+  CHECK(s.at("solve_count") == "5");
+  CHECK(s.at("fell") == "false");
 }
 
 TEST_CASE("without thrust the walk falls or rolls past 20 degrees, and the summary says so", "[e2e][walk]") {

@@ -295,7 +295,7 @@ TEST_CASE("bad options: exit 2 naming the option and the value, nothing written"
       args_row("rate -5", "--rate -5", {"--rate -5", "> 0"}),
       args_row("rate above 1/dt", "--rate 20000", {"--rate 20000", "sim.output_rate", "<= 1/sim.dt = 10000"}),
       args_row("controller bogus", "--controller bogus", {"--controller: 'bogus' is not one of none, pd, optimal, mpc"}),
-      args_row("--plan without an optimal controller", "--plan {dir}/plan.csv",
+      args_row("--plan without an optimal controller", "--controller pd --plan {dir}/plan.csv",
                {"--plan needs --controller optimal or mpc", "'pd'"}),
       args_row("--solves without an optimal controller", "--controller none --solves {dir}/solves.csv",
                {"--solves needs --controller optimal or mpc", "'none'"}),

@@ -32,8 +32,9 @@ struct Fault {
   Csv csv;
 };
 
-/// Run with `args`; the output file holds an old CSV first, which a fall replaces.
-Fault run_fault(const std::string& name, const std::string& args) {
+/// Run with `args` under `controller` (empty: the default); the output file holds an old
+/// CSV first, which a fall replaces.
+Fault run_fault(const std::string& name, const std::string& args, const std::string& controller = "pd") {
   const std::string out = tmp(name + ".csv"), err = tmp(name + ".err");
   {
     std::FILE* f = std::fopen(out.c_str(), "w");
@@ -42,7 +43,8 @@ Fault run_fault(const std::string& name, const std::string& args) {
     std::fclose(f);
   }
   Fault r;
-  r.run = run_command(kExe + " --summary " + args + " --output " + out + " 2>" + err);
+  const std::string choice = controller.empty() ? "" : " --controller " + controller;
+  r.run = run_command(kExe + " --summary" + choice + " " + args + " --output " + out + " 2>" + err);
   r.err = read_file(err);
   if (r.run.out.find('{') != std::string::npos) r.summary = parse_flat_json(r.run.out);
   r.csv_text = read_file(out);
@@ -119,6 +121,23 @@ TEST_CASE("NaN in the first step: exit 3, not_finite at dt, the first row kept",
   CHECK(f.err.find("fell at t = 0.0001 s: the state is not finite (NaN or Inf)") != std::string::npos);
   check_csv_up_to(f, 1e-4);
   CHECK(f.csv.rows.size() == 1);
+}
+
+TEST_CASE("the default controller (mpc) meets NaN and the Euler singularity the same way", "[robustness][faults]") {
+  // Its first solve sees the bad state: Ipopt stops on the invalid numbers, that period
+  // falls back to PD, and the simulator's checks end the walk at the first step.
+  const Fault nan = run_fault("mpc_nan", "--set 'init.omega=[1e200,0,0]'", "");
+  INFO("exit " << nan.run.exit_code << "\n" << nan.run.out << nan.err);
+  CHECK(nan.run.exit_code == kFell);
+  CHECK(nan.summary.at("controller") == "mpc");
+  CHECK(nan.summary.at("fall_reason") == "not_finite");
+  CHECK(nan.summary.at("fallback_count") == "1");
+  check_csv_up_to(nan, 1e-4);
+  const Fault singular = run_fault("mpc_singular", "--set 'init.euler=[0,1.5707963267948966,0]'", "");
+  INFO("exit " << singular.run.exit_code << "\n" << singular.run.out << singular.err);
+  CHECK(singular.run.exit_code == kFell);
+  CHECK(singular.summary.at("fall_reason") == "euler_singularity");
+  check_csv_up_to(singular, 1e-4);
 }
 
 TEST_CASE("joint gains too stiff for dt are refused before the walk, naming the gain", "[robustness][faults]") {
