@@ -38,6 +38,9 @@ target_include_directories(hrom PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(hrom PUBLIC Eigen3::Eigen PkgConfig::IPOPT PRIVATE yaml-cpp $<BUILD_INTERFACE:hrom_warnings>)
+# std::thread (the collocation's derivative threads, collocation/parallel.hpp).
+find_package(Threads REQUIRED)
+target_link_libraries(hrom PUBLIC Threads::Threads)
 target_compile_definitions(hrom PUBLIC
   HROM_VERSION="${PROJECT_VERSION}"
   HROM_SOURCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"

@@ -1,2 +1,3 @@
 target_sources(hrom PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_adapter.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_adapter.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/parallel.cpp)

@@ -175,6 +175,7 @@ MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOp
       pd_(cfg.model, cfg.pd),
       tracker_(cfg.model, cfg.pd, ocp.force_budget) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance, mpc_ipopt_options(mpc));
+  ocp_->set_threads(mpc.threads);
 }
 
 void MpcThrust::solve_at(const State& x, double t) {

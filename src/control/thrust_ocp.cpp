@@ -78,6 +78,7 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   full.boundary_inputs = {12, nx + 0, 2 * nx};
   transcription_ = std::make_unique<ThrustTranscription>(full);
   configure(options.hessian, options.max_iterations, options.tolerance);
+  set_threads(options.threads);
 }
 
 std::unique_ptr<ThrustOcp> ThrustOcp::whole_walk(const Config& cfg, const ThrustOcpOptions& options) {

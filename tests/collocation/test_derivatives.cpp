@@ -172,6 +172,31 @@ TEST_CASE("boundary inputs are checked and fixed by the pattern", "[collocation]
                     Catch::Contains("changed declared inputs"));
 }
 
+TEST_CASE("derivatives on threads are the same bits as on one", "[collocation][derivatives]") {
+  Transcription one(wobbly_problem(7, CostQuadrature::simpson)), two(wobbly_problem(7, CostQuadrature::simpson));
+  two.set_threads(2);
+  CHECK(two.threads() == 2);
+  const int n = one.num_variables(), m = one.num_constraints();
+  Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(n, -0.9, 0.7);
+  y(one.layout().tf_index()) = 1.3;
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(m, -0.5, 0.8);
+  Eigen::VectorXd j1(one.jacobian_nonzeros()), j2(two.jacobian_nonzeros()), g1(n), g2(n);
+  Eigen::VectorXd h1(one.hessian_nonzeros()), h2(two.hessian_nonzeros());
+  one.jacobian_values(y, j1);
+  two.jacobian_values(y, j2);
+  one.objective_gradient(y, g1);
+  two.objective_gradient(y, g2);
+  one.hessian_values(y, 0.9, lambda, h1);
+  two.hessian_values(y, 0.9, lambda, h2);
+  CHECK((j1.array() == j2.array()).all());
+  CHECK((g1.array() == g2.array()).all());
+  CHECK((h1.array() == h2.array()).all());
+  CHECK_THROWS_WITH(two.set_threads(0), Catch::Contains("set_threads needs n >= 1, got 0"));
+  CHECK(two.threads() == 2);  // unchanged by the refused call
+  two.set_threads(1);
+  CHECK(two.threads() == 1);
+}
+
 TEST_CASE("finite-difference Jacobian mode agrees with AD", "[collocation][derivatives]") {
   Transcription tr(wobbly_problem(3, CostQuadrature::simpson));
   const int n = tr.num_variables();

@@ -81,9 +81,9 @@ TEST_CASE("the schema has exactly the keys of config/husky_carbon.yaml") {
       "ocp.Q_attitude", "ocp.Q_rate", "ocp.R_wrench", "ocp.speed_weight", "ocp.force_margin", "ocp.force_budget",
       "ocp.intervals", "ocp.tf_min_ratio", "ocp.tf_max_ratio", "ocp.smoothing.penetration", "ocp.smoothing.force",
       "ocp.smoothing.edge", "ocp.smoothing.friction", "ocp.hessian", "ocp.max_iterations", "ocp.tolerance",
-      "mpc.Q_attitude", "mpc.Q_rate", "mpc.R_wrench", "mpc.horizon", "mpc.intervals", "mpc.period", "mpc.hessian",
+      "ocp.threads", "mpc.Q_attitude", "mpc.Q_rate", "mpc.R_wrench", "mpc.horizon", "mpc.intervals", "mpc.period", "mpc.hessian",
       "mpc.max_iterations", "mpc.tolerance",
-      "mpc.max_solve_time"};
+      "mpc.max_solve_time", "mpc.threads"};
   std::set<std::string> schema_keys;
   for (const auto& k : config_keys()) {
     schema_keys.insert(k.key);

@@ -277,6 +277,8 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
       args_row("mpc.R_wrench of 3 values", "--set 'mpc.R_wrench=[1, 2, 3]'",
                {"key 'mpc.R_wrench'", "4 diagonal values or a 4x4 list"}),
       args_row("mpc.intervals 0", "--set mpc.intervals=0", {"key 'mpc.intervals'", "0 is not allowed", "an integer in [1, 5000]"}),
+      args_row("mpc.threads 0", "--set mpc.threads=0", {"key 'mpc.threads'", "0 is not allowed", "an integer in [1, 256]"}),
+      args_row("ocp.threads 1.5", "--set ocp.threads=1.5", {"key 'ocp.threads'", "1.5 is not allowed", "an integer in [1, 256]"}),
   };
   REQUIRE(rows.size() >= 20);
   run_rows("set", rows);

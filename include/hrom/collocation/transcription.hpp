@@ -14,13 +14,16 @@
 #include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
 #include "hrom/collocation/guess.hpp"
 #include "hrom/collocation/layout.hpp"
 #include "hrom/collocation/nlp.hpp"
+#include "hrom/collocation/parallel.hpp"
 #include "hrom/collocation/point_derivatives.hpp"
 #include "hrom/collocation/problem.hpp"
 #include "hrom/math/finite_differences.hpp"
@@ -114,6 +117,15 @@ class Transcription final : public NlpInterface {
   const Layout& layout() const { return layout_; }
   const Eigen::VectorXd& tau() const { return tau_; }
   void set_jacobian_mode(JacobianMode mode) { jacobian_mode_ = mode; }
+  /// Threads for the per-knot and per-midpoint derivatives (>= 1; default 1): the knots'
+  /// and then the midpoints' Jacobians are split among the caller and n - 1 helper
+  /// threads (ParallelFor); each point's block is written by one thread, so the values
+  /// are the same bits for any count. Throws std::invalid_argument for n < 1.
+  void set_threads(int n) {
+    if (n < 1) throw std::invalid_argument("collocation: set_threads needs n >= 1, got " + std::to_string(n));
+    if (n != threads()) pool_ = n == 1 ? nullptr : std::make_unique<ParallelFor>(n);
+  }
+  int threads() const { return pool_ ? pool_->threads() : 1; }
   JacobianMode jacobian_mode() const { return jacobian_mode_; }
   /// The Hessian's pattern follows the model: Gauss-Newton with knot-sum costs couples
   /// only the variables of one knot, so the pattern shrinks to the knot blocks.
@@ -537,14 +549,28 @@ class Transcription final : public NlpInterface {
     y_values_ = y;
   }
 
+  /// body(j) for j in [0, n): on the pool's threads when set_threads gave some.
+  template <class Body>
+  void for_each_point(int n, const Body& body) {
+    if (!pool_) {
+      for (int j = 0; j < n; ++j) body(j);
+      return;
+    }
+    pool_->run(n, body);
+  }
+
   void update_first_order(const ConstVecRef& y) {
     update_values(y);
     if (same_point(y_first_, y)) return;
     const Layout& L = layout_;
     const auto F = augmented_function();
-    VecF value(nx_ + 1);
-    for (int j = 0; j <= L.N; ++j) point_jacobian<NF, NZ>(F, zk_[j], nx_ + 1, value, Jk_[j]);
-    for (int j = 0; j < L.N; ++j) {
+    for_each_point(L.N + 1, [&](int j) {
+      VecF value(nx_ + 1);
+      point_jacobian<NF, NZ>(F, zk_[j], nx_ + 1, value, Jk_[j]);
+    });
+    // Each midpoint needs the Jacobians of both its knots: a second loop.
+    for_each_point(L.N, [&](int j) {
+      VecF value(nx_ + 1);
       const double h = step(j, y), delta = tau_(j + 1) - tau_(j);
       MatZV& Z = Zc_[j];
       // dz_c/dv: x_c = (x_j + x_{j+1})/2 + h (f_j - f_{j+1})/8, u_c = mean, t_c = t0 + tau_m t_f.
@@ -568,7 +594,7 @@ class Transcription final : public NlpInterface {
       dQ.leftCols(nxu) += Jk_[j].leftCols(nxu);
       dQ.block(0, nxu, nx_ + 1, nxu) += Jk_[j + 1].leftCols(nxu);
       dQ.col(nv_ - 1) += tau_(j) * Jk_[j].col(nz_ - 1) + tau_(j + 1) * Jk_[j + 1].col(nz_ - 1);
-    }
+    });
     if (L.ng > 0) {
       Eigen::VectorXd g(L.ng);
       for (int j = 0; j <= L.N; ++j) {
@@ -702,6 +728,7 @@ class Transcription final : public NlpInterface {
   int nx_ = 0, nu_ = 0, nz_ = 0, nv_ = 0, nb_ = 0;
   bool has_boundary_ = false;
   JacobianMode jacobian_mode_ = JacobianMode::automatic;
+  std::unique_ptr<ParallelFor> pool_;  ///< set_threads(n > 1) only
   LagrangianHessian hessian_model_ = LagrangianHessian::exact;
   Eigen::VectorXd start_;
 

@@ -55,6 +55,8 @@ struct ThrustOcpOptions {
   OcpHessian hessian = OcpHessian::gauss_newton;
   int max_iterations = 300;
   double tolerance = 1e-6;  ///< Ipopt tol
+  /// Threads for the transcription's per-point derivatives (Transcription::set_threads).
+  int threads = 2;
 };
 
 /// The receding-horizon controller. It solves the problem of ThrustOcpOptions with its
@@ -73,6 +75,8 @@ struct MpcOptions {
   double tolerance = 0.1;  ///< Ipopt tol (acceptable_tol is 10x)
   /// Ipopt's max_cpu_time per solve [s]; a solve that needs longer falls back to PD.
   double max_solve_time = 0.5;
+  /// Threads for the per-point derivatives of each solve (Transcription::set_threads).
+  int threads = 2;
 };
 
 /// The receding horizon's problem: `ocp` with the weights of `mpc`.

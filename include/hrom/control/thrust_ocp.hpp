@@ -130,6 +130,8 @@ class ThrustOcp {
   /// (name -> value) are applied last.
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
                  const std::map<std::string, collocation::IpoptOption>& extra = {});
+  /// Threads for the per-point derivatives (collocation::Transcription::set_threads).
+  void set_threads(int n) { transcription_->set_threads(n); }
   /// Solve from a guess (states 13 x (N+1), wrenches 4 x (N+1), t_f).
   collocation::Solution solve(const collocation::Guess& guess);
   /// Solve from a primal-dual point (sizes of this transcription).
