@@ -105,7 +105,7 @@ ocp:
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see README]
   max_iterations: 300
   tolerance: 1.0e-6               # Ipopt tol
-  threads: 2                      # for the plan's derivatives (1: none) [measured: see README]
+  threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see README]
 
 mpc:
   # The receding horizon solves the ocp problem with its own weights (the plan's made its
@@ -120,4 +120,4 @@ mpc:
   max_iterations: 50
   tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see README]
   max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD
-  threads: 2                      # for each solve's derivatives (1: none) [measured: see README]
+  threads: 2                      # for each solve's derivatives (1: the calling thread only) [measured: see README]

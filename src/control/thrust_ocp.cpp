@@ -75,7 +75,7 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(free_time_scale ? 1 : 0);
   ThrustProblem full = problem.with_boundary_constraint(GaitTimeBoundary{T}, zero, zero);
   // The speed cost reads p_x of x_N and t_f, the gait-time row sigma of x_0 and t_f.
-  full.boundary_inputs = {12, nx + 0, 2 * nx};
+  full.boundary_inputs = {12, nx, 2 * nx};
   transcription_ = std::make_unique<ThrustTranscription>(full);
   configure(options.hessian, options.max_iterations, options.tolerance);
   set_threads(options.threads);

@@ -97,7 +97,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                           [](auto& c) -> auto& { return c.ocp.max_iterations; }));
   out.push_back(scalar_key("ocp.tolerance", "-", "Ipopt tol of the offline plan (acceptable_tol is 10x)", positive(),
                            [](auto& c) -> auto& { return c.ocp.tolerance; }));
-  out.push_back(count_key("ocp.threads", "threads for the plan's derivatives (OpenMP builds; 1 = none)", 256,
+  out.push_back(count_key("ocp.threads", "threads for the plan's derivatives (1: the calling thread only)", 256,
                           [](auto& c) -> auto& { return c.ocp.threads; }));
 
   out.push_back(weight_key<3>("mpc.Q_attitude", "1/rad^2",
@@ -120,7 +120,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            [](auto& c) -> auto& { return c.mpc.tolerance; }));
   out.push_back(scalar_key("mpc.max_solve_time", "s", "Ipopt max_cpu_time per solve; a slower solve falls back to PD",
                            positive(), [](auto& c) -> auto& { return c.mpc.max_solve_time; }));
-  out.push_back(count_key("mpc.threads", "threads for each solve's derivatives (OpenMP builds; 1 = none)", 256,
+  out.push_back(count_key("mpc.threads", "threads for each solve's derivatives (1: the calling thread only)", 256,
                           [](auto& c) -> auto& { return c.mpc.threads; }));
 }
 
