@@ -10,8 +10,10 @@ grid=(terrain.width=0.05,0.10 thrusters.max_force=5,19.6)
 [ "$("$apps/sweep" --count -- "${grid[@]}")" = 4 ] || fail "--count is not 4"
 [ "$("$apps/sweep" --list -- "${grid[@]}" | wc -l)" = 4 ] || fail "--list does not print 4 points"
 
-# The sweep itself (stderr is not a terminal here: no progress output expected).
-"$apps/sweep" --out "$work/sweep" --hrom-walk "$exe" --jobs 2 --keep-runs -- "${grid[@]}" -- --duration 0.3 \
+# The sweep itself (stderr is not a terminal here: no progress output expected). Under
+# pd: the rows are compared with the --task-index runs' below, and an mpc walk is only
+# reproducible while no solve reaches its CPU-time limit (a sanitizer build's can).
+"$apps/sweep" --out "$work/sweep" --hrom-walk "$exe" --jobs 2 --keep-runs -- "${grid[@]}" -- --duration 0.3 --controller pd \
   2>"$work/stderr.txt" || { cat "$work/stderr.txt" >&2; fail "apps/sweep exited with $?"; }
 csv=$work/sweep/sweep.csv
 [ -s "$csv" ] || fail "no $csv"
@@ -46,7 +48,7 @@ grep -q "terrain.width" "$work/bad.txt" || fail "bad input: message does not nam
 
 # Slurm-array style: one --task-index per point, then --gather; same rows.
 for i in 0 1 2 3; do
-  "$apps/sweep" --out "$work/tasks" --hrom-walk "$exe" --task-index "$i" -- "${grid[@]}" -- --duration 0.3
+  "$apps/sweep" --out "$work/tasks" --hrom-walk "$exe" --task-index "$i" -- "${grid[@]}" -- --duration 0.3 --controller pd
 done
 "$apps/sweep" --out "$work/tasks" --gather --quiet -- "${grid[@]}"
 [ "$(cut -d, -f1,2,5 "$work/tasks/sweep.csv")" = "$(cut -d, -f1,2,5 "$csv")" ] ||
