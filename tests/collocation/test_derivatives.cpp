@@ -8,6 +8,7 @@
 #include <sstream>
 #include <string>
 
+#include "collocation/dense_matrices.hpp"
 #include "collocation/problems.hpp"
 #include "support/derivative_check.hpp"
 
@@ -39,12 +40,7 @@ void check_derivatives_at_random_points(Transcription<P>& tr, unsigned seed) {
     const double sigma = 0.7 + 0.2 * uni(rng);
 
     // Constraint Jacobian (sparse triplets -> dense).
-    IndexVec rows, cols;
-    tr.jacobian_structure(rows, cols);
-    Eigen::VectorXd vals(rows.size());
-    tr.jacobian_values(y, vals);
-    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(m, n);
-    for (Eigen::Index e = 0; e < rows.size(); ++e) J(rows(e), cols(e)) += vals(e);
+    const Eigen::MatrixXd J = dense_jacobian(tr, y);
     auto constraints = [&](const Eigen::VectorXd& yy, Eigen::VectorXd& c) {
       c.resize(m);
       tr.constraints(yy, c);
@@ -61,17 +57,12 @@ void check_derivatives_at_random_points(Transcription<P>& tr, unsigned seed) {
     hrom::test::check_jacobian(objective, y, grad.transpose(), 1e-6, "objective gradient");
 
     // Hessian of the Lagrangian vs central differences of its exact gradient.
+    IndexVec rows, cols;
     tr.hessian_structure(rows, cols);
     for (Eigen::Index e = 0; e < rows.size(); ++e) REQUIRE(rows(e) >= cols(e));
-    Eigen::VectorXd hv(rows.size());
-    tr.hessian_values(y, sigma, lambda, hv);
-    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-    for (Eigen::Index e = 0; e < rows.size(); ++e) {
-      H(rows(e), cols(e)) += hv(e);
-      if (rows(e) != cols(e)) H(cols(e), rows(e)) += hv(e);
-    }
+    const Eigen::MatrixXd H = dense_hessian(tr, y, sigma, lambda);
     auto lagrangian_gradient = [&](const Eigen::VectorXd& yy, Eigen::VectorXd& g) {
-      Eigen::VectorXd gf(n), jv(vals.size());
+      Eigen::VectorXd gf(n), jv(tr.jacobian_nonzeros());
       tr.objective_gradient(yy, gf);
       tr.jacobian_values(yy, jv);
       g = sigma * gf;
@@ -117,25 +108,6 @@ TEST_CASE("Jacobian and Hessian match central differences (cart-pole, fixed t_f)
   Transcription tr(cart_pole_problem(5));
   check_derivatives_at_random_points(tr, 3u);
 }
-
-namespace {
-/// The dense lower-triangle-completed Hessian of tr at (y, sigma, lambda).
-template <class P>
-Eigen::MatrixXd dense_hessian(Transcription<P>& tr, const Eigen::VectorXd& y, double sigma,
-                              const Eigen::VectorXd& lambda) {
-  IndexVec rows, cols;
-  tr.hessian_structure(rows, cols);
-  Eigen::VectorXd hv(rows.size());
-  tr.hessian_values(y, sigma, lambda, hv);
-  const int n = tr.num_variables();
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index e = 0; e < rows.size(); ++e) {
-    H(rows(e), cols(e)) += hv(e);
-    if (rows(e) != cols(e)) H(cols(e), rows(e)) += hv(e);
-  }
-  return H;
-}
-}  // namespace
 
 TEST_CASE("declared boundary inputs: the same Hessian on a smaller pattern", "[collocation][derivatives]") {
   // b = (x_0, x_N, t_f) with nx = 3: the terminal cost reads x_N and t_f, the boundary

@@ -9,6 +9,7 @@
 #include "hrom/collocation/point_derivatives.hpp"
 #include "hrom/collocation/problem.hpp"
 #include "hrom/collocation/transcription.hpp"
+#include "collocation/dense_matrices.hpp"
 #include "collocation/problems.hpp"
 #include "support/derivative_check.hpp"
 
@@ -58,33 +59,6 @@ struct NonlinearResidualCost {
     return S(r.squaredNorm());
   }
 };
-
-template <class P>
-Eigen::MatrixXd dense_hessian(Transcription<P>& tr, const Eigen::VectorXd& y, double sigma,
-                              const Eigen::VectorXd& lambda) {
-  IndexVec rows, cols;
-  tr.hessian_structure(rows, cols);
-  Eigen::VectorXd hv(rows.size());
-  tr.hessian_values(y, sigma, lambda, hv);
-  const int n = tr.num_variables();
-  Eigen::MatrixXd H = Eigen::MatrixXd::Zero(n, n);
-  for (Eigen::Index e = 0; e < rows.size(); ++e) {
-    H(rows(e), cols(e)) += hv(e);
-    if (rows(e) != cols(e)) H(cols(e), rows(e)) += hv(e);
-  }
-  return H;
-}
-
-template <class P>
-Eigen::MatrixXd dense_jacobian(Transcription<P>& tr, const Eigen::VectorXd& y) {
-  IndexVec rows, cols;
-  tr.jacobian_structure(rows, cols);
-  Eigen::VectorXd v(rows.size());
-  tr.jacobian_values(y, v);
-  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(tr.num_constraints(), tr.num_variables());
-  for (Eigen::Index e = 0; e < rows.size(); ++e) J(rows(e), cols(e)) += v(e);
-  return J;
-}
 
 Eigen::VectorXd random_point(int n, int tf_index, unsigned seed) {
   std::mt19937 rng(seed);
