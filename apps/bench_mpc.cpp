@@ -3,7 +3,10 @@
 /// states of a PD walk with the exact (AD) Jacobian and with a dense central-difference
 /// Jacobian and gradient, so the ratio of the two solve times is measured on the
 /// problem the controller actually solves. Times are medians (the machine is shared).
+/// The walk runs twice, first with the C library's default allocator settings and then
+/// with freed memory retained (collocation/heap.hpp), as hrom-walk runs it.
 #include <CLI/CLI.hpp>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "hrom/collocation/heap.hpp"
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/control/thrust_ocp.hpp"
@@ -48,6 +52,29 @@ std::string status_counts(const std::vector<std::string>& statuses) {
   return out;
 }
 
+/// Minor page faults of the process so far.
+long page_faults() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_minflt;
+}
+
+struct MpcWalk {
+  hrom::WalkResult result;
+  std::vector<hrom::SolveRecord> solves;
+  long page_faults = 0;  ///< minor page faults during the walk
+};
+
+MpcWalk mpc_walk(const hrom::Config& cfg) {
+  MpcWalk w;
+  hrom::MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
+  const long before = page_faults();
+  w.result = hrom::run_walk(cfg, mpc);
+  w.page_faults = page_faults() - before;
+  w.solves = mpc.solves();
+  return w;
+}
+
 struct FdRow {
   double t = 0.0;
   int exact_iterations = 0, fd_iterations = 0;
@@ -69,10 +96,13 @@ int main(int argc, char** argv) {
 
   const hrom::Config cfg = hrom::load_config(hrom::default_config_path());
 
-  // ---- the MPC walk ----
-  hrom::MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
-  const hrom::WalkResult r = hrom::run_walk(cfg, mpc);
-  const std::vector<hrom::SolveRecord>& solves = mpc.solves();
+  // ---- the MPC walk, first with the C library's default allocator settings, then
+  // with freed memory retained (as hrom-walk runs it) ----
+  const MpcWalk plain = mpc_walk(cfg);
+  const bool retained = hrom::collocation::retain_freed_memory();
+  const MpcWalk walk = mpc_walk(cfg);
+  const hrom::WalkResult& r = walk.result;
+  const std::vector<hrom::SolveRecord>& solves = walk.solves;
   std::vector<double> ms, ms_warm, iterations, function_ms, derivative_ms;
   int successes = 0, under_period = 0;
   const double period_ms = 1e3 * cfg.mpc.period;
@@ -90,11 +120,11 @@ int main(int argc, char** argv) {
 
   std::printf("MPC thrust controller over the default walk (%s):\n"
               "horizon %.3f s, %d intervals, period %.3f s, max %d iterations, tol %g;\n"
-              "walk %.2f s simulated%s, realtime factor %.3f.\n\n",
+              "walk %.2f s simulated%s, realtime factor %.3f%s.\n\n",
               hrom::default_config_path().c_str(), cfg.mpc.horizon, cfg.mpc.intervals,
               cfg.mpc.period, cfg.mpc.max_iterations, cfg.mpc.tolerance, r.duration_s,
               r.fell ? (std::string(" (fell: ") + r.fall_message + ")").c_str() : "",
-              r.realtime_factor);
+              r.realtime_factor, retained ? ", freed memory retained" : ", default allocator (retaining not supported here)");
   std::printf("%-40s %12s\n", "quantity", "value");
   std::printf("%-40s %12zu\n", "solves", solves.size());
   std::printf("%-40s %12d\n", "successes", successes);
@@ -119,6 +149,21 @@ int main(int argc, char** argv) {
                 for (const hrom::SolveRecord& rec : solves) s.push_back(rec.status);
                 return s;
               }()).c_str());
+
+  std::printf("\nThe same walk twice in this run, the default allocator first:\n\n"
+              "%-24s %12s %12s %12s %14s %12s\n",
+              "allocator", "median [ms]", "p95 [ms]", "sum [ms]", "page faults", "realtime");
+  for (const MpcWalk* w : {&plain, &walk}) {
+    std::vector<double> v;
+    double sum = 0.0;
+    for (const hrom::SolveRecord& s : w->solves) {
+      v.push_back(s.wall_ms);
+      sum += s.wall_ms;
+    }
+    std::printf("%-24s %12.3f %12.3f %12.1f %14ld %12.3f\n",
+                w == &plain ? "default" : (retained ? "freed memory retained" : "default (again)"), median(v),
+                percentile(v, 0.95), sum, w->page_faults, w->result.realtime_factor);
+  }
 
   if (skip_fd) return 0;
 

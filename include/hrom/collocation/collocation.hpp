@@ -2,6 +2,7 @@
 /// Umbrella header of hrom/collocation: Hermite–Simpson transcription with free
 /// final time, exact sparse derivatives, solved by Ipopt.
 #include "hrom/collocation/guess.hpp"
+#include "hrom/collocation/heap.hpp"
 #include "hrom/collocation/ipopt_solver.hpp"
 #include "hrom/collocation/layout.hpp"
 #include "hrom/collocation/nlp.hpp"
