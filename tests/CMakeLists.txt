@@ -14,7 +14,9 @@ function(hrom_add_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:hrom_test_main>)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE hrom::hrom Catch2::Catch2 hrom_warnings)
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " PROPERTIES TIMEOUT 600)
+  # --warn NoTests: a CTest entry whose name matches no test case fails instead of
+  # passing empty (CTest splits names at ';', which once hid two test cases).
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 
 foreach(sub core collocation gait control sim io e2e viz install robustness)

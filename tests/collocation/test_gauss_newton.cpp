@@ -167,7 +167,7 @@ TEST_CASE("point_weighted_hessian_subset equals the full Hessian on declared inp
   CHECK(subset.cwiseAbs().maxCoeff() == 0.0);
 }
 
-TEST_CASE("declared path-constraint inputs shrink the Jacobian pattern; two-sided path bounds",
+TEST_CASE("declared path-constraint inputs shrink the Jacobian pattern, with two-sided path bounds",
           "[collocation][gauss_newton]") {
   const int N = 3;
   auto base = make_problem<3, 2>(Wobbly{}, N).with_running_cost(WobblyCost{}, CostQuadrature::knot_sum);

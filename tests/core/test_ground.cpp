@@ -48,7 +48,7 @@ TEST_CASE("normal force: spring-damper below the surface, never pulling, zero ab
   CHECK(c.force_W(2) == 0.0);
 }
 
-TEST_CASE("a foot over the beam's edge gets no force; on the beam it does", "[ground][terrain]") {
+TEST_CASE("a foot over the beam's edge gets no force, on the beam it does", "[ground][terrain]") {
   const Ground g;
   Terrain beam;
   beam.type = TerrainType::beam;

@@ -93,6 +93,11 @@ class OptimalThrust final : public ThrustController {
 /// its time limit and the warm-start settings measured for it.
 std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc);
 
+/// The receding-horizon controller: re-solves `mpc.horizon` every `mpc.period` from the
+/// simulated state, warm started from the shifted previous solution, and tracks it in
+/// between; a failed solve hands its period to PD. For real-time use, call
+/// collocation::retain_freed_memory() once at program start (hrom-walk does): without
+/// it MUMPS's per-solve workspace costs about a quarter of each solve in page faults.
 class MpcThrust final : public ThrustController {
  public:
   MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc);
