@@ -106,6 +106,7 @@ ocp:
   max_iterations: 300
   tolerance: 1.0e-6               # Ipopt tol
   threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see README]
+  ipopt: {}                       # more Ipopt options, e.g. {print_level: 5, mu_strategy: adaptive}
 
 mpc:
   # The receding horizon solves the ocp problem with its own weights (the plan's made its
@@ -121,3 +122,4 @@ mpc:
   tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see README]
   max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD
   threads: 2                      # for each solve's derivatives (1: the calling thread only) [measured: see README]
+  ipopt: {}                       # more Ipopt options, on top of the measured ones (README)

@@ -158,14 +158,16 @@ std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptio
   //   percent);
   // - give MUMPS the workspace it otherwise grows to by refactorizing (10 % -> 80 %,
   //   about two extra factorizations per solve).
-  return {{"max_cpu_time", mpc.max_solve_time},
-          {"perturb_always_cd", std::string("yes")},
-          {"min_refinement_steps", 0},
-          {"acceptable_iter", 1},
-          {"warm_start_slack_bound_push", 1e-3},
-          {"warm_start_slack_bound_frac", 1e-3},
-          {"mu_init", 1e-4},
-          {"mumps_mem_percent", 100}};
+  collocation::IpoptOptions options = {{"max_cpu_time", mpc.max_solve_time},
+                                       {"perturb_always_cd", std::string("yes")},
+                                       {"min_refinement_steps", 0},
+                                       {"acceptable_iter", 1},
+                                       {"warm_start_slack_bound_push", 1e-3},
+                                       {"warm_start_slack_bound_frac", 1e-3},
+                                       {"mu_init", 1e-4},
+                                       {"mumps_mem_percent", 100}};
+  for (const auto& [name, value] : mpc.ipopt) options[name] = value;  // the config's `mpc.ipopt`
+  return options;
 }
 
 MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc)

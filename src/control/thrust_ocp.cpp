@@ -77,7 +77,7 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   // The speed cost reads p_x of x_N and t_f, the gait-time row sigma of x_0 and t_f.
   full.boundary_inputs = {12, nx, 2 * nx};
   transcription_ = std::make_unique<ThrustTranscription>(full);
-  configure(options.hessian, options.max_iterations, options.tolerance);
+  configure(options.hessian, options.max_iterations, options.tolerance, options.ipopt);
   set_threads(options.threads);
 }
 

@@ -134,6 +134,20 @@ class Loader {
       origins_[path] = origin;
       return;
     }
+    // One entry of an Ipopt option map, as `--set mpc.ipopt.mu_init=1e-3` gives it: added
+    // to the map (or replacing that entry), where the map's own key replaces the whole map.
+    if (const std::size_t dot = path.rfind('.'); dot != std::string::npos) {
+      const KeySpec* map = s.find(path.substr(0, dot));
+      if (map != nullptr && map->kind == Kind::ipopt_options) {
+        if (!seen_.insert(path).second)
+          throw ConfigError(path, origin.source + ": key '" + path + "' is given twice");
+        Value value = map->get(config_);
+        value.options[path.substr(dot + 1)] = parse_ipopt_entry(*map, path.substr(dot + 1), node, origin.source);
+        map->set(config_, value);
+        origins_[map->key] = origin;
+        return;
+      }
+    }
     const bool section = s.is_section(path);
     if (node.IsMap() && (section || node.size() > 0)) {
       for (const auto& kv : node) {

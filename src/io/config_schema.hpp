@@ -28,13 +28,15 @@ enum class Kind {
   list7,         ///< list of 7 numbers (Bezier control points)
   spin4,         ///< list of 4 numbers, each +1 or -1
   choice,        ///< one string out of KeySpec::choices
+  ipopt_options, ///< a map of Ipopt option names to values, checked by Ipopt's registry
 };
 
 /// A parsed value: its numbers flattened row by row (inertia always as 9 numbers),
-/// or the chosen string for Kind::choice.
+/// the chosen string for Kind::choice, or the options of Kind::ipopt_options.
 struct Value {
   std::vector<double> numbers;
   std::string text;
+  collocation::IpoptOptions options = {};  ///< Kind::ipopt_options
 };
 
 /// Allowed interval for every number of a value; open or closed at each end.
@@ -61,6 +63,8 @@ struct KeySpec {
   std::vector<std::string> choices;   ///< for Kind::choice
   std::function<void(Config&, const Value&)> set;
   std::function<Value(const Config&)> get;
+  /// For Kind::ipopt_options: Ipopt options that other keys set (name -> that key).
+  std::map<std::string, std::string> reserved = {};
 };
 
 /// The whole table, with lookups. Built once; immutable afterwards.
@@ -106,6 +110,22 @@ KeySpec list_key(Kind kind, std::string key, std::string unit, std::string desc,
     const auto& x = field(c);
     Value v;
     for (int i = 0; i < static_cast<int>(x.size()); ++i) v.numbers.push_back(x[i]);
+    return v;
+  };
+  return s;
+}
+
+/// For collocation::IpoptOptions: Ipopt options by name; `reserved` maps the names that
+/// other keys set to those keys.
+template <class Field>
+KeySpec ipopt_options_key(std::string key, std::string desc, std::map<std::string, std::string> reserved,
+                          Field field) {
+  KeySpec s{std::move(key), "", std::move(desc), Kind::ipopt_options, {}, {}, {}, {}};
+  s.reserved = std::move(reserved);
+  s.set = [field](Config& c, const Value& v) { field(c) = v.options; };
+  s.get = [field](const Config& c) {
+    Value v;
+    v.options = field(c);
     return v;
   };
   return s;

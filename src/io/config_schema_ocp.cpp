@@ -99,6 +99,10 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            [](auto& c) -> auto& { return c.ocp.tolerance; }));
   out.push_back(count_key("ocp.threads", "threads for the plan's derivatives (1: the calling thread only)", 256,
                           [](auto& c) -> auto& { return c.ocp.threads; }));
+  out.push_back(ipopt_options_key(
+      "ocp.ipopt", "more Ipopt options for the plan's solve, name: value (checked against Ipopt's own list), applied last",
+      {{"tol", "ocp.tolerance"}, {"max_iter", "ocp.max_iterations"}, {"hessian_approximation", "ocp.hessian"}},
+      [](auto& c) -> auto& { return c.ocp.ipopt; }));
 
   out.push_back(weight_key<3>("mpc.Q_attitude", "1/rad^2",
                               "the receding horizon's ocp.Q_attitude (3 diagonal values or a 3x3 list)",
@@ -122,6 +126,13 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            positive(), [](auto& c) -> auto& { return c.mpc.max_solve_time; }));
   out.push_back(count_key("mpc.threads", "threads for each solve's derivatives (1: the calling thread only)", 256,
                           [](auto& c) -> auto& { return c.mpc.threads; }));
+  out.push_back(ipopt_options_key(
+      "mpc.ipopt", "more Ipopt options for every solve, name: value (checked against Ipopt's own list), applied last",
+      {{"tol", "mpc.tolerance"},
+       {"max_iter", "mpc.max_iterations"},
+       {"hessian_approximation", "mpc.hessian"},
+       {"max_cpu_time", "mpc.max_solve_time"}},
+      [](auto& c) -> auto& { return c.mpc.ipopt; }));
 }
 
 }  // namespace hrom::io_detail

@@ -6,9 +6,13 @@
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
+#include <limits>
+#include <set>
 
+#include "hrom/collocation/ipopt_registry.hpp"
 #include "hrom/io/output.hpp"
 #include "hrom/math/types.hpp"
+#include "key_suggestion.hpp"
 
 namespace hrom::io_detail {
 namespace {
@@ -49,8 +53,53 @@ std::string shape_phrase(const KeySpec& spec) {
       for (std::size_t i = 0; i < spec.choices.size(); ++i) s += (i ? ", " : "") + spec.choices[i];
       return s;
     }
+    case Kind::ipopt_options: return "a map of Ipopt option names to values, e.g. {mu_init: 0.001}";
   }
   return "?";
+}
+
+/// The value of an Ipopt option as YAML flow text: numbers in shortest round-trip form,
+/// strings double-quoted (so "yes" stays a string and a file name may hold anything).
+std::string ipopt_value_text(const collocation::IpoptOption& value) {
+  if (const auto* d = std::get_if<double>(&value)) return format_double(*d);
+  if (const auto* i = std::get_if<int>(&value)) return std::to_string(*i);
+  std::string s = "\"";
+  for (const char c : std::get<std::string>(value)) {
+    if (c == '"' || c == '\\') {
+      s += '\\';
+      s += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      static const char* hex = "0123456789abcdef";
+      s += "\\x";
+      s += hex[(c >> 4) & 0xf];
+      s += hex[c & 0xf];
+    } else {
+      s += c;
+    }
+  }
+  return s + "\"";
+}
+
+/// Why an Ipopt option entry cannot be set through `spec` (a reserved or unknown name),
+/// as a sentence for the message; empty when it can.
+std::string ipopt_name_problem(const KeySpec& spec, const std::string& name) {
+  if (auto it = spec.reserved.find(name); it != spec.reserved.end())
+    return "Ipopt's " + name + " is set by " + it->second + "; use that key";
+  if (!collocation::ipopt_option_type(name)) {
+    std::string msg = "Ipopt has no option '" + name + "'";
+    std::string best;
+    std::size_t best_score = std::numeric_limits<std::size_t>::max();
+    for (const std::string& candidate : collocation::ipopt_option_names()) {
+      const std::size_t d = edit_distance(name, candidate);
+      if (d < best_score) {
+        best_score = d;
+        best = candidate;
+      }
+    }
+    if (best_score <= std::max<std::size_t>(2, name.size() / 3)) msg += " (did you mean '" + best + "'?)";
+    return msg;
+  }
+  return "";
 }
 
 /// Appends the numbers of a flat list of `n` scalars; throws for anything else.
@@ -133,10 +182,59 @@ std::string describe_node(const YAML::Node& node) {
   return s;
 }
 
+collocation::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
+                                           const std::string& source) {
+  const std::string key = spec.key + "." + name;
+  if (const std::string why = ipopt_name_problem(spec, name); !why.empty())
+    throw ConfigError(key, source + ": key '" + key + "': " + why);
+  collocation::IpoptOption value;
+  const collocation::IpoptOptionType type = *collocation::ipopt_option_type(name);
+  // What the type allows, for the messages of a value that is not even of the type.
+  const std::string allowed = *collocation::ipopt_option_problem(
+      name, type == collocation::IpoptOptionType::string ? collocation::IpoptOption(0)
+                                                          : collocation::IpoptOption(std::string()));
+  if (!node.IsScalar()) throw value_error(source, key, describe_node(node), allowed + " (Ipopt's " + name + ")", "");
+  switch (type) {
+    case collocation::IpoptOptionType::number: {
+      double x = 0.0;
+      if (read_number(node.Scalar(), x) != NumberText::ok)
+        throw value_error(source, key, describe_node(node), allowed + " (Ipopt's " + name + ")", "");
+      value = x;
+      break;
+    }
+    case collocation::IpoptOptionType::integer: {
+      double x = 0.0;
+      if (read_number(node.Scalar(), x) != NumberText::ok || x != std::floor(x) ||
+          std::abs(x) > static_cast<double>(std::numeric_limits<int>::max()))
+        throw value_error(source, key, describe_node(node), allowed + " (Ipopt's " + name + ")", "");
+      value = static_cast<int>(x);
+      break;
+    }
+    case collocation::IpoptOptionType::string: value = node.Scalar(); break;
+  }
+  if (auto problem = collocation::ipopt_option_problem(name, value))
+    throw value_error(source, key, describe_node(node), *problem + " (Ipopt's " + name + ")", "");
+  return value;
+}
+
 Value parse_value(const KeySpec& spec, const YAML::Node& node, const std::string& source) {
   const std::string shape = shape_phrase(spec);
   Value v;
   switch (spec.kind) {
+    case Kind::ipopt_options: {
+      if (!node.IsDefined() || node.IsNull()) break;  // "ipopt:" with nothing: none
+      if (!node.IsMap()) throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
+      for (const auto& kv : node) {
+        if (!kv.first.IsScalar() || kv.first.Scalar().empty())
+          throw value_error(source, spec.key, describe_node(kv.first) + " as a name", "an Ipopt option name", "");
+        const std::string& name = kv.first.Scalar();
+        if (v.options.count(name))
+          throw ConfigError(spec.key + "." + name,
+                            source + ": key '" + spec.key + "." + name + "' is given twice");
+        v.options[name] = parse_ipopt_entry(spec, name, kv.second, source);
+      }
+      break;
+    }
     case Kind::scalar: {
       if (!node.IsScalar()) throw value_error(source, spec.key, describe_node(node), shape, spec.unit);
       double x = 0.0;
@@ -226,6 +324,14 @@ std::optional<Problem> check_value(const KeySpec& spec, const Value& value) {
         if (c == value.text) return std::nullopt;
       return Problem{"'" + value.text + "'", shape_phrase(spec)};
     }
+    case Kind::ipopt_options:
+      for (const auto& [name, option] : value.options) {
+        if (const std::string why = ipopt_name_problem(spec, name); !why.empty())
+          return Problem{name + ": " + ipopt_value_text(option), "an option no other key sets: " + why};
+        if (auto problem = collocation::ipopt_option_problem(name, option))
+          return Problem{name + ": " + ipopt_value_text(option), *problem + " (Ipopt's " + name + ")"};
+      }
+      break;
     default:
       for (std::size_t i = 0; i < x.size(); ++i)
         if (!spec.range.contains(x[i])) return Problem{at(i), spec.range.describe()};
@@ -237,6 +343,12 @@ std::string format_value(const KeySpec& spec, const Value& value) {
   const auto& x = value.numbers;
   switch (spec.kind) {
     case Kind::choice: return value.text;
+    case Kind::ipopt_options: {
+      std::string s = "{";
+      for (const auto& [name, option] : value.options)
+        s += (s.size() > 1 ? ", " : "") + name + ": " + ipopt_value_text(option);
+      return s + "}";
+    }
     case Kind::scalar: return format_double(x.at(0));
     case Kind::vec3x4: {
       std::string s = "[";

@@ -19,6 +19,13 @@ ConfigError value_error(const std::string& source, const std::string& key, const
 /// known); throws value_error naming `source` otherwise. No range checks.
 Value parse_value(const KeySpec& spec, const YAML::Node& node, const std::string& source);
 
+/// One entry `name: node` of the Kind::ipopt_options key `spec`: the name must be an
+/// option Ipopt registers and not one another key sets, the node a scalar of the
+/// option's type within what Ipopt allows. Throws a ConfigError naming
+/// "<spec.key>.<name>" otherwise.
+collocation::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
+                                           const std::string& source);
+
 /// What is wrong with a value: which part (e.g. "-5" or "[1] = -1") and what is allowed.
 struct Problem {
   std::string value;

@@ -7,8 +7,13 @@
 
 #include "hrom/collocation/heap.hpp"
 
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#define HROM_TEST_RETAINS 1  // retain_freed_memory works here
+#endif
+
 namespace {
 
+#ifdef HROM_TEST_RETAINS
 long minor_page_faults() {
   rusage u{};
   getrusage(RUSAGE_SELF, &u);
@@ -27,22 +32,28 @@ long faults_of_a_workspace(std::size_t bytes) {
   std::free(block);
   return minor_page_faults() - before;
 }
+#endif
 
 }  // namespace
 
 TEST_CASE("retain_freed_memory keeps a freed workspace resident", "[collocation][heap]") {
   const bool retained = hrom::collocation::retain_freed_memory();
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+#ifdef HROM_TEST_RETAINS
   REQUIRE(retained);
   constexpr std::size_t kBytes = 16u << 20;  // 4096 pages of 4 KiB
   const long first = faults_of_a_workspace(kBytes);
   const long second = faults_of_a_workspace(kBytes);
   INFO("page faults: first " << first << ", second " << second);
-  // The first touch faults every page in; the second reuses them.
+  // The first touch faults every page in; the second reuses them (glibc's defaults
+  // fault both: the block is mmapped and unmapped each time).
   CHECK(first >= 1000);
   CHECK(second < 100);
-#else
-  // A sanitizer's malloc (or another C library) ignores the settings; it must say so.
+#elif defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's malloc ignores the settings; the call must say so.
   CHECK_FALSE(retained);
+#else
+  // ThreadSanitizer's malloc or another C library: what mallopt reports says nothing
+  // about the allocator in use, so there is nothing to assert.
+  WARN("retain_freed_memory not checked with this allocator (it returned " << retained << ")");
 #endif
 }

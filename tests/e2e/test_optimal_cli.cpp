@@ -162,3 +162,31 @@ TEST_CASE("a plan that does not converge: exit 4, the status named, nothing writ
   CHECK(r.out.find("Maximum_Iterations_Exceeded") != std::string::npos);
   CHECK(read_file(out) == "keep\n");
 }
+
+TEST_CASE("mpc.ipopt and ocp.ipopt reach Ipopt, after hrom's own options", "[e2e][mpc][optimal]") {
+  // Ipopt's own list of the options it was given, written to its output_file: the
+  // config's mu_init must replace the MPC's measured 1e-4.
+  const std::string ipopt_log = tmp("mpc_ipopt.txt"), out = tmp("mpc_ipopt.csv");
+  const CommandResult r = run_command(kExe + " --quiet --duration 0.04 --output " + out +
+                                      " --set mpc.ipopt.output_file=" + ipopt_log +
+                                      " --set mpc.ipopt.file_print_level=5 --set mpc.ipopt.print_user_options=yes"
+                                      " --set mpc.ipopt.mu_init=0.002 2>&1");
+  REQUIRE(r.exit_code == 0);
+  const std::string log = read_file(ipopt_log);
+  INFO(log.substr(0, 2000));
+  CHECK(log.find("List of user-set options") != std::string::npos);
+  CHECK(log.find("mu_init = 0.002") != std::string::npos);
+  CHECK(log.find("mu_init = 0.0001") == std::string::npos);
+  CHECK(log.find("perturb_always_cd = yes") != std::string::npos);  // the measured ones stay
+  std::remove(ipopt_log.c_str());
+
+  // The plan's: one iteration is enough to see Ipopt write its file (exit 4: not converged).
+  const std::string plan_log = tmp("plan_ipopt.txt");
+  const CommandResult p = run_command(kExe + " --quiet --controller optimal --set ocp.max_iterations=1 --output " +
+                                      out + " --set ocp.ipopt.output_file=" + plan_log +
+                                      " --set ocp.ipopt.file_print_level=5 2>&1");
+  CHECK(p.exit_code == 4);
+  CHECK(read_file(plan_log).find("Number of Iterations") != std::string::npos);
+  std::remove(plan_log.c_str());
+  std::remove(out.c_str());
+}

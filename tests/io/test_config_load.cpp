@@ -83,7 +83,7 @@ TEST_CASE("the schema has exactly the keys of config/husky_carbon.yaml") {
       "ocp.smoothing.edge", "ocp.smoothing.friction", "ocp.hessian", "ocp.max_iterations", "ocp.tolerance",
       "ocp.threads", "mpc.Q_attitude", "mpc.Q_rate", "mpc.R_wrench", "mpc.horizon", "mpc.intervals", "mpc.period", "mpc.hessian",
       "mpc.max_iterations", "mpc.tolerance",
-      "mpc.max_solve_time", "mpc.threads"};
+      "mpc.max_solve_time", "mpc.threads", "ocp.ipopt", "mpc.ipopt"};
   std::set<std::string> schema_keys;
   for (const auto& k : config_keys()) {
     schema_keys.insert(k.key);
@@ -267,4 +267,54 @@ TEST_CASE("config_value_text gives one key's value") {
   CHECK(config_value_text(c, "body.gravity") == "9.81");
   CHECK(config_value_text(c, "body.inertia") == "[0.029, 0.073, 0.073]");
   CHECK_THROWS_WITH(config_value_text(c, "pd.kpp"), "unknown key 'pd.kpp' (did you mean 'pd.kp'?)");
+}
+
+TEST_CASE("ocp.ipopt and mpc.ipopt take Ipopt options, typed by Ipopt's registry") {
+  using hrom::collocation::IpoptOption;
+  // A file's map, then one entry added and one replaced by --set, each typed as Ipopt
+  // registers it: mu_init a number (even written "1"), print_level an integer,
+  // mu_strategy a string.
+  const Config c = load_config_from_string("mpc: {ipopt: {mu_init: 1, mu_strategy: adaptive}}",
+                                           {"mpc.ipopt.print_level=3", "mpc.ipopt.mu_strategy=monotone",
+                                            "ocp.ipopt.output_file=plan ipopt.txt"});
+  REQUIRE(c.mpc.ipopt.size() == 3);
+  CHECK(c.mpc.ipopt.at("mu_init") == IpoptOption(1.0));
+  CHECK(c.mpc.ipopt.at("print_level") == IpoptOption(3));
+  CHECK(c.mpc.ipopt.at("mu_strategy") == IpoptOption(std::string("monotone")));
+  CHECK(c.ocp.ipopt.at("output_file") == IpoptOption(std::string("plan ipopt.txt")));
+  CHECK(config_value_text(c, "mpc.ipopt") == "{mu_init: 1, mu_strategy: \"monotone\", print_level: 3}");
+  // The map's own key replaces the whole map; {} empties it.
+  CHECK(load_config_from_string("", {"mpc.ipopt.mu_init=0.01", "mpc.ipopt={print_level: 2}"}).mpc.ipopt ==
+        hrom::collocation::IpoptOptions{{"print_level", 2}});
+  CHECK(load_config_from_string("mpc: {ipopt: {mu_init: 0.5}}", {"mpc.ipopt={}"}).mpc.ipopt.empty());
+  // The defaults have none.
+  CHECK(Config().ocp.ipopt.empty());
+  CHECK(Config().mpc.ipopt.empty());
+}
+
+TEST_CASE("Ipopt option maps round-trip through config_to_yaml, odd strings included") {
+  Config c;
+  c.mpc.ipopt = {{"mu_init", 1.0 / 3.0}, {"print_level", 0}, {"linear_solver", std::string("mumps")}};
+  c.ocp.ipopt = {{"output_file", std::string("a \"quoted\" name: with\\slash")}};
+  const std::string yaml = config_to_yaml(c);
+  INFO(yaml);
+  const Config r = load_config_from_string(yaml);
+  CHECK(r.mpc.ipopt == c.mpc.ipopt);
+  CHECK(r.ocp.ipopt == c.ocp.ipopt);
+  CHECK(config_to_yaml(r) == yaml);
+}
+
+TEST_CASE("validate_config checks Ipopt option maps built in code") {
+  Config c;
+  c.mpc.ipopt["mu_init"] = 1;  // an int for a number option: Ipopt would refuse it
+  CHECK_THROWS_WITH(validate_config(c),
+                    "config: key 'mpc.ipopt': mu_init: 1 is not allowed: must be a number > 0 (Ipopt's mu_init)");
+  c.mpc.ipopt = {{"mu_init", -1.0}};
+  CHECK_THROWS_WITH(validate_config(c), Catch::Contains("mu_init: -1 is not allowed: must be a number > 0"));
+  c.mpc.ipopt = {{"no_such_option", 1}};
+  CHECK_THROWS_WITH(validate_config(c), Catch::Contains("Ipopt has no option 'no_such_option'"));
+  c.mpc.ipopt = {{"max_cpu_time", 1.0}};
+  CHECK_THROWS_WITH(validate_config(c), Catch::Contains("Ipopt's max_cpu_time is set by mpc.max_solve_time"));
+  c.mpc.ipopt = {{"mu_strategy", std::string("adaptive")}, {"print_level", 5}};
+  CHECK_NOTHROW(validate_config(c));
 }

@@ -279,6 +279,12 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
       args_row("mpc.intervals 0", "--set mpc.intervals=0", {"key 'mpc.intervals'", "0 is not allowed", "an integer in [1, 5000]"}),
       args_row("mpc.threads 0", "--set mpc.threads=0", {"key 'mpc.threads'", "0 is not allowed", "an integer in [1, 256]"}),
       args_row("ocp.threads 1.5", "--set ocp.threads=1.5", {"key 'ocp.threads'", "1.5 is not allowed", "an integer in [1, 256]"}),
+      args_row("mpc.ipopt option misspelled", "--set mpc.ipopt.mu_int=0.001",
+               {"key 'mpc.ipopt.mu_int'", "Ipopt has no option 'mu_int'", "did you mean 'mu_init'?"}),
+      args_row("mpc.ipopt value out of Ipopt's range", "--set mpc.ipopt.mu_init=-1",
+               {"key 'mpc.ipopt.mu_init'", "-1 is not allowed", "a number > 0 (Ipopt's mu_init)"}),
+      args_row("ocp.ipopt option that has its own key", "--set ocp.ipopt.tol=1e-3",
+               {"key 'ocp.ipopt.tol'", "set by ocp.tolerance"}),
   };
   REQUIRE(rows.size() >= 20);
   run_rows("set", rows);

@@ -11,6 +11,7 @@
 #include <string>
 #include <variant>
 
+#include "hrom/collocation/ipopt_option.hpp"
 #include "hrom/collocation/nlp.hpp"
 
 namespace hrom::collocation {
@@ -19,9 +20,6 @@ enum class HessianMode {
   exact,          ///< the transcription's exact Hessian of the Lagrangian (default)
   limited_memory  ///< Ipopt's L-BFGS approximation (hessian_approximation = limited-memory)
 };
-
-/// An Ipopt option value: string, integer or number, passed to Ipopt as is.
-using IpoptOption = std::variant<std::string, int, double>;
 
 /// Primal-dual point to start from (sizes n, n, n, m): typically a previous
 /// Solution's. Enables Ipopt's warm_start_init_point.

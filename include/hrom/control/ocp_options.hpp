@@ -3,6 +3,7 @@
 #include <limits>
 #include <string>
 
+#include "hrom/collocation/ipopt_option.hpp"
 #include "hrom/core/smooth_ground.hpp"
 #include "hrom/math/types.hpp"
 
@@ -57,6 +58,9 @@ struct ThrustOcpOptions {
   double tolerance = 1e-6;  ///< Ipopt tol
   /// Threads for the transcription's per-point derivatives (Transcription::set_threads).
   int threads = 2;
+  /// More Ipopt options for the plan's solve (`ocp.ipopt`), applied last. Not those that
+  /// have keys above (tol, max_iter, hessian_approximation).
+  collocation::IpoptOptions ipopt;
 };
 
 /// The receding-horizon controller. It solves the problem of ThrustOcpOptions with its
@@ -77,6 +81,10 @@ struct MpcOptions {
   double max_solve_time = 0.5;
   /// Threads for the per-point derivatives of each solve (Transcription::set_threads).
   int threads = 2;
+  /// More Ipopt options for every solve (`mpc.ipopt`), applied after the measured ones of
+  /// mpc_ipopt_options(). Not those that have keys above (tol, max_iter,
+  /// hessian_approximation, max_cpu_time).
+  collocation::IpoptOptions ipopt;
 };
 
 /// The receding horizon's problem: `ocp` with the weights of `mpc`.

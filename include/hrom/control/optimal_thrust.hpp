@@ -90,7 +90,7 @@ class OptimalThrust final : public ThrustController {
 };
 
 /// The Ipopt options of the receding horizon's solves besides iterations and tolerance:
-/// its time limit and the warm-start settings measured for it.
+/// its time limit, the warm-start settings measured for it, then `mpc.ipopt`.
 std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc);
 
 /// The receding-horizon controller: re-solves `mpc.horizon` every `mpc.period` from the

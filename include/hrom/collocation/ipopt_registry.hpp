@@ -1,0 +1,27 @@
+#pragma once
+/// What Ipopt's own option registry says about an option: whether the name exists, its
+/// type, and which values it allows. For checking options given in a config before any
+/// solve (a typo or a bad value is then an error that names the key, not a failed solve).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "hrom/collocation/ipopt_option.hpp"
+
+namespace hrom::collocation {
+
+enum class IpoptOptionType { number, integer, string };
+
+/// Every option name Ipopt registers, sorted.
+const std::vector<std::string>& ipopt_option_names();
+
+/// The registered type of option `name`; nothing when Ipopt has no such option.
+std::optional<IpoptOptionType> ipopt_option_type(const std::string& name);
+
+/// Why `value` is not a valid setting of the registered option `name`, as what Ipopt
+/// allows ("a number > 0", "an integer in [0, 12]", "one of yes, no"); nothing when it
+/// is valid. A value of the wrong type (an integer for a number option) is not valid.
+/// Precondition: ipopt_option_type(name) has a value.
+std::optional<std::string> ipopt_option_problem(const std::string& name, const IpoptOption& value);
+
+}  // namespace hrom::collocation
