@@ -4,10 +4,9 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Eigenvalues>
-#include <limits>
-#include <set>
 
 #include "hrom/collocation/ipopt_registry.hpp"
 #include "hrom/io/output.hpp"

@@ -109,7 +109,7 @@ const std::vector<BadInput> kBadInputs = {
   {"", {"mpc.ipopt.max_cpu_time=1"}, "mpc.ipopt.max_cpu_time", "Ipopt's max_cpu_time is set by mpc.max_solve_time; use that key"},
   {"ocp: {ipopt: {hessian_approximation: exact}}", {}, "ocp.ipopt.hessian_approximation", "Ipopt's hessian_approximation is set by ocp.hessian"},
   {"", {"ocp.ipopt.max_iter=5"}, "ocp.ipopt.max_iter", "Ipopt's max_iter is set by ocp.max_iterations"},
-  {"mpc: {ipopt: [mu_init, 1]}", {}, "mpc.ipopt", "key 'mpc.ipopt': [mu_init, 1] is not allowed: must be a map of Ipopt option names to values"},
+  {"mpc: {ipopt: [mu_init, 1]}", {}, "mpc.ipopt", "key 'mpc.ipopt': ['mu_init', 1] is not allowed: must be a map of Ipopt option names to values"},
   {"mpc: {ipopt: {mu_init: [1, 2]}}", {}, "mpc.ipopt.mu_init", "[1, 2] is not allowed: must be a number > 0 (Ipopt's mu_init)"},
   {"mpc: {ipopt: {mu_init: .nan}}", {}, "mpc.ipopt.mu_init", ".nan is not allowed: must be a number > 0"},
   {"mpc:\n  ipopt:\n    print_level: 1\n    print_level: 2\n", {}, "mpc.ipopt.print_level", "<string>: key 'mpc.ipopt.print_level' is given twice"},
