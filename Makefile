@@ -8,7 +8,7 @@ OUT ?= out
 # Extra CMake arguments, e.g. make test CMAKE_ARGS=-DHROM_WERROR=ON (as CI does)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build walk test bench clean
+.PHONY: all deps configure build walk test bench check-fresh clean
 
 all: build
 
@@ -38,6 +38,10 @@ bench: build
 	$(BUILD)/apps/hrom-bench-core
 	$(BUILD)/apps/hrom-bench-collocation
 	$(BUILD)/apps/hrom-bench-mpc
+
+# The two commands above on a fresh Debian 12 minbase root (debootstrap; root; ~30 min).
+check-fresh:
+	scripts/check-fresh
 
 clean:
 	rm -rf $(BUILD) $(OUT)

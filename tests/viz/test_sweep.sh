@@ -46,6 +46,22 @@ rc=0
 [ "$rc" = 2 ] || fail "bad input: exit code $rc, not 2"
 grep -q "terrain.width" "$work/bad.txt" || fail "bad input: message does not name the key: $(cat "$work/bad.txt")"
 
+# Without bzip2 (a minimal Debian lacks it; GNU parallel's --env needs it) the sweep stops
+# at once with exit 2 and names it, before it creates anything. PATH: every program of
+# this machine's but bzip2.
+nobz=$work/path-without-bzip2; mkdir -p "$nobz"
+for d in /usr/local/bin /usr/bin /bin; do
+  for f in "$d"/*; do
+    b=${f##*/}
+    [ "$b" = bzip2 ] || [ -e "$nobz/$b" ] || [ ! -x "$f" ] || ln -s "$f" "$nobz/$b"
+  done
+done
+rc=0
+PATH=$nobz "$apps/sweep" --out "$work/nobz" --hrom-walk "$exe" -- "${grid[@]}" -- --controller pd 2>"$work/nobz.txt" || rc=$?
+[ "$rc" = 2 ] || fail "without bzip2: exit code $rc, not 2: $(cat "$work/nobz.txt")"
+grep -q "bzip2 not found" "$work/nobz.txt" || fail "without bzip2: message does not name it: $(cat "$work/nobz.txt")"
+[ ! -e "$work/nobz" ] || fail "without bzip2: the sweep created its --out folder"
+
 # Slurm-array style: one --task-index per point, then --gather; same rows.
 for i in 0 1 2 3; do
   "$apps/sweep" --out "$work/tasks" --hrom-walk "$exe" --task-index "$i" -- "${grid[@]}" -- --duration 0.3 --controller pd
