@@ -7,7 +7,7 @@ import csv
 import os
 import sys
 
-# Exit codes of the plotting scripts (documented in the README, "Figures").
+# Exit codes of the plotting scripts (documented in docs/cli.md, "Figures").
 EXIT_OK = 0
 EXIT_FAILURE = 1      # could not read or write a file
 EXIT_BAD_INPUT = 2    # bad arguments, or a CSV that is not what it should be

@@ -22,7 +22,7 @@
 
 namespace {
 
-// Exit codes (documented in the README).
+// Exit codes (documented in docs/cli.md).
 constexpr int kExitOk = 0;
 constexpr int kExitFailure = 1;   // could not finish: I/O error, internal error
 constexpr int kExitBadInput = 2;  // bad arguments or config; nothing was written

@@ -22,7 +22,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import hrom_plot_common as common  # noqa: E402
 
 PROG = "plot_sweep"
-# Units of the config keys people sweep most (the README's config table has them all); others: none shown.
+# Units of the config keys people sweep most (docs/config.md has them all); others: none shown.
 KEY_UNITS = {
     "terrain.width": "m", "terrain.height": "m", "thrusters.max_force": "N", "gait.velocity": "m/s",
     "gait.swing_time": "s", "gait.pause_time": "s", "gait.step_height": "m", "gait.lateral_clearance": "m",

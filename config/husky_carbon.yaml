@@ -1,6 +1,6 @@
 # hrom: Husky Carbon on a narrow beam, the default walk.
 # Units are SI and radians throughout. Every number says where it came from:
-#   [paper]  narrow_path_walking.tex          [notes]  ../shared/paper/NOTES.md
+#   [paper]  the HROM paper (docs/model.md)  [notes]  derived from paper and lab: docs/model.md §13
 #   [lab]    the lab's public HROM code (2020) [est]    our estimate, reason given
 # Any key can be overridden on the command line: hrom-walk --set ground.stiffness=6000
 
@@ -85,41 +85,41 @@ fall:
   max_pitch: 0.7854               # rad (45 deg)
 
 ocp:
-  # The optimal thrust problem (NOTES 7, 11, 12): J = sum over knots of e'Q e + w'Q_rate w + u'R u,
+  # The optimal thrust problem (docs/model.md §11): J = sum over knots of e'Q e + w'Q_rate w + u'R u,
   # plus speed_weight (average forward speed - gait.velocity)^2; u = EDF wrench (f_z, m_x, m_y, m_z).
-  Q_attitude: [30000.0, 60000.0, 60000.0]  # 1/rad^2, roll, pitch, yaw (diagonal, or a 3x3 list) [measured: README]
+  Q_attitude: [30000.0, 60000.0, 60000.0]  # 1/rad^2, roll, pitch, yaw (diagonal, or a 3x3 list) [measured: docs/controllers.md]
   Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2, body rates [est]
   R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2 (diagonal, or a 4x4 list) [est]
   speed_weight: 100.0             # s^2/m^2 [est]
-  force_margin: 0.3               # N, headroom the plan leaves for the feedback on each EDF [measured: README]
+  force_margin: 0.3               # N, headroom the plan leaves for the feedback on each EDF [measured: docs/controllers.md]
   force_budget: 3.9               # N, most optimal/mpc ask of one EDF, plan and feedback (at most max_force);
                                   #   the PD walk's peak is 3.96 N: the comparison is at equal peak thrust [measured]
   intervals: 175                  # offline plan: collocation intervals over the walk (20 ms) [est]
   tf_min_ratio: 1.0               # shortest walk the plan may pick, x sim.duration (1 and 1: t_f fixed;
-  tf_max_ratio: 1.0               #   free t_f did not converge on the default walk, see README)
+  tf_max_ratio: 1.0               #   free t_f did not converge on the default walk, see docs/controllers.md)
   smoothing:                      # the optimizer's smooth ground (the simulator keeps its own) [est]
     penetration: 5.0e-4           # m, softplus width of the penetration
     force: 0.5                    # N, softplus width of max(0, normal force)
     edge: 2.0e-3                  # m, sigmoid width of the beam's edge
     friction: 0.05                # m/s, eps of the friction's tanh(v/eps)
-  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see README]
+  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
   max_iterations: 300
   tolerance: 1.0e-6               # Ipopt tol
-  threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see README]
+  threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see docs/controllers.md]
   ipopt: {}                       # more Ipopt options, e.g. {print_level: 5, mu_strategy: adaptive}
 
 mpc:
   # The receding horizon solves the ocp problem with its own weights (the plan's made its
-  # solves slower and some fail) [measured: README]
+  # solves slower and some fail) [measured: docs/controllers.md]
   Q_attitude: [20000.0, 30000.0, 40000.0]  # 1/rad^2
   Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2
   R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2
   horizon: 0.5                    # s [issue]
   intervals: 25                   # [issue]
   period: 0.02                    # s, re-solve period [issue]
-  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see README]
+  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
   max_iterations: 50
-  tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see README]
+  tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see docs/controllers.md]
   max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD
-  threads: 2                      # for each solve's derivatives (1: the calling thread only) [measured: see README]
-  ipopt: {}                       # more Ipopt options, on top of the measured ones (README)
+  threads: 2                      # for each solve's derivatives (1: the calling thread only) [measured: see docs/controllers.md]
+  ipopt: {}                       # more Ipopt options, on top of the measured ones (docs/controllers.md)

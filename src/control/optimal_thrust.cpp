@@ -144,7 +144,7 @@ OptimizerReport OptimalThrust::report() const {
 // ---- receding horizon ----
 
 std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc) {
-  // Measured on the default walk (README, "Optimal thrust controllers"):
+  // Measured on the default walk (docs/controllers.md, "mpc: the receding horizon"):
   // - keep the constraints' regularization on from the start: the time scale is fixed in
   //   the receding horizon, so its defect rows are empty and every solve's first KKT
   //   factorization failed as singular (525 failed factorizations a walk) before Ipopt

@@ -5,7 +5,7 @@
 /// thrust problem) at every solve and frees it afterwards. glibc's malloc serves such
 /// blocks by mmap, or returns the freed top of the heap to the OS, so every solve
 /// faults its workspace back in page by page: 58 000 page faults in the default MPC
-/// walk, a quarter to a third of its wall time (README, "The solver's memory").
+/// walk, a quarter to a third of its wall time (docs/performance.md).
 #include <cstddef>
 
 namespace hrom::collocation {

@@ -31,7 +31,7 @@ struct SolveOptions {
   HessianMode hessian = HessianMode::exact;
   /// Ipopt options, applied after hrom's defaults (so they override them). The
   /// defaults: print_level 0, sb yes, tol 1e-8, mumps_mem_percent 10 (measured in
-  /// bench_collocation; see the README, "Collocation") and, when warm starting,
+  /// bench_collocation; see docs/collocation.md) and, when warm starting,
   /// warm_start_init_point yes with bound pushes 1e-9 and mu_init 1e-6.
   std::map<std::string, IpoptOption> ipopt;
   /// When set (non-empty x), start from this primal-dual point.

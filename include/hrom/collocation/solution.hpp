@@ -1,6 +1,6 @@
 #pragma once
 /// A solved trajectory: knot values, multipliers, Ipopt bookkeeping; continuous
-/// trajectories (cubic Hermite states, NOTES 8; linear controls) and the
+/// trajectories (cubic Hermite states, docs/model.md §12; linear controls) and the
 /// per-interval error estimate of the interpolant.
 #include <Eigen/Core>
 #include <algorithm>
@@ -42,7 +42,7 @@ struct Solution {
     return j;
   }
 
-  /// State at t by the cubic Hermite interpolant of interval j (NOTES 8):
+  /// State at t by the cubic Hermite interpolant of interval j (docs/model.md §12):
   /// x = c0 + c1 s + c2 s^2 + c3 s^3; size nx.
   Eigen::VectorXd state(double t) const {
     double s = 0.0;

@@ -1,5 +1,5 @@
 #pragma once
-/// Hermite–Simpson transcription (compressed form, NOTES 8–9) of a Problem into
+/// Hermite–Simpson transcription (compressed form, docs/model.md §12) of a Problem into
 /// an NLP: defects, path and boundary constraints, cost, the sparse constraint
 /// Jacobian by forward AD and the exact Hessian of the Lagrangian by
 /// forward-over-forward AD, composed per interval by the chain rule.

@@ -1,5 +1,5 @@
 #pragma once
-/// Joint tracking of the massless legs (NOTES 5): each joint is a double integrator
+/// Joint tracking of the massless legs (docs/model.md §7): each joint is a double integrator
 /// driven by u = q_ddot_ref + kp (q_ref - q) + kd (q_dot_ref - q_dot).
 #include <array>
 

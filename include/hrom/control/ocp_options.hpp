@@ -24,7 +24,7 @@ inline const char* to_string(OcpHessian h) {
   return "?";
 }
 
-/// The thrust problem (NOTES 7, 11, 12) and the offline plan of the whole walk.
+/// The thrust problem (docs/model.md §11) and the offline plan of the whole walk.
 ///   J = sum_knots [ e^T Q e + w^T Q_rate w + u^T R u ] + w_v ((x_N - x_0) / t_f - v_ref)^2
 /// with e the attitude error from the rotation matrix (rotations.hpp: attitude_error,
 /// against the level reference), w the body rates, u = (f_z, m_x, m_y, m_z) and v_ref
@@ -48,11 +48,11 @@ struct ThrustOcpOptions {
   /// Bounds on the walk's duration t_f as multiples of sim.duration: the gait stretches
   /// with t_f, so the optimizer also picks the walking speed.
   /// Default 1 and 1 (t_f fixed): with t_f free the default walk's plan did not converge
-  /// (README, "Optimal thrust controllers").
+  /// (docs/controllers.md).
   double tf_min_ratio = 1.0, tf_max_ratio = 1.0;
   GroundSmoothing smoothing;  ///< the optimizer's contact model (the simulator keeps its own)
   /// Gauss-Newton by default: from the PD guess the exact Hessian is indefinite far from
-  /// the optimum and Ipopt stalls (README, "Optimal thrust controllers").
+  /// the optimum and Ipopt stalls (docs/controllers.md).
   OcpHessian hessian = OcpHessian::gauss_newton;
   int max_iterations = 300;
   double tolerance = 1e-6;  ///< Ipopt tol
@@ -65,7 +65,7 @@ struct ThrustOcpOptions {
 
 /// The receding-horizon controller. It solves the problem of ThrustOcpOptions with its
 /// own weights: the offline plan's (heavier) weights made the short horizon's solves
-/// slower and some fail (README, "Optimal thrust controllers").
+/// slower and some fail (docs/controllers.md, "Tuning").
 struct MpcOptions {
   Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(2e4, 3e4, 4e4).asDiagonal());  ///< [1/rad^2]
   Mat3<double> Q_rate = Mat3<double>(Vec3<double>(20.0, 20.0, 2.0).asDiagonal());   ///< [s^2/rad^2]

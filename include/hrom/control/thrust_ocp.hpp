@@ -1,9 +1,9 @@
 #pragma once
-/// The HROM thrust problem on the generic Hermite–Simpson transcription (issue:
-/// optimal thrust controller; NOTES 7-12): states are the body's 12 plus the gait's
+/// The HROM thrust problem on the generic Hermite–Simpson transcription
+/// (docs/model.md §11, §12): states are the body's 12 plus the gait's
 /// time scale sigma (thrust_ocp_model.hpp), controls the EDF wrench (f_z, m_x, m_y,
 /// m_z) in body axes, the four EDF forces it maps to within [0, max_force] at every
-/// knot (linear path constraints, NOTES 11), and
+/// knot (linear path constraints, docs/model.md §11), and
 ///   J = sum_knots [ e^T Q e + w^T Q_rate w + u^T R u ] + w_v ((p_x,N - p_x,0) / t_f - v_ref)^2.
 /// Two horizons use it: the whole walk with t_f free (the gait stretches with it,
 /// sigma t_f = T_nominal), and the receding horizon with t_f and sigma = 1 fixed.
@@ -18,7 +18,7 @@
 
 namespace hrom {
 
-/// Running cost e^T Q e + w^T Q_rate w + u^T R u (the paper's, NOTES 7) with e the
+/// Running cost e^T Q e + w^T Q_rate w + u^T R u (the paper's, docs/model.md §11) with e the
 /// attitude error from the rotation matrix against the level reference, written as the
 /// sum of squares |r|^2 of r = (C_a^T e, C_w^T w, C_u^T u) with Q = C C^T (Cholesky), so
 /// the Gauss-Newton Hessian needs r's first derivatives only.

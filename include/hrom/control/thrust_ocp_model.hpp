@@ -1,5 +1,5 @@
 #pragma once
-/// The HROM thrust problem's model for the optimizer (paper section Controls, NOTES 7-12).
+/// The HROM thrust problem's model for the optimizer (paper section Controls, docs/model.md §11).
 ///
 /// State (13): p_W (3), Phi (3), v_W (3), w_B (3), sigma, where sigma is the gait's
 /// time scale (gait time advances sigma times as fast as time; sigma t_f = T_nominal

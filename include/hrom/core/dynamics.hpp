@@ -1,6 +1,6 @@
 #pragma once
 /// Equations of motion of the HROM, x_dot = f(x, u_L, T) (paper eq. manipulator eq,
-/// read through NOTES 2): with massless legs the Euler-Lagrange equations in
+/// read as in docs/model.md §6): with massless legs the Euler-Lagrange equations in
 /// v = (p_W_dot, w_B) are the Newton-Euler equations of one rigid body,
 ///   m p_ddot = m g + sum_i f_gi + R_WB f_thrust_B                       (world axes)
 ///   I w_dot  = -w x (I w) + sum_i r_i x (R_WB^T f_gi) + m_thrust_B     (body axes)

@@ -1,5 +1,5 @@
 #pragma once
-/// Compliant ground with Stribeck friction (paper eq. ground-model, NOTES 6).
+/// Compliant ground with Stribeck friction (paper eq. ground-model, docs/model.md §4).
 ///
 /// With z the foot's height above the surface under it (z < 0: penetration):
 ///   u_z = max(0, -k z - d z_dot)                       when z < 0, else 0

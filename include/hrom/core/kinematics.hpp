@@ -1,5 +1,5 @@
 #pragma once
-/// Leg and foot kinematics (paper eq. foot_pos, NOTES 4).
+/// Leg and foot kinematics (paper eq. foot_pos, docs/model.md §3).
 ///
 /// One leg, in hip axes (parallel to body axes, origin at the hip):
 ///   p_H(phi, gamma, l) = Ry(phi) Rx(gamma) [0, 0, -l]^T

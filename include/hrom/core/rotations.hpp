@@ -1,5 +1,5 @@
 #pragma once
-/// Elementary rotations, Z-Y-X Euler angles and the Euler-rate matrix (NOTES 3):
+/// Elementary rotations, Z-Y-X Euler angles and the Euler-rate matrix (docs/model.md §2):
 /// R_WB = Rz(yaw) Ry(pitch) Rx(roll), w_B = E(Phi) Phi_dot with Phi = (yaw, pitch, roll).
 #include <cmath>
 
@@ -53,7 +53,7 @@ template <class S> struct EulerTrig {
          -sp,     cp * sr,                cp * cr;
     return R;
   }
-  /// E(Phi) with w_B = E Phi_dot (NOTES 3).
+  /// E(Phi) with w_B = E Phi_dot (docs/model.md §2).
   Mat3<S> euler_rate_matrix() const {
     Mat3<S> E;
     E << -sp, S(0), S(1), cp * sr, cr, S(0), cp * cr, -sr, S(0);
@@ -87,7 +87,7 @@ template <class S> Mat3<S> skew(const Vec3<S>& a) {
 
 /// Attitude error of R_WB relative to R_ref, in body axes: the vee of the
 /// skew-symmetric part of R_ref^T R_WB, i.e. about (roll, pitch, yaw) errors for
-/// small angles and sin-like for large ones (NOTES 7: from the rotation matrix,
+/// small angles and sin-like for large ones (docs/model.md §2: from the rotation matrix,
 /// never by subtracting angles).
 template <class S> Vec3<S> attitude_error(const Mat3<S>& R_ref, const Mat3<S>& R_WB) {
   const Mat3<S> Re = R_ref.transpose() * R_WB;

@@ -1,6 +1,6 @@
 #pragma once
 /// A smooth (C-infinity) version of the compliant ground, for optimizers that need
-/// derivatives across contact (NOTES 6: the smoothing is named, never hidden). Each
+/// derivatives across contact (docs/model.md §10: the smoothing is named, never hidden). Each
 /// hard switch of ground.hpp is replaced by a named smooth one:
 ///   penetration  max(0, -z)            -> w_z softplus(-z / w_z)
 ///   damping on   z < 0                 -> sigmoid(-z / w_z)

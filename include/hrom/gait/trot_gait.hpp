@@ -1,5 +1,5 @@
 #pragma once
-/// The narrow-path trot of the paper (Results section; NOTES "two readings of the
+/// The narrow-path trot of the paper (Results section; docs/model.md §8, "two readings of the
 /// gait"): diagonal pairs FR+HL and FL+HR in phase, the pairs out of phase, each
 /// swing followed by a pause with all four feet down. Every foot's first swing
 /// carries it from its neutral spot to the path's centre line; after that the swing

@@ -1,7 +1,7 @@
 #pragma once
 /// The walk's file formats: the CSV row layout (one header line, SI units and
 /// radians) and the one-line JSON summary. The column list here is the contract the
-/// README documents and the plotting scripts read.
+/// docs/cli.md documents and the plotting scripts read.
 #include <string>
 #include <vector>
 
@@ -18,7 +18,7 @@ const std::vector<std::string>& walk_csv_columns();
 /// The values of one sample in the order of walk_csv_columns(); `out` is resized.
 void walk_csv_values(const WalkSample& s, std::vector<double>& out);
 
-/// Summary of a walk as one JSON object (keys documented in the README). The optimizer
+/// Summary of a walk as one JSON object (keys documented in docs/cli.md). The optimizer
 /// keys (ipopt_status ... plan_tracking_error_deg) are null without a report.
 JsonLine walk_summary(const WalkResult& r, const std::string& controller, const OptimizerReport* optimizer = nullptr);
 
