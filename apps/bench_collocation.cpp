@@ -41,8 +41,8 @@ auto cart_pole(int N) {
 }
 using CartPoleProblem = decltype(cart_pole(1));
 
-/// A 12-state, 4-input quadrotor-like body (the size of the MPC problem of a later
-/// issue): x = (position, roll-pitch-yaw, velocity, body rates), u = four thrusts.
+/// A 12-state, 4-input quadrotor-like body (the size of the receding-horizon thrust
+/// problem): x = (position, roll-pitch-yaw, velocity, body rates), u = four thrusts.
 struct Quad {
   double mass = 1.0, arm = 0.2, yaw_coeff = 0.02, g = 9.81;
   Eigen::Vector3d inertia{0.01, 0.01, 0.02};

@@ -114,9 +114,9 @@ mpc:
   Q_attitude: [20000.0, 30000.0, 40000.0]  # 1/rad^2
   Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2
   R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2
-  horizon: 0.5                    # s [issue]
-  intervals: 25                   # [issue]
-  period: 0.02                    # s, re-solve period [issue]
+  horizon: 0.5                    # s [design: docs/controllers.md]
+  intervals: 25                   # [design: docs/controllers.md]
+  period: 0.02                    # s, re-solve period [design: docs/controllers.md]
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
   max_iterations: 50
   tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see docs/controllers.md]

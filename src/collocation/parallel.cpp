@@ -8,8 +8,8 @@ namespace hrom::collocation {
 
 namespace {
 /// How long a waiting thread polls before it sleeps. The transcription's two loops run
-/// back to back and each takes a few hundred microseconds, while a sleeping thread took
-/// tens of microseconds to wake here; between evaluations (Ipopt's own work, about a
+/// back to back and each takes a few hundred microseconds, while a sleeping thread takes
+/// tens of microseconds to wake; between evaluations (Ipopt's own work, about a
 /// millisecond) the helper sleeps after this and takes no CPU.
 constexpr auto kSpin = std::chrono::microseconds(50);
 

@@ -1,5 +1,5 @@
 #pragma once
-/// The optimal thrust controllers (issue: optimal thrust controller; the paper's
+/// The optimal thrust controllers (docs/controllers.md; the paper's
 /// "further improvement"): `optimal` solves the thrust problem of thrust_ocp.hpp once
 /// for the whole walk and tracks the plan; `mpc` re-solves a receding horizon every
 /// period from the simulated state and tracks the latest solution in between.
