@@ -8,7 +8,7 @@ OUT ?= out
 # Extra CMake arguments, e.g. make test CMAKE_ARGS=-DHROM_WERROR=ON (as CI does)
 CMAKE_ARGS ?=
 
-.PHONY: all deps configure build walk test bench check-fresh clean
+.PHONY: all deps configure build walk test bench check-fresh config-docs docs clean
 
 all: build
 
@@ -42,6 +42,12 @@ bench: build
 # The two commands above on a fresh Debian 12 minbase root (debootstrap; root; ~30 min).
 check-fresh:
 	scripts/check-fresh
+
+# docs/config.md from the schema the config loader uses (a test fails when it is stale).
+config-docs: configure
+	@cmake --build $(BUILD) -j$(JOBS) --target hrom-walk
+	HROM_CONFIG_DIR=config $(BUILD)/apps/hrom-walk --list-keys=markdown > docs/config.md.tmp
+	@mv docs/config.md.tmp docs/config.md && echo "config-docs: wrote docs/config.md"
 
 clean:
 	rm -rf $(BUILD) $(OUT)

@@ -16,6 +16,7 @@
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/io/config.hpp"
+#include "hrom/io/config_reference.hpp"
 #include "hrom/io/output.hpp"
 #include "hrom/io/walk_output.hpp"
 #include "hrom/sim/walk.hpp"
@@ -99,7 +100,7 @@ int main(int argc, char** argv) {
   (void)hrom::collocation::retain_freed_memory();
   CLI::App app{"hrom-walk: thrust-assisted trot of the Husky Carbon reduced-order model on a narrow path.\n"
                "Writes the walk as CSV (SI units, radians) and, with --summary, one JSON line of metrics."};
-  std::string config_path, controller_name = "mpc", output = "walk.csv", plan_path, solves_path;
+  std::string config_path, controller_name = "mpc", output = "walk.csv", plan_path, solves_path, list_keys;
   std::vector<std::string> sets;
   double duration = 3.5, rate = 200.0;
   bool summary = false, quiet = false;
@@ -120,6 +121,12 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate, "CSV rows per second [Hz] (default: the config's sim.output_rate, 200)");
   app.add_flag("--summary", summary, "Print one JSON line of metrics (stdout, or stderr when the CSV goes to stdout)");
   app.add_flag("--quiet,-q", quiet, "No messages on stderr except errors");
+  app.add_option("--list-keys", list_keys,
+                 "Print every config key (unit, value in the loaded config, what is allowed, meaning) and exit: "
+                 "text, or markdown (the page docs/config.md is)")
+      ->expected(0, 1)
+      ->default_str("text")
+      ->check(CLI::IsMember({"text", "markdown"}));
   app.set_version_flag("--version", std::string("hrom-walk ") + HROM_VERSION);
 
   try {
@@ -148,6 +155,15 @@ int main(int argc, char** argv) {
     }
     overrides.insert(overrides.end(), sets.begin(), sets.end());
     cfg = hrom::load_config(config_path, overrides);
+    if (app.count("--list-keys")) {
+      // The values shown are the loaded config's: the shipped defaults unless --config/--set say otherwise.
+      const std::string source =
+          (app.count("--config") ? config_path : std::string("config/husky_carbon.yaml")) +
+          (overrides.empty() ? "" : " with the command line's overrides");
+      std::cout << (list_keys == "markdown" ? hrom::config_reference_markdown(cfg, source)
+                                            : hrom::config_reference_text(cfg));
+      return std::cout.flush() ? kExitOk : kExitFailure;
+    }
     check_controller_name(controller_name);
     if ((!plan_path.empty() || !solves_path.empty()) && controller_name != "optimal" && controller_name != "mpc")
       throw BadInput(std::string(plan_path.empty() ? "--solves" : "--plan") + " needs --controller optimal or mpc (got '" +

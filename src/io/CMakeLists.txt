@@ -5,6 +5,7 @@ target_sources(hrom PRIVATE
   config_schema_ocp.cpp
   config_value.cpp
   config_rules.cpp
+  config_reference.cpp
   key_suggestion.cpp
   format.cpp
   output.cpp

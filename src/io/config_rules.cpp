@@ -149,5 +149,22 @@ std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
   return std::nullopt;
 }
 
+const std::vector<std::string>& rules_between_keys() {
+  static const std::vector<std::string> rules = {
+      "legs.length_min < legs.length_max, and legs.nominal_length in [legs.length_min, legs.length_max]",
+      "ground.mu_static >= ground.mu_coulomb",
+      "sim.dt <= 0.2 min(sqrt(m/(4k)), m/(4d)) with m = body.mass, k = ground.stiffness, d = ground.damping: "
+      "RK4 resolves the feet's contact spring and damper (max_stable_dt)",
+      "sim.dt |s| <= 2.5 for the fastest root s of s^2 + joints.kd s + joints.kp: RK4 resolves the joint "
+      "tracking (its stability limit is 2.78)",
+      "sim.dt <= sim.duration <= 10000 s",
+      "sim.control_rate <= 1/sim.dt and sim.output_rate <= 1/sim.dt: at most once per RK4 step",
+      "ocp.tf_min_ratio <= ocp.tf_max_ratio",
+      "2 ocp.force_margin < thrusters.max_force and 2 ocp.force_margin < ocp.force_budget",
+      "mpc.period >= 1/sim.control_rate: a solve starts at a control period",
+  };
+  return rules;
+}
+
 }  // namespace io_detail
 }  // namespace hrom

@@ -19,4 +19,8 @@ struct RuleViolation {
 /// The first broken rule between keys, or nothing. Assumes each key's own range holds.
 std::optional<RuleViolation> check_rules_between_keys(const Config& config);
 
+/// The rules check_rules_between_keys applies, one sentence each in the order it checks
+/// them, for `hrom-walk --list-keys` and docs/config.md. A new rule adds its line here.
+const std::vector<std::string>& rules_between_keys();
+
 }  // namespace hrom::io_detail

@@ -38,6 +38,8 @@ NumberText read_number(const std::string& text, double& out) {
   return std::isfinite(out) ? NumberText::ok : NumberText::not_finite;
 }
 
+}  // namespace
+
 std::string shape_phrase(const KeySpec& spec) {
   switch (spec.kind) {
     case Kind::scalar: return "a number";
@@ -56,6 +58,8 @@ std::string shape_phrase(const KeySpec& spec) {
   }
   return "?";
 }
+
+namespace {
 
 /// The value of an Ipopt option as YAML flow text: numbers in shortest round-trip form,
 /// strings double-quoted (so "yes" stays a string and a file name may hold anything).

@@ -35,6 +35,10 @@ struct Problem {
 /// symmetric positive definite inertia), or nothing when it is fine.
 std::optional<Problem> check_value(const KeySpec& spec, const Value& value);
 
+/// How a value of `spec` is shaped, as error messages and the docs say it: "a number",
+/// "a list of 3 numbers", "one of flat, beam, none" ...
+std::string shape_phrase(const KeySpec& spec);
+
 /// `value` as YAML flow text: "8000", "[0, 0, 0.47]", "beam" ...
 std::string format_value(const KeySpec& spec, const Value& value);
 

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <unistd.h>
 
+#include "hrom/io/config.hpp"
 #include "support/run_command.hpp"
 
 using namespace hrom::test;
@@ -195,4 +196,20 @@ TEST_CASE("help and version exit 0", "[e2e][cli]") {
   const CommandResult v = run_command(kExe + " --version");
   CHECK(v.exit_code == 0);
   CHECK(v.out.find("hrom-walk") != std::string::npos);
+}
+
+TEST_CASE("the list-keys option prints every key with the loaded config's value, as text or Markdown", "[e2e][cli][config]") {
+  const CommandResult text = run_command(kExe + " --list-keys --set terrain.width=0.05");
+  REQUIRE(text.exit_code == 0);
+  CHECK(text.out.find("terrain.width [m] = 0.05\n") != std::string::npos);
+  const CommandResult md = run_command(kExe + " --list-keys=markdown");
+  REQUIRE(md.exit_code == 0);
+  CHECK(md.out.rfind("# Config keys\n", 0) == 0);
+  for (const auto& k : hrom::config_keys()) {
+    INFO(k.key);
+    CHECK(md.out.find("| `" + k.key + "` | " + k.unit + " | ") != std::string::npos);
+  }
+  CHECK(md.out.find("| `terrain.width` | m | `0.1` | > 0 | ") != std::string::npos);
+  CHECK(md.out.find("## Rules between keys") != std::string::npos);
+  CHECK(run_command(kExe + " --list-keys=html 2>&1").exit_code == 2);
 }

@@ -1,0 +1,27 @@
+# Tests that keep the documentation in step with the code (plain CTest tests, CMake scripts).
+
+# docs_config_fresh: docs/config.md is what `hrom-walk --list-keys=markdown` prints now.
+if(TARGET hrom-walk)
+  add_test(NAME docs_config_fresh
+    COMMAND ${CMAKE_COMMAND} -DHROM_WALK=$<TARGET_FILE:hrom-walk> -DCONFIG_DIR=${PROJECT_SOURCE_DIR}/config
+            -DCOMMITTED=${PROJECT_SOURCE_DIR}/docs/config.md -DOUT=${CMAKE_CURRENT_BINARY_DIR}/config.md
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_config_docs.cmake)
+  set_tests_properties(docs_config_fresh PROPERTIES TIMEOUT 60 LABELS "docs")
+endif()
+
+# docs_readme_excerpts: every code block after `<!-- excerpt: examples/NAME -->` in the
+# README is made of lines of examples/NAME, in order (so the README's sketches cannot drift
+# from the programs the examples test builds and runs).
+add_test(NAME docs_readme_excerpts
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_excerpts.sh ${PROJECT_SOURCE_DIR}/README.md ${PROJECT_SOURCE_DIR})
+# The checker itself, on fixtures: one README whose excerpts match, one whose do not.
+add_test(NAME docs_excerpts_checker_good
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_excerpts.sh ${CMAKE_CURRENT_SOURCE_DIR}/fixture/README_good.md
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixture)
+add_test(NAME docs_excerpts_checker_bad
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_excerpts.sh ${CMAKE_CURRENT_SOURCE_DIR}/fixture/README_bad.md
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixture)
+set_tests_properties(docs_excerpts_checker_bad PROPERTIES
+  PASS_REGULAR_EXPRESSION "README_bad.md:6: .*examples/demo.cpp .*: const double x_m = 1.5;")
+set_tests_properties(docs_readme_excerpts docs_excerpts_checker_good docs_excerpts_checker_bad
+                     PROPERTIES TIMEOUT 60 LABELS "docs")
