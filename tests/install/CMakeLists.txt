@@ -12,3 +12,30 @@ add_test(NAME install_consumer
     "-DCONSUMER_FLAGS=$<$<BOOL:${HROM_SANITIZE}>:-fsanitize=address,undefined>"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_consumer.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 600 LABELS "install")
+# The installed prefix above is the fixture of the examples' tests.
+set_tests_properties(install_consumer PROPERTIES FIXTURES_SETUP hrom_installed)
+
+# install_examples: examples/ built against that prefix with find_package(hrom), as a user
+# builds them, and each program run: the walk's distance, the AD Jacobian against finite
+# differences, the swing-up's status and final angle. Compiling the three programs costs
+# about 40 s CPU at -O2 (custom_ocp's AD instantiations are half of it).
+string(TOUPPER "${CMAKE_BUILD_TYPE}" _hrom_build_type)
+add_test(NAME install_examples
+  COMMAND ${CMAKE_COMMAND}
+    -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_consumer/prefix
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_examples
+    -DEXAMPLES_SRC=${PROJECT_SOURCE_DIR}/examples
+    -DCONFIG=$<CONFIG>
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    "-DCONSUMER_FLAGS=$<$<BOOL:${HROM_SANITIZE}>:-fsanitize=address,undefined>"
+    "-DCONFIG_FLAGS=${CMAKE_CXX_FLAGS_${_hrom_build_type}}"
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/build_examples.cmake)
+set_tests_properties(install_examples PROPERTIES TIMEOUT 900 LABELS "install" FIXTURES_REQUIRED hrom_installed)
+
+# install_example_sweep: examples/sweep_from_shell.sh with the installed hrom-walk.
+add_test(NAME install_example_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_sweep_example.sh ${PROJECT_SOURCE_DIR}/examples/sweep_from_shell.sh
+          ${CMAKE_CURRENT_BINARY_DIR}/install_consumer/prefix/bin/hrom-walk
+          ${CMAKE_CURRENT_BINARY_DIR}/install_example_sweep)
+set_tests_properties(install_example_sweep PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABELS "install"
+                     FIXTURES_REQUIRED hrom_installed)
