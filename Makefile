@@ -49,5 +49,12 @@ config-docs: configure
 	HROM_CONFIG_DIR=config $(BUILD)/apps/hrom-walk --list-keys=markdown > docs/config.md.tmp
 	@mv docs/config.md.tmp docs/config.md && echo "config-docs: wrote docs/config.md"
 
+# The API reference: Doxygen over include/hrom into $(BUILD)/docs/html. A warning (a public
+# function, class or member without a doc comment, a malformed one) fails the target.
+docs: deps
+	@mkdir -p $(BUILD)/docs
+	@(cat Doxyfile; echo "OUTPUT_DIRECTORY = $(BUILD)/docs") | doxygen -
+	@echo "docs: $(BUILD)/docs/html/index.html"
+
 clean:
 	rm -rf $(BUILD) $(OUT)

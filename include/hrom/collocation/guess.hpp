@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Initial guesses on the knots: linear between two boundary states, or a user
 /// trajectory (for example a simulated rollout) resampled onto the knot times.
 #include <Eigen/Core>
@@ -12,8 +13,11 @@ namespace hrom::collocation {
 
 /// Knot values: states nx x (N+1), controls nu x (N+1), and t_f.
 struct Guess {
+  /// x_j at the knots, nx x (N+1).
   Eigen::MatrixXd states;
+  /// u_j at the knots, nu x (N+1).
   Eigen::MatrixXd controls;
+  /// t_f, the horizon length.
   double final_time = 1.0;
 };
 

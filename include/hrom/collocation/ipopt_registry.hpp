@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// What Ipopt's own option registry says about an option: whether the name exists, its
 /// type, and which values it allows. For checking options given in a config before any
 /// solve (a typo or a bad value is then an error that names the key, not a failed solve).
@@ -10,6 +11,7 @@
 
 namespace hrom::collocation {
 
+/// The value type Ipopt registers for an option: a double, an int or a string.
 enum class IpoptOptionType { number, integer, string };
 
 /// Every option name Ipopt registers, sorted.

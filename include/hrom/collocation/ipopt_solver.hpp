@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Non-template Ipopt front end for any NlpInterface: options pass-through, warm
 /// start, timing, status. Implemented in src/collocation/ipopt_solver.cpp.
 ///
@@ -16,6 +17,7 @@
 
 namespace hrom::collocation {
 
+/// Which Hessian of the Lagrangian Ipopt gets.
 enum class HessianMode {
   exact,          ///< the transcription's exact Hessian of the Lagrangian (default)
   limited_memory  ///< Ipopt's L-BFGS approximation (hessian_approximation = limited-memory)
@@ -24,10 +26,16 @@ enum class HessianMode {
 /// Primal-dual point to start from (sizes n, n, n, m): typically a previous
 /// Solution's. Enables Ipopt's warm_start_init_point.
 struct WarmStart {
+  /// The point y (n), its lower- and upper-bound multipliers (n each) and the
+  /// constraint multipliers (m).
+  ///@{
   Eigen::VectorXd x, z_lower, z_upper, lambda;
+  ///@}
 };
 
+/// How solve() and solve_nlp() run Ipopt.
 struct SolveOptions {
+  /// The transcription's exact Hessian (default) or Ipopt's L-BFGS.
   HessianMode hessian = HessianMode::exact;
   /// Ipopt options, applied after hrom's defaults (so they override them). The
   /// defaults: print_level 0, sb yes, tol 1e-8, mumps_mem_percent 10 (measured in
@@ -44,14 +52,19 @@ struct NlpResult {
   Eigen::VectorXd z_lower;  ///< n, bound multipliers
   Eigen::VectorXd z_upper;  ///< n
   Eigen::VectorXd lambda;   ///< m, constraint multipliers
+  /// f(y) at the returned point.
   double objective = 0.0;
+  /// Ipopt's return status.
   Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
   std::string status_name;  ///< e.g. "Solve_Succeeded"
+  /// Ipopt iterations.
   int iterations = 0;
   double function_seconds = 0.0;    ///< in f and c evaluations
   double derivative_seconds = 0.0;  ///< in gradient, Jacobian and Hessian evaluations
   double total_seconds = 0.0;       ///< wall time of the solve (lock wait excluded)
+  /// Time in Ipopt itself (the linear solves and the rest) [s].
   double solver_seconds() const { return total_seconds - function_seconds - derivative_seconds; }
+  /// Solve_Succeeded or Solved_To_Acceptable_Level.
   bool success() const {
     return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
   }

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// ParallelFor: the fork-join pool behind Transcription::set_threads. run(n, body)
 /// calls body(i) for every i in [0, n), split into contiguous chunks over the calling
 /// thread and threads - 1 helpers, and returns when all chunks are done. A waiting
@@ -16,6 +17,8 @@
 
 namespace hrom::collocation {
 
+/// A fixed set of helper threads that run the iterations of a loop with the caller
+/// (fork-join): run(n, body) returns when body(0 .. n-1) have all run.
 class ParallelFor {
  public:
   /// threads >= 1 (std::invalid_argument otherwise); 1 = every loop on the caller.
@@ -24,6 +27,7 @@ class ParallelFor {
   ParallelFor(const ParallelFor&) = delete;
   ParallelFor& operator=(const ParallelFor&) = delete;
 
+  /// Threads a run uses: the helpers and the caller.
   int threads() const { return static_cast<int>(helpers_.size()) + 1; }
   /// body(i) for i in [0, n). The first exception a chunk throws is rethrown here, after
   /// every chunk has finished. Not reentrant: one run at a time per pool.

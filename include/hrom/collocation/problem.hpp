@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Optimal-control problem description for the Hermite–Simpson transcription:
 /// dynamics, grid, final time, bounds, costs and constraints. Knows nothing of
 /// robots: every function is a scalar-templated functor so the transcription can
@@ -38,22 +39,30 @@ enum class CostQuadrature {
   simpson
 };
 
+/// A bound of +-kInfinity leaves that side unbounded (Ipopt reads it as no bound).
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 /// Placeholder functors for the parts a problem does not have.
 struct NoRunningCost {
+  /// L(x, u, t) = 0.
   template <class X, class U, class S>
   S operator()(const X&, const U&, const S&) const { return S(0.0); }
 };
+/// No terminal cost: phi(x_N, t_f) = 0.
 struct NoTerminalCost {
+  /// phi(x_N, t_f) = 0.
   template <class X, class S>
   S operator()(const X&, const S&) const { return S(0.0); }
 };
+/// No path constraints (num_path = 0).
 struct NoPathConstraint {
+  /// Writes nothing: g has size 0.
   template <class X, class U, class G>
   void operator()(const X&, const U&, G&) const {}
 };
+/// No boundary constraint (num_boundary = 0).
 struct NoBoundaryConstraint {
+  /// Writes nothing: r has size 0.
   template <class X, class S, class R>
   void operator()(const X&, const X&, const S&, R&) const {}
 };
@@ -87,10 +96,15 @@ inline void require_ordered(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi
 
 /// Lower and upper bounds of one vector; +-kInfinity means unbounded.
 struct Bounds {
+  /// Lower and upper bound of each entry (same size; lower <= upper).
+  ///@{
   Eigen::VectorXd lower, upper;
+  ///@}
+  /// n entries, all unbounded.
   static Bounds free(Eigen::Index n) {
     return {Eigen::VectorXd::Constant(n, -kInfinity), Eigen::VectorXd::Constant(n, kInfinity)};
   }
+  /// Each entry fixed at v: lower = upper = v.
   static Bounds fixed(const Eigen::VectorXd& v) { return {v, v}; }
 };
 
@@ -102,16 +116,28 @@ struct ProblemData {
   /// Knot fractions tau_0 = 0 < tau_1 < ... < tau_N = 1 (size N+1); empty = uniform.
   /// Knot times are t_j = t0 + tau_j t_f.
   Eigen::VectorXd tau;
+  /// Start time t_0 of the horizon [time unit of the dynamics].
   double t0 = 0.0;
   /// Final time (horizon length) bounds; equal bounds = fixed t_f. t_f is always
   /// the last decision variable; when fixed, Ipopt treats it as a parameter.
+  ///@{
   double tf_lower = 1.0, tf_upper = 1.0;
+  ///@}
+  /// Bounds on the states (size nx each): `state` at the interior knots, `initial_state` at
+  /// knot 0, `final_state` at knot N.
+  ///@{
   Bounds state, initial_state, final_state;        ///< size nx each; state applies to interior knots
+  ///@}
+  /// Bounds on the controls (size nu each): `control` at the interior knots,
+  /// `initial_control` at knot 0, `final_control` at knot N.
+  ///@{
   Bounds control, initial_control, final_control;  ///< size nu each
+  ///@}
   int num_path = 0;      ///< size of g(x, u), imposed at every knot within path_bounds
   Bounds path_bounds;    ///< bounds on g (size num_path; default g >= 0)
   int num_boundary = 0;  ///< size of r(x_0, x_N, t_f)
   Bounds boundary;       ///< bounds on r (equal entries = equality)
+  /// How the running cost is summed over the knots (see CostQuadrature).
   CostQuadrature quadrature = CostQuadrature::simpson;
   /// Entries of the point z = (x, u, t) (indices 0 .. nx+nu) the running cost depends on;
   /// empty = all. A declaration of structure, not a value: the Gauss-Newton Hessian
@@ -129,6 +155,7 @@ struct ProblemData {
   std::vector<int> boundary_inputs;
 
   ProblemData() = default;
+  /// A problem of nx_ states and nu_ controls on N intervals, every bound free, t_f = 1.
   ProblemData(int nx_, int nu_, int N)
       : nx(nx_), nu(nu_), num_intervals(N), state(Bounds::free(nx_)),
         initial_state(Bounds::free(nx_)), final_state(Bounds::free(nx_)),
@@ -144,11 +171,13 @@ struct ProblemData {
   void set_state_bounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
     state = initial_state = final_state = {lo, hi};
   }
+  /// Bounds (size nu each) on the controls at every knot, the first and last included.
   void set_control_bounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
     control = initial_control = final_control = {lo, hi};
   }
   /// x_0 = x0 exactly (as bounds).
   void set_initial_state(const Eigen::VectorXd& x0) { initial_state = Bounds::fixed(x0); }
+  /// x_N = xN exactly (as bounds).
   void set_final_state(const Eigen::VectorXd& xN) { final_state = Bounds::fixed(xN); }
   /// Declare r(x_0, x_N, t_f) of size lo.size() with lo <= r <= hi.
   void set_boundary_bounds(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi) {
@@ -248,21 +277,32 @@ template <int NX, int NU, class Dynamics, class RunningCost = NoRunningCost,
           class TerminalCost = NoTerminalCost, class PathConstraint = NoPathConstraint,
           class BoundaryConstraint = NoBoundaryConstraint>
 struct Problem : ProblemData {
+  /// Compile-time state size (Eigen::Dynamic allowed).
   static constexpr int kNX = NX;
+  /// Compile-time control size (Eigen::Dynamic allowed).
   static constexpr int kNU = NU;
+  /// The functor types, for code generic over problems.
+  ///@{
   using DynamicsType = Dynamics;
   using RunningCostType = RunningCost;
   using TerminalCostType = TerminalCost;
   using PathConstraintType = PathConstraint;
   using BoundaryConstraintType = BoundaryConstraint;
+  ///@}
 
+  /// f(x, u, t) -> x_dot.
   Dynamics dynamics;
+  /// L(x, u, t), summed or integrated over the knots (ProblemData::quadrature).
   RunningCost running_cost;
+  /// phi(x_N, t_f).
   TerminalCost terminal_cost;
+  /// g(x, u) within path_bounds at every knot (size num_path).
   PathConstraint path_constraint;
+  /// r(x_0, x_N, t_f) within `boundary` (size num_boundary).
   BoundaryConstraint boundary_constraint;
 
   Problem() = default;
+  /// The problem `data` with these functors (make_problem and the with_* functions call it).
   Problem(const ProblemData& data, Dynamics d, RunningCost l, TerminalCost phi, PathConstraint g,
           BoundaryConstraint r)
       : ProblemData(data), dynamics(std::move(d)), running_cost(std::move(l)),

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// A solved trajectory: knot values, multipliers, Ipopt bookkeeping; continuous
 /// trajectories (cubic Hermite states, docs/model.md §12; linear controls) and the
 /// per-interval error estimate of the interpolant.
@@ -12,22 +13,29 @@
 
 namespace hrom::collocation {
 
+/// What solve() returns: the trajectory at the knots with its cost, multipliers and
+/// Ipopt's report, and its continuous interpolants state(t) and control(t).
 struct Solution {
   Eigen::VectorXd times;              ///< knot times t_j (N+1)
   Eigen::MatrixXd states;             ///< x_j, nx x (N+1)
   Eigen::MatrixXd controls;           ///< u_j, nu x (N+1)
   Eigen::MatrixXd state_derivatives;  ///< f(x_j, u_j, t_j), nx x (N+1) (for the interpolant)
   double final_time = 0.0;            ///< t_f (horizon length; last time is t0 + t_f)
+  /// The objective at the solution (terminal plus running cost).
   double cost = 0.0;
   Eigen::MatrixXd defect_multipliers;  ///< nx x N (costates up to scaling)
   NlpResult nlp;                       ///< raw point, multipliers, status, iterations, timing
 
+  /// Whether Ipopt converged (Solve_Succeeded or Solved_To_Acceptable_Level).
   bool success() const { return nlp.success(); }
+  /// Ipopt's status name, e.g. "Solve_Succeeded".
   const std::string& status() const { return nlp.status_name; }
+  /// Ipopt iterations of the solve.
   int iterations() const { return nlp.iterations; }
   /// Warm start for a re-solve of the same transcription (primal and dual).
   WarmStart warm_start() const { return {nlp.x, nlp.z_lower, nlp.z_upper, nlp.lambda}; }
 
+  /// N, the number of collocation intervals.
   int num_intervals() const { return static_cast<int>(times.size()) - 1; }
 
   /// Interval containing t (clamped to [t_0, t_N]) and the local s in [0, 1].

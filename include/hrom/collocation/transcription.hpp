@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Hermite–Simpson transcription (compressed form, docs/model.md §12) of a Problem into
 /// an NLP: defects, path and boundary constraints, cost, the sparse constraint
 /// Jacobian by forward AD and the exact Hessian of the Lagrangian by
@@ -58,15 +59,25 @@ struct has_residual<L, std::void_t<decltype(L::kResiduals)>> : std::true_type {}
 }  // namespace detail
 
 template <class P>
+/// The Hermite-Simpson transcription of problem P (a Problem) as an NLP over
+/// Y = (x_0 .. x_N, u_0 .. u_N, t_f) (Layout): Ipopt solves it through solve() or
+/// solve_nlp(). Keep one alive to re-solve with a warm start (MPC): the sparsity
+/// patterns are built once.
 class Transcription final : public NlpInterface {
  public:
+  /// The problem's compile-time sizes (Eigen::Dynamic allowed) and whether both are fixed.
+  ///@{
   static constexpr int NX = P::kNX;
   static constexpr int NU = P::kNU;
   static constexpr bool kFixedSize = NX != Eigen::Dynamic && NU != Eigen::Dynamic;
+  ///@}
   static constexpr int NZ = kFixedSize ? NX + NU + 1 : Eigen::Dynamic;      ///< point (x,u,t)
   static constexpr int NF = NX != Eigen::Dynamic ? NX + 1 : Eigen::Dynamic;  ///< (f, L)
   static constexpr int NV = kFixedSize ? 2 * (NX + NU) + 1 : Eigen::Dynamic;  ///< interval slice
   static constexpr int NB = NX != Eigen::Dynamic ? 2 * NX + 1 : Eigen::Dynamic;  ///< (x0,xN,tf)
+  /// Vectors and matrices of the point, (f, L), interval-slice and boundary sizes
+  /// (fixed-size when the problem's sizes are).
+  ///@{
   using VecZ = Eigen::Matrix<double, NZ, 1>;
   using VecF = Eigen::Matrix<double, NF, 1>;
   using VecV = Eigen::Matrix<double, NV, 1>;
@@ -77,6 +88,7 @@ class Transcription final : public NlpInterface {
   using MatFV = Eigen::Matrix<double, NF, NV>;
   using MatVV = Eigen::Matrix<double, NV, NV>;
   using MatBB = Eigen::Matrix<double, NB, NB>;
+  ///@}
 
   /// Validates the problem (std::invalid_argument on bad input) and builds the
   /// sparsity patterns. The start point is the guess (default: all zeros, t_f at
@@ -113,9 +125,13 @@ class Transcription final : public NlpInterface {
     build_hessian_structure();
   }
 
+  /// The problem as transcribed (after modify(), the modified one).
   const P& problem() const { return problem_; }
+  /// Where each knot's states and controls, t_f and each constraint sit in Y and c.
   const Layout& layout() const { return layout_; }
+  /// The knot fractions tau_j (N+1), t_j = t0 + tau_j t_f.
   const Eigen::VectorXd& tau() const { return tau_; }
+  /// AD (default) or central differences for the constraint Jacobian and the cost gradient.
   void set_jacobian_mode(JacobianMode mode) { jacobian_mode_ = mode; }
   /// Threads for the per-knot and per-midpoint derivatives (>= 1; default 1): the knots'
   /// and then the midpoints' Jacobians are split among the caller and n - 1 helper
@@ -125,7 +141,9 @@ class Transcription final : public NlpInterface {
     if (n < 1) throw std::invalid_argument("collocation: set_threads needs n >= 1, got " + std::to_string(n));
     if (n != threads()) pool_ = n == 1 ? nullptr : std::make_unique<ParallelFor>(n);
   }
+  /// The thread count set_threads() gave (1 by default).
   int threads() const { return pool_ ? pool_->threads() : 1; }
+  /// How the Jacobian and gradient are computed now.
   JacobianMode jacobian_mode() const { return jacobian_mode_; }
   /// The Hessian's pattern follows the model: Gauss-Newton with knot-sum costs couples
   /// only the variables of one knot, so the pattern shrinks to the knot blocks.
@@ -133,6 +151,7 @@ class Transcription final : public NlpInterface {
     hessian_model_ = h;
     build_hessian_structure();
   }
+  /// Which Hessian hessian_values() returns now (exact by default).
   LagrangianHessian hessian_model() const { return hessian_model_; }
   /// Change the problem in place for a re-solve (a receding horizon: new initial state,
   /// t0, cost parameters). `edit(P&)` must keep every size (nx, nu, N, path and boundary

@@ -1,5 +1,6 @@
 #pragma once
-/// Options of the walk's controllers (config keys under `joints.` and `pd.`).
+/// \file
+/// Options of the walk's controllers (the config's `joints` and `pd` sections).
 #include "hrom/math/types.hpp"
 
 namespace hrom {

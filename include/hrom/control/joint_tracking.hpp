@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Joint tracking of the massless legs (docs/model.md §7): each joint is a double integrator
 /// driven by u = q_ddot_ref + kp (q_ref - q) + kd (q_dot_ref - q_dot).
 #include <array>
@@ -14,9 +15,12 @@ namespace hrom {
 /// and the polynomial at every RK4 stage costs little and differs from the exact
 /// reference by O(q''' dt^3).
 struct JointReferenceWindow {
+  /// Time the references were taken at [s].
   double t0 = 0.0;
+  /// Each leg's (q, q_dot, q_ddot) reference at t0, FR HR FL HL.
   std::array<JointReference, 4> ref;
 
+  /// Take the gait's references at time t [s] (once per control period).
   void update(const TrotGait& gait, double t) {
     t0 = t;
     for (int i = 0; i < 4; ++i) ref[i] = gait.joints(i, t);

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The paper's thrust controller (Results section): the attitude error from the
 /// rotation matrix, a PD law to a wanted roll/pitch/yaw torque in body axes, plus a
 /// share of the weight as lift, allocated to the four EDFs within [0, max_force].
@@ -8,6 +9,8 @@
 
 namespace hrom {
 
+/// The paper's PD thrust controller: the attitude error's PD torque plus `lift_share` of the
+/// weight, allocated to the four EDFs within [0, max_force] (see the file comment).
 class PdThrust final : public ThrustController {
  public:
   /// `R_ref` is the wanted attitude (level, yaw 0 by default).

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The thrust controller interface: one for none, PD, optimal and MPC. Each control
 /// period the walk hands it the measured state and time and gets four EDF forces.
 #include <string>
@@ -8,12 +9,15 @@
 
 namespace hrom {
 
+/// What a controller asks of the EDFs for one control period.
 struct ThrustCommand {
   Vec4<double> forces_N = Vec4<double>::Zero();  ///< EDF forces FR, HR, FL, HL, each in [0, max_force]
   Vec4<double> wanted = Vec4<double>::Zero();    ///< the wrench asked for (f_z, m_x, m_y, m_z), body axes
   bool saturated = false;  ///< the wish was beyond what the EDFs can make
 };
 
+/// A thrust controller: the walk calls compute() once per control period with the
+/// measured state and applies the forces until the next call.
 class ThrustController {
  public:
   virtual ~ThrustController() = default;

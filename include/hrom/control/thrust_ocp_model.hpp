@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The HROM thrust problem's model for the optimizer (paper section Controls, docs/model.md §11).
 ///
 /// State (13): p_W (3), Phi (3), v_W (3), w_B (3), sigma, where sigma is the gait's
@@ -25,7 +26,10 @@ namespace hrom {
 /// the CoM r_B(s) [m] and its first three s-derivatives (r' = J(q) dq/ds is the foot's
 /// velocity relative to the body per unit gait time).
 struct LegTaylor {
+  /// r_B [m] and its first three derivatives in gait time s, per leg FR HR FL HL.
+  ///@{
   std::array<Vec3<double>, 4> r, dr, ddr, dddr;
+  ///@}
 };
 
 namespace detail {
@@ -88,10 +92,16 @@ inline LegTaylor leg_taylor(const Model& model, const JointTrajectoryTable& tabl
   return out;
 }
 
+/// The optimizer's model as a collocation dynamics functor: x_dot = f(x, u, t) with x the
+/// body state and gait time scale (13) and u the EDF wrench (4) (see the file comment).
 struct ThrustOcpModel {
+  /// State size: p_W, Phi, v_W, w_B (3 each) and sigma.
   static constexpr int nx = 13;
+  /// Control size: the wrench (f_z [N], m_x, m_y, m_z [N m]), body axes.
   static constexpr int nu = 4;
+  /// The robot; its ground constants are used through `smoothing`.
   Model model;
+  /// The widths of the smooth ground's switches.
   GroundSmoothing smoothing;
   const JointTrajectoryTable* legs = nullptr;  ///< not owned
   double t0 = 0.0;  ///< time at which the gait time is s0 [s]

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Equations of motion of the HROM, x_dot = f(x, u_L, T) (paper eq. manipulator eq,
 /// read as in docs/model.md §6): with massless legs the Euler-Lagrange equations in
 /// v = (p_W_dot, w_B) are the Newton-Euler equations of one rigid body,
@@ -20,11 +21,15 @@ namespace hrom {
 
 /// What one evaluation of the dynamics computed on the way, for logging and tests.
 template <class S> struct DynamicsDataTpl {
+  /// Each foot's position, velocity and lever arm, FR HR FL HL.
   std::array<FootKinematics<S>, 4> feet;
+  /// Each foot's ground force [N, world axes] and contact flag.
   std::array<FootContact<S>, 4> contacts;
   Vec6<S> thrust_wrench_B = Vec6<S>::Zero();  ///< (f_B, m_B) of the EDFs at the CoM
+  /// Body-to-world rotation of the state's Euler angles.
   Mat3<S> R_WB = Mat3<S>::Identity();
 };
+/// The evaluation's by-products in doubles.
 using DynamicsData = DynamicsDataTpl<double>;
 
 /// Rigid-body accelerations for an external force f_W [N, world, gravity excluded]
@@ -96,10 +101,15 @@ void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<
 /// The HROM as a generic dynamics functor, x_dot = f(x, u, t) with
 /// u = (u_L (12), T (4)): the interface the integrators and the collocation use.
 struct HromDynamics {
+  /// State size, 36.
   static constexpr int nx = StateLayout::nx;
+  /// Input size, 16: u_L (12) then T (4).
   static constexpr int nu = StateLayout::nu_legs + StateLayout::n_thrusters;
+  /// The robot and its surroundings.
   Model model;
 
+  /// xdot = f(x, u) for scalar S; t is not used (the HROM is time-invariant). For an AD
+  /// scalar the model is cast to S on each call.
   template <class S>
   void operator()(const Eigen::Matrix<S, nx, 1>& x, const Eigen::Matrix<S, nu, 1>& u, const S& /*t*/,
                   Eigen::Matrix<S, nx, 1>& xdot) const {
@@ -116,8 +126,10 @@ struct HromDynamics {
 
 namespace hrom {
 // Compiled once in src/core/instantiate.cpp.
+/// dynamics() for doubles, compiled once in the library.
 extern template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
                                       const ThrustVec<double>&, StateVec<double>&, DynamicsData*);
+/// dynamics() with precomputed sines and cosines for doubles, compiled once in the library.
 extern template void dynamics<double>(const Model&, const StateVec<double>&, const LegInputVec<double>&,
                                       const ThrustVec<double>&, StateVec<double>&, DynamicsData*,
                                       const StateTrig&);

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The HROM's x_dot = f(x, u_L, T) for double only, arranged for the simulator's inner
 /// loop (hrom-walk makes four of these per RK4 step, 140 000 per default walk). The
 /// generic dynamics<S>() in dynamics.hpp stays the reference and the only path for
@@ -25,8 +26,11 @@
 
 namespace hrom {
 
+/// x_dot = f(x, u_L, T) of the HROM for double, fast: the simulator's path (see the file
+/// comment for how it differs from dynamics<double>()).
 class FastDynamics {
  public:
+  /// Copies what it needs of `model`; a later change to the model is not seen.
   explicit FastDynamics(const Model& model)
       : ground_(model.ground), inv_mass_(1.0 / model.mass), gravity_(model.gravity_W),
         inertia_(model.inertia_B()), inertia_inv_(model.inertia_inv_B()), height_(model.terrain.height) {
@@ -46,8 +50,12 @@ class FastDynamics {
   /// The EDFs' wrench at the CoM in body axes for forces T (4) [N], as thrust_wrench()
   /// (its f_x, f_y are zero): the same for every stage while T is held.
   struct ThrustLoad {
+    /// f_z [N] and m_x, m_y, m_z [N m] of the EDFs at the CoM, body axes.
+    ///@{
     double f_z, m_x, m_y, m_z;
+    ///@}
   };
+  /// The wrench of EDF forces T (4) [N].
   ThrustLoad thrust(const ThrustVec<double>& T) const {
     ThrustLoad w{0.0, 0.0, 0.0, 0.0};
     for (int i = 0; i < 4; ++i) {

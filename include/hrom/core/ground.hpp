@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Compliant ground with Stribeck friction (paper eq. ground-model, docs/model.md §4).
 ///
 /// With z the foot's height above the surface under it (z < 0: penetration):
@@ -15,6 +16,7 @@
 
 namespace hrom {
 
+/// The compliant ground's constants (`ground.*`) for scalar S (double or an AD scalar).
 template <class S> struct GroundTpl {
   S stiffness = S(8000.0);         ///< k [N/m], paper
   S damping = S(250.0);            ///< d [N s/m], paper
@@ -24,6 +26,7 @@ template <class S> struct GroundTpl {
   S stribeck_velocity = S(0.01);   ///< v_s [m/s], paper
   S smoothing = S(0.01);           ///< eps of tanh(v/eps) [m/s]
 
+  /// The same constants in scalar type T.
   template <class T> GroundTpl<T> cast() const {
     GroundTpl<T> g;
     g.stiffness = T(stiffness); g.damping = T(damping);
@@ -32,6 +35,7 @@ template <class S> struct GroundTpl {
     return g;
   }
 };
+/// The ground in doubles, as Model holds it.
 using Ground = GroundTpl<double>;
 
 /// Stribeck coefficient s(v) [-] at sliding speed v [m/s].
@@ -50,7 +54,10 @@ template <class S> S friction_force(const GroundTpl<S>& g, const S& v, const S& 
 
 /// Ground reaction on one foot: world force [N] and whether it touches the surface.
 template <class S> struct FootContact {
+  /// Force on the foot [N], world axes: friction along x and y, normal along z.
   Vec3<S> force_W = Vec3<S>::Zero();
+  /// Whether the foot is below the surface, on it (force_W may still be zero when the
+  /// foot is leaving fast).
   bool in_contact = false;
 };
 
@@ -75,7 +82,11 @@ FootContact<S> ground_force(const GroundTpl<S>& g, const Terrain& terrain, const
 /// The ground's constants as the double fast path (fast_dynamics.hpp) uses them:
 /// reciprocals instead of divisions, mu_c - mu_s once.
 struct GroundFast {
+  /// k [N/m], d [N s/m], mu_c, mu_c - mu_s, mu_v [N s/m], 1/v_s [s/m] and 1/eps [s/m].
+  ///@{
   double stiffness, damping, mu_coulomb, mu_drop, mu_viscous, inv_stribeck_velocity, inv_smoothing;
+  ///@}
+  /// The constants of `g`, rearranged.
   explicit GroundFast(const Ground& g)
       : stiffness(g.stiffness), damping(g.damping), mu_coulomb(g.mu_coulomb),
         mu_drop(g.mu_coulomb - g.mu_static), mu_viscous(g.mu_viscous),

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Leg and foot kinematics (paper eq. foot_pos, docs/model.md §3).
 ///
 /// One leg, in hip axes (parallel to body axes, origin at the hip):
@@ -41,6 +42,7 @@ template <class S> void leg_kinematics(const Vec3<S>& q, Vec3<S>& p_H, Mat3<S>& 
 
 /// Why an inverse-kinematics query failed (or `ok`).
 enum class IkStatus { ok, too_short, too_long, phi_out_of_range, gamma_out_of_range };
+/// The status in words, for messages ("ok", "leg length below length_min", ...).
 inline const char* to_string(IkStatus s) {
   switch (s) {
     case IkStatus::ok: return "ok";
@@ -52,9 +54,12 @@ inline const char* to_string(IkStatus s) {
   return "?";
 }
 
+/// What leg_inverse_kinematics returns: the joints and whether they are within reach.
 struct IkResult {
   Vec3<double> q = Vec3<double>::Zero();  ///< (phi, gamma, l), valid even when not reachable
+  /// ok, or which limit the joints break.
   IkStatus status = IkStatus::ok;
+  /// Whether status is ok.
   bool reachable() const { return status == IkStatus::ok; }
 };
 

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The HROM's constants (Pinocchio's split: this holds no workspace): a rigid body
 /// with four massless legs, the compliant ground, the terrain and four EDFs.
 /// `cast<T>()` gives the same model in another scalar type (for AD).
@@ -19,6 +20,8 @@ struct LegLimits {
   double gamma_max = 0.8;     ///< |gamma| limit, frontal swing [rad]
 };
 
+/// The HROM's constants for scalar S (double or an AD scalar); defaults are the Husky
+/// Carbon's (config/husky_carbon.yaml sets every one).
 template <class S> struct ModelTpl {
   S mass = S(4.4);                              ///< body mass [kg]
   Vec3<S> gravity_W = Vec3<S>(S(0), S(0), S(-9.81));  ///< [m/s^2]
@@ -26,9 +29,13 @@ template <class S> struct ModelTpl {
   std::array<Vec3<S>, 4> hip_B = {Vec3<S>(S(0.197), S(-0.045), S(0)), Vec3<S>(S(-0.197), S(-0.045), S(0)),
                                   Vec3<S>(S(0.197), S(0.045), S(0)), Vec3<S>(S(-0.197), S(0.045), S(0))};
   S nominal_leg_length = S(0.47);  ///< hip-to-foot length when standing [m]
+  /// Reach of the legs (`legs.*`).
   LegLimits leg_limits;
+  /// The compliant ground with Stribeck friction (`ground.*`).
   GroundTpl<S> ground;
+  /// The walking surface (`terrain.*`).
   Terrain terrain;
+  /// The four EDFs (`thrusters.*`).
   ThrustersTpl<S> thrusters;
 
   ModelTpl() { set_inertia(Mat3<S>(Vec3<S>(S(0.029), S(0.073), S(0.073)).asDiagonal())); }
@@ -38,9 +45,12 @@ template <class S> struct ModelTpl {
     inertia_B_ = I_B;
     inertia_inv_B_ = I_B.inverse();
   }
+  /// Body inertia I_B about the CoM, body axes [kg m^2].
   const Mat3<S>& inertia_B() const { return inertia_B_; }
+  /// Its inverse I_B^-1 [1/(kg m^2)], stored by set_inertia().
   const Mat3<S>& inertia_inv_B() const { return inertia_inv_B_; }
 
+  /// The same model in scalar type T, e.g. AD<N> for derivatives with respect to the state.
   template <class T> ModelTpl<T> cast() const {
     ModelTpl<T> m;
     m.mass = T(mass);
@@ -59,6 +69,7 @@ template <class S> struct ModelTpl {
   Mat3<S> inertia_B_;
   Mat3<S> inertia_inv_B_;
 };
+/// The model in doubles, as Config holds it.
 using Model = ModelTpl<double>;
 
 }  // namespace hrom

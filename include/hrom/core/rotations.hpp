@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Elementary rotations, Z-Y-X Euler angles and the Euler-rate matrix (docs/model.md §2):
 /// R_WB = Rz(yaw) Ry(pitch) Rx(roll), w_B = E(Phi) Phi_dot with Phi = (yaw, pitch, roll).
 #include <cmath>
@@ -34,7 +35,11 @@ template <class S> Mat3<S> rot_z(const S& a) {
 
 /// Sines and cosines of (yaw, pitch, roll), computed once and shared by R and E.
 template <class S> struct EulerTrig {
+  /// cos and sin of yaw, pitch and roll.
+  ///@{
   S cy, sy, cp, sp, cr, sr;
+  ///@}
+  /// From the Euler angles Phi = (yaw, pitch, roll) [rad].
   explicit EulerTrig(const Vec3<S>& Phi) {
     using std::cos; using std::sin;
     cy = cos(Phi(0)); sy = sin(Phi(0));

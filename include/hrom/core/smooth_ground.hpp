@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// A smooth (C-infinity) version of the compliant ground, for optimizers that need
 /// derivatives across contact (docs/model.md §10: the smoothing is named, never hidden). Each
 /// hard switch of ground.hpp is replaced by a named smooth one:
@@ -15,6 +16,8 @@
 
 namespace hrom {
 
+/// The widths of the smooth ground's switches (the `ocp.smoothing` keys): smaller is
+/// closer to the simulator's ground and harder for the optimizer.
 struct GroundSmoothing {
   double penetration = 5e-4;  ///< w_z [m]
   double force = 0.5;         ///< w_F [N]

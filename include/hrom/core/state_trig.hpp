@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The sines and cosines of a state's 11 angles (yaw, pitch, roll, and phi, gamma of
 /// each leg): as libm calls, a large part of the cost of one dynamics evaluation.
 /// `StateTrig::exact(x)` computes them; `StageTrigCache` serves the RK4 stages and
@@ -12,20 +13,27 @@
 
 namespace hrom {
 
+/// The sines and cosines of a state's 11 angles for scalar S, in the order the fast
+/// path reads them.
 template <class S> struct StateTrigTpl {
+  /// Number of angles: yaw, pitch, roll and (phi, gamma) of four legs.
   static constexpr int n = 11;
   /// s(k), c(k): sine and cosine of angle k. k = 0, 1, 2: yaw, pitch, roll; then phi and
   /// gamma of the legs by diagonal pairs, phi(i) and gamma(i) below, so that a pair's
   /// two legs sit side by side (the fast path loads them as one Eigen::Array2d). Entry
   /// 11 pads the 11 angles to 6 registers of two (sin 0, cos 1).
+  ///@{
   Eigen::Array<S, 12, 1> s, c;
+  ///@}
 
   /// Index of leg i's phi and gamma: pair (FR, HL) at 3, 4 (phi) and 5, 6 (gamma), pair
   /// (HR, FL) at 7, 8 and 9, 10.
+  ///@{
   static constexpr int pair_of(int i) { return (i == FR || i == HL) ? 0 : 1; }
   static constexpr int lane_of(int i) { return (i == FR || i == HR) ? 0 : 1; }
   static constexpr int phi(int i) { return 3 + 4 * pair_of(i) + lane_of(i); }
   static constexpr int gamma(int i) { return 5 + 4 * pair_of(i) + lane_of(i); }
+  ///@}
 
   /// Where angle k sits in the state vector.
   static constexpr std::array<int, n> kIndex = {
@@ -33,7 +41,9 @@ template <class S> struct StateTrigTpl {
       StateLayout::q_L + 3 * FR + 0,   StateLayout::q_L + 3 * HL + 0,   StateLayout::q_L + 3 * FR + 1,
       StateLayout::q_L + 3 * HL + 1,   StateLayout::q_L + 3 * HR + 0,   StateLayout::q_L + 3 * FL + 0,
       StateLayout::q_L + 3 * HR + 1,   StateLayout::q_L + 3 * FL + 1};
+  /// Angle k of state x [rad].
   static const S& angle(const StateVec<S>& x, int k) { return x(kIndex[k]); }
+  /// All 11 by sin and cos of x's angles.
   static StateTrigTpl exact(const StateVec<S>& x) {
     using std::cos; using std::sin;
     StateTrigTpl t;
@@ -47,6 +57,7 @@ template <class S> struct StateTrigTpl {
     return t;
   }
 };
+/// The sines and cosines in doubles.
 using StateTrig = StateTrigTpl<double>;
 
 /// Per-step cache: call new_step() before each RK4 step, then get(x) at each stage.
@@ -64,8 +75,10 @@ class StageTrigCache {
   /// Steps between exact sin/cos evaluations of the first stage.
   static constexpr int kExactEvery = 16;
 
+  /// Start a new RK4 step: the next get() is its first stage.
   void new_step() { have_base_ = false; }
 
+  /// The sines and cosines of stage state x; valid until the next call.
   const StateTrig& get(const State& x) {
     Angles a = Angles::Zero();  // the 12th entry pads the 11 angles to 6 registers
     for (int k = 0; k < StateTrig::n; ++k) a(k) = StateTrig::angle(x, k);

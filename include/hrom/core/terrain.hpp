@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Walking surfaces. A terrain answers two questions about a point (x, y) in the
 /// world: is there surface under it, and at what height. `flat` is an infinite
 /// plane, `beam` a narrow path of width `width` along the world x axis centred on
@@ -12,8 +13,11 @@
 
 namespace hrom {
 
+/// flat: an infinite plane; beam: a path of Terrain::width along x, centred on y = 0;
+/// none: no surface (free flight).
 enum class TerrainType { flat, beam, none };
 
+/// The type's name as `terrain.type` writes it: "flat", "beam", "none".
 inline const char* to_string(TerrainType t) {
   switch (t) {
     case TerrainType::flat: return "flat";
@@ -22,6 +26,7 @@ inline const char* to_string(TerrainType t) {
   }
   return "?";
 }
+/// The type named "flat", "beam" or "none"; throws std::invalid_argument for any other.
 inline TerrainType terrain_type_from_string(const std::string& s) {
   if (s == "flat") return TerrainType::flat;
   if (s == "beam") return TerrainType::beam;
@@ -31,8 +36,11 @@ inline TerrainType terrain_type_from_string(const std::string& s) {
 
 /// Terrain parameters: kind, beam width [m] and surface height [m] in the world.
 struct Terrain {
+  /// What kind of surface.
   TerrainType type = TerrainType::beam;
+  /// Beam width [m] (checked for every type, used by beam).
   double width = 0.10;
+  /// Height of the surface in the world [m].
   double height = 0.0;
 
   /// True when there is walking surface under (x, y). Decided on plain values, so

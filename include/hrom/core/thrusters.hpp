@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Four electric ducted fans (EDFs) on the torso, each pushing along body +z with a
 /// force T_i in [0, max_force] and a reaction torque spin_i * k_tau * T_i about body z.
 /// The wrench they make at the CoM, in body axes, is linear in T:
@@ -11,6 +12,7 @@
 
 namespace hrom {
 
+/// The four EDFs' placement and limits for scalar S (double or an AD scalar).
 template <class S> struct ThrustersTpl {
   /// EDF positions from the CoM in body axes [m], order FR, HR, FL, HL.
   std::array<Vec3<S>, 4> position_B = {Vec3<S>(S(0.2), S(-0.1), S(0)), Vec3<S>(S(-0.2), S(-0.1), S(0)),
@@ -20,6 +22,7 @@ template <class S> struct ThrustersTpl {
   /// Spin direction of each EDF (+1 / -1); diagonal pairs spin alike.
   Vec4<S> spin = Vec4<S>(S(1), S(-1), S(-1), S(1));
 
+  /// The same EDFs in scalar type T.
   template <class T> ThrustersTpl<T> cast() const {
     ThrustersTpl<T> t;
     for (int i = 0; i < 4; ++i) t.position_B[i] = position_B[i].template cast<T>();
@@ -41,6 +44,7 @@ template <class S> struct ThrustersTpl {
     return A;
   }
 };
+/// The EDFs in doubles, as Model holds them.
 using Thrusters = ThrustersTpl<double>;
 
 /// The six-axis wrench (f_B, m_B) at the CoM in body axes from the four EDF forces T [N].

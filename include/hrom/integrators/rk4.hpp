@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Classical fourth-order Runge-Kutta, fixed step, generic over any dynamics.
 #include <Eigen/Core>
 

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Loading the walk's parameters: one YAML tree of named values with units, any key
 /// overridable by `key=value` strings (dotted keys, YAML values), validated into the
 /// typed options each module takes. Errors name the key, the value and what is allowed.
@@ -16,12 +17,19 @@ namespace hrom {
 
 /// Everything a walk needs, as typed values.
 struct Config {
+  /// The robot and its surroundings: `body.*`, `legs.*`, `ground.*`, `terrain.*`, `thrusters.*`.
   Model model;
+  /// The state the walk starts from (`init.*`).
   InitialState init;
+  /// The trot (`gait.*`).
   GaitOptions gait;
+  /// The legs' joint tracking gains (`joints.*`).
   JointTrackingOptions joints;
+  /// The PD thrust controller (`pd.*`).
   PdThrustOptions pd;
+  /// Step, duration and rates of the simulation (`sim.*`).
   SimOptions sim;
+  /// When the walk counts as fallen (`fall.*`).
   FallLimits fall;
   ThrustOcpOptions ocp;  ///< the optimal controllers' problem (`ocp.*`)
   MpcOptions mpc;        ///< the receding horizon (`mpc.*`)
@@ -30,8 +38,10 @@ struct Config {
 /// A configuration error: `key` (dotted) and a message saying what is wrong.
 class ConfigError : public std::runtime_error {
  public:
+  /// An error about `key` (dotted, "" when it concerns no single key) with the full message.
   ConfigError(std::string key, const std::string& message)
       : std::runtime_error(message), key_(std::move(key)) {}
+  /// The dotted key the error is about, e.g. "terrain.width" ("" for none).
   const std::string& key() const { return key_; }
 
  private:
@@ -80,8 +90,12 @@ std::string default_config_path();
 
 /// Every key the config understands, with its unit and meaning, for help and docs.
 struct ConfigKeyInfo {
+  /// Dotted key, unit ("-" for dimensionless, "" for a choice) and one-line meaning.
+  ///@{
   std::string key, unit, description;
+  ///@}
 };
+/// The keys in the order of the config file and docs/config.md (the loader's schema).
 const std::vector<ConfigKeyInfo>& config_keys();
 
 }  // namespace hrom

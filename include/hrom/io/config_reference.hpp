@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The reference of every config key, generated from the schema the loader checks
 /// values against: `hrom-walk --list-keys` prints it, docs/config.md is its Markdown.
 #include <string>

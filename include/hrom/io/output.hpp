@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Safe output for the walk: files that appear whole or not at all, a one-line JSON
 /// summary writer, and locale-independent number formatting for CSV rows.
 #include <cstdint>
@@ -45,7 +46,9 @@ class AtomicFile {
   void commit();
   /// Give up: remove the temporary now (also done by the destructor). No-op after commit().
   void discard() noexcept;
+  /// Whether commit() has succeeded.
   bool committed() const { return committed_; }
+  /// The target path ("-" for stdout).
   const std::string& path() const { return path_; }
   /// The temporary's path ("" for stdout); for tests and messages.
   const std::string& temp_path() const { return temp_path_; }
@@ -74,10 +77,14 @@ class AtomicFile {
 /// std::invalid_argument.
 class JsonLine {
  public:
+  /// Add `key` with a string value (escaped); returns *this for chaining.
   JsonLine& add(const std::string& key, const std::string& value);
   JsonLine& add(const std::string& key, const char* value);  ///< so a literal is not a bool
+  /// Add `key` with a number in shortest round-trip form (null when not finite).
   JsonLine& add(const std::string& key, double value);
+  /// Add `key` with true or false.
   JsonLine& add(const std::string& key, bool value);
+  /// Add `key` with an integer, exactly.
   template <class I, std::enable_if_t<std::is_integral_v<I> && !std::is_same_v<I, bool>, int> = 0>
   JsonLine& add(const std::string& key, I value) {
     if constexpr (std::is_signed_v<I>)
@@ -85,6 +92,7 @@ class JsonLine {
     else
       return add_raw(key, std::to_string(static_cast<unsigned long long>(value)));
   }
+  /// Add `key` with null (a metric that does not apply).
   JsonLine& add_null(const std::string& key);
 
   /// The object, without a trailing newline.
@@ -105,6 +113,7 @@ std::string json_quote(const std::string& s);
 /// numbers give byte-identical files. 0 gives the shortest exact round-trip form.
 class CsvFormatter {
  public:
+  /// Rows with this many significant digits per number (0: shortest round trip).
   explicit CsvFormatter(int significant_digits = 9);
   /// Header line (no newline) from column names; a name with a comma, quote or
   /// newline is quoted per RFC 4180.
@@ -113,6 +122,7 @@ class CsvFormatter {
   void row(std::string& line, const double* values, std::size_t count) const;
   /// Same, returning the row.
   std::string row(const std::vector<double>& values) const;
+  /// The digits per number this formatter writes.
   int significant_digits() const { return digits_; }
 
  private:

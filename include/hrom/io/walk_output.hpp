@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The walk's file formats: the CSV row layout (one header line, SI units and
 /// radians) and the one-line JSON summary. The column list here is the contract the
 /// docs/cli.md documents and the plotting scripts read.
@@ -31,6 +32,7 @@ void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const
 
 /// The solves CSV: t, status, iterations, wall_ms, function_ms, derivative_ms, cost, success.
 const std::vector<std::string>& solves_csv_columns();
+/// One row of solves_csv_columns() per solve, in order.
 void write_solve_rows(std::ostream& os, const CsvFormatter& fmt, const std::vector<SolveRecord>& solves);
 
 }  // namespace hrom

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Automatic-differentiation scalars and the scalar-generic helpers that let one
 /// templated function serve both double and AD: `value(s)` strips derivatives
 /// (for branches, which must not depend on derivative parts) and `seed()` builds
@@ -12,11 +13,14 @@ namespace hrom {
 
 /// Forward-mode AD scalar with N derivative directions (Eigen::Dynamic allowed).
 template <int N> using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, N, 1>>;
+/// AD scalar with a run-time number of derivative directions.
 using ADX = AD<Eigen::Dynamic>;
 
 /// Plain value of a scalar: the identity for arithmetic types...
+///@{
 inline double value(double s) { return s; }
 inline float value(float s) { return s; }
+///@}
 /// ...and the value part (recursively, for nested AD) of an AutoDiffScalar.
 template <class Der>
 inline auto value(const Eigen::AutoDiffScalar<Der>& s) {

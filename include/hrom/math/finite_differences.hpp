@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Central finite differences: the independent oracle every derivative in hrom is
 /// checked against, and the "what fmincon does by default" baseline of the
 /// benchmarks.

@@ -1,11 +1,13 @@
 #pragma once
-/// Options of the closed-loop walk (config keys under `sim.`, `init.`, `fall.`).
+/// \file
+/// Options of the closed-loop walk (the config's `sim`, `init` and `fall` sections).
 #include <array>
 
 #include "hrom/math/types.hpp"
 
 namespace hrom {
 
+/// Step, length and rates of the simulation (the config's `sim` section).
 struct SimOptions {
   double dt = 1e-4;             ///< RK4 step [s]
   double duration = 3.5;        ///< walk length [s]

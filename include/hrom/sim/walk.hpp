@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The closed-loop narrow-path walk: RK4 over the HROM dynamics, the trot gait through
 /// inverse kinematics into joint tracking, a thrust controller at its own rate,
 /// logging, fall detection and metrics.
@@ -15,33 +16,56 @@ namespace hrom {
 
 /// One logged instant of the walk (what a CSV row holds).
 struct WalkSample {
+  /// Simulated time [s].
   double t = 0.0;
+  /// The state x (36) at t.
   State x = State::Zero();
+  /// The gait's joint reference q_L_ref (12) at t: (phi [rad], gamma [rad], l [m]) per leg.
   JointVec<double> q_ref = JointVec<double>::Zero();
   DynamicsData data;  ///< feet (position, velocity), ground forces, contacts, thrust wrench
+  /// The EDF forces [N] applied at t, FR HR FL HL.
   Vec4<double> thrust_N = Vec4<double>::Zero();
 };
 
+/// Why a walk stopped early: none (it did not), the CoM below fall.min_height above the
+/// surface, |roll| or |pitch| past fall.max_roll / fall.max_pitch, a state that is not
+/// finite, or the pitch at the Z-Y-X Euler angles' singularity (+-90 deg).
 enum class FallReason { none, height, roll, pitch, not_finite, euler_singularity };
+/// The reason's name as the summary writes it: "none", "height", "roll", "pitch",
+/// "not_finite", "euler_singularity".
 const char* to_string(FallReason r);
 
+/// What run_walk() measured over the whole walk (the summary line's metrics).
 struct WalkResult {
   double duration_s = 0.0;       ///< simulated time reached [s]
   double distance_m = 0.0;       ///< forward CoM progress along x [m]
+  /// distance_m / duration_s [m/s].
   double avg_speed_mps = 0.0;
   double lateral_drift_m = 0.0;  ///< final |y| of the CoM [m]
+  /// Largest |roll| and |pitch| over the walk [deg].
+  ///@{
   double max_abs_roll_deg = 0.0, max_abs_pitch_deg = 0.0;
+  ///@}
   double rms_attitude_error_deg = 0.0;  ///< rotation angle from the level reference, RMS over control periods
+  /// Largest EDF force commanded [N].
   double thrust_max_N = 0.0;
+  /// Smallest EDF force commanded [N].
   double thrust_min_N = 0.0;
   double thrust_saturated_fraction = 0.0;  ///< share of control periods whose wish was clipped
   int feet_off_path = 0;  ///< stance phases in which a foot had no surface under it
+  /// Whether the walk stopped at a fall (fall_reason says why).
   bool fell = false;
+  /// Time of the fall [s] (0 when it did not fall).
   double fall_time_s = 0.0;
+  /// Why it fell, FallReason::none when it did not.
   FallReason fall_reason = FallReason::none;
+  /// The fall in words, with the numbers (empty when it did not fall).
   std::string fall_message;
+  /// Wall-clock time of run_walk() [s].
   double wall_time_s = 0.0;
+  /// Simulated over wall-clock time: above 1 is faster than real time.
   double realtime_factor = 0.0;
+  /// RK4 steps taken.
   long steps = 0;
 };
 

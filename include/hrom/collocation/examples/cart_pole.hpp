@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Kelly (2017)'s cart-pole, a standard test problem for trajectory optimization: the
 /// benchmark and the tests state it once, here.
 #include <Eigen/Core>
@@ -8,7 +9,11 @@ namespace hrom::collocation::examples {
 
 /// x = (cart position [m], pole angle [rad], their rates), u = cart force [N].
 struct CartPole {
+  /// Cart mass m1 [kg], pole mass m2 [kg], pole length l [m], gravity g [m/s^2].
+  ///@{
   double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;  ///< cart [kg], pole [kg], pole length [m], [m/s^2]
+  ///@}
+  /// xdot = f(x, u) for scalar S (time-invariant: t is not used).
   template <class S>
   void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
                   Eigen::Matrix<S, 4, 1>& xdot) const {
