@@ -18,8 +18,15 @@ set_tests_properties(install_consumer PROPERTIES FIXTURES_SETUP hrom_installed)
 # install_examples: examples/ built against that prefix with find_package(hrom), as a user
 # builds them, and each program run: the walk's distance, the AD Jacobian against finite
 # differences, the swing-up's status and final angle. Compiling the three programs costs
-# about 40 s CPU at -O2 (custom_ocp's AD instantiations are half of it).
+# about 40 s CPU at -O3 (custom_ocp's AD instantiations are half of it); under the
+# sanitizers they build at -O0, which halves that build's 120 s CPU at -O1, and still run
+# in about a second each.
 string(TOUPPER "${CMAKE_BUILD_TYPE}" _hrom_build_type)
+if(HROM_SANITIZE)
+  set(_hrom_example_flags "-O0 -g1 -DNDEBUG")
+else()
+  set(_hrom_example_flags "${CMAKE_CXX_FLAGS_${_hrom_build_type}}")
+endif()
 add_test(NAME install_examples
   COMMAND ${CMAKE_COMMAND}
     -DPREFIX=${CMAKE_CURRENT_BINARY_DIR}/install_consumer/prefix
@@ -28,7 +35,7 @@ add_test(NAME install_examples
     -DCONFIG=$<CONFIG>
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
     "-DCONSUMER_FLAGS=$<$<BOOL:${HROM_SANITIZE}>:-fsanitize=address,undefined>"
-    "-DCONFIG_FLAGS=${CMAKE_CXX_FLAGS_${_hrom_build_type}}"
+    "-DCONFIG_FLAGS=${_hrom_example_flags}"
     -P ${CMAKE_CURRENT_SOURCE_DIR}/build_examples.cmake)
 set_tests_properties(install_examples PROPERTIES TIMEOUT 900 LABELS "install" FIXTURES_REQUIRED hrom_installed)
 
