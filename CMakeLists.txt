@@ -56,7 +56,7 @@ if(HROM_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# ==== install and export (issue 6) ==========================================
+# ==== install and export ====================================================
 # `cmake --install build --prefix P` puts:
 #   P/include/hrom/...                      the headers
 #   P/lib/libhrom.a                         the library, exported as hrom::hrom
@@ -65,7 +65,7 @@ endif()
 #   P/lib/cmake/hrom/hromConfig.cmake       find_package(hrom) support, with
 #   P/lib/cmake/hrom/hromConfigVersion.cmake  (SameMajorVersion) and hromTargets.cmake
 # A separate project then does find_package(hrom) and links hrom::hrom (see
-# the README and tests/install/).
+# docs/development.md, "Installing and linking", and tests/install/).
 include(CMakePackageConfigHelpers)
 set(HROM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/hrom" CACHE STRING
     "Where hromConfig.cmake is installed, relative to the prefix")

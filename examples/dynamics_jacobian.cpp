@@ -3,7 +3,7 @@
 /// finite differences as an independent check.
 ///
 /// x (36) = [p_W, (yaw, pitch, roll), q_L, v_W, w_B, q_L_dot]   (core/state.hpp)
-/// u (52) = [u_L (12 joint accelerations), T (4 EDF forces [N])]
+/// u (16) = [u_L (12 joint accelerations), T (4 EDF forces [N])]
 #include <cmath>
 #include <cstdio>
 #include <algorithm>

@@ -15,7 +15,8 @@ function(hrom_add_test name)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE hrom::hrom Catch2::Catch2 hrom_warnings)
   # --warn NoTests: a CTest entry whose name matches no test case fails instead of
-  # passing empty (CTest splits names at ';', which once hid two test cases).
+  # passing empty, so a test case whose name CTest mangles (it splits names at ';')
+  # shows as a failure rather than silently running nothing.
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 

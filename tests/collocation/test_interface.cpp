@@ -184,7 +184,7 @@ TEST_CASE("run-time sizes (Eigen::Dynamic) solve the block move", "[collocation]
 }
 
 namespace {
-// The README's collocation example, verbatim in substance.
+// The pendulum example of docs/collocation.md ("API"), verbatim in substance.
 struct Pendulum {
   template <class S>
   void operator()(const Eigen::Matrix<S, 2, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,

@@ -127,8 +127,8 @@ TEST_CASE("mpc: a solve every 20 ms, warm started, converged, on the beam, withi
   CHECK(r.num("plan_tracking_error_deg") < 1.0);
 }
 
-// The issue's targets against PD on the same walk: RMS attitude error at most 0.7 of
-// PD's and no higher peak EDF force.
+// Against PD on the same walk: each optimal controller's RMS attitude error is at most
+// 0.7 of PD's, and its peak EDF force is no higher than PD's.
 namespace {
 void check_against_pd(const char* controller) {
   const Run& pd = walk("pd");

@@ -1,4 +1,4 @@
-# Bad input, numerical faults, determinism and threads (issue 7). The bad-input and
+# Bad input, numerical faults, determinism and threads. The bad-input and
 # fault tests run the real hrom-walk; temp files go to this folder, named by PID.
 hrom_add_test(test_robustness test_bad_input.cpp test_faults.cpp test_threads.cpp)
 add_dependencies(test_robustness hrom-walk)

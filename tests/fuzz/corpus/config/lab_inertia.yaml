@@ -1,12 +1,12 @@
 # hrom: the default walk with the lab file's body inertia (an alternative; needs dt = 1e-5 s).
 # Units are SI and radians throughout. Every number says where it came from:
-#   [paper]  narrow_path_walking.tex          [notes]  ../shared/paper/NOTES.md
+#   [paper]  the HROM paper (docs/model.md)  [notes]  derived from paper and lab: docs/model.md §13
 #   [lab]    the lab's public HROM code (2020) [est]    our estimate, reason given
 # Any key can be overridden on the command line: hrom-walk --set ground.stiffness=6000
 
 body:
   mass: 4.4                       # kg [lab]; the lab also names 2.23 kg as a real-robot estimate
-  inertia: [0.0031, 0.0047, 0.0035]  # kg m^2 [lab] (NOTES: 10-20x smaller than a box of this size)
+  inertia: [0.0031, 0.0047, 0.0035]  # kg m^2 [lab] (docs/model.md §13: 10-20x smaller than a box of this size)
                                   # [notes] a 0.4 x 0.2 x 0.2 m box of 4.4 kg (see husky_carbon_lab_inertia.yaml)
   gravity: 9.81                   # m/s^2, along world -z
 

@@ -1,6 +1,6 @@
 # hrom: Husky Carbon on a narrow beam, the default walk.
 # Units are SI and radians throughout. Every number says where it came from:
-#   [paper]  narrow_path_walking.tex          [notes]  ../shared/paper/NOTES.md
+#   [paper]  the HROM paper (docs/model.md)  [notes]  derived from paper and lab: docs/model.md §13
 #   [lab]    the lab's public HROM code (2020) [est]    our estimate, reason given
 # Any key can be overridden on the command line: hrom-walk --set ground.stiffness=6000
 
