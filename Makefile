@@ -39,7 +39,8 @@ bench: build
 	$(BUILD)/apps/hrom-bench-collocation
 	$(BUILD)/apps/hrom-bench-mpc
 
-# The two commands above on a fresh Debian 12 minbase root (debootstrap; root; ~30 min).
+# The two commands above on a fresh Debian 12 minbase root (debootstrap; root; 30-40 min;
+# docs/development.md, "Checking a fresh machine").
 check-fresh:
 	scripts/check-fresh
 
