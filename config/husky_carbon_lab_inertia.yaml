@@ -95,14 +95,20 @@ ocp:
   force_budget: 3.9               # N, most optimal/mpc ask of one EDF, plan and feedback (at most max_force);
                                   #   the PD walk's peak is 3.96 N: the comparison is at equal peak thrust [measured]
   intervals: 175                  # offline plan: collocation intervals over the walk (20 ms) [est]
-  tf_min_ratio: 1.0               # shortest walk the plan may pick, x sim.duration (1 and 1: t_f fixed;
-  tf_max_ratio: 1.0               #   free t_f did not converge on the default walk, see docs/controllers.md)
+  objective: tracking             # tracking (t_f = sim.duration), time_weighted or min_time (t_f free)
+  time_weight: 10.0               # 1/s, time_weighted: price on t_f [measured: docs/controllers.md]
+  min_time_tracking_weight: 0.01  # 1/s, min_time: weight of the tracking cost beside t_f [est]
+  max_roll: 0.08726646259971647   # rad (5 deg), min_time: |roll| bound at every knot
+  max_pitch: 0.08726646259971647  # rad (5 deg), min_time: |pitch| bound at every knot
+  tf_min_ratio: 0.9               # time_weighted, min_time: shortest walk the plan may pick, x sim.duration
+  tf_max_ratio: 1.1               # time_weighted, min_time: longest walk, x sim.duration [measured: docs/controllers.md]
   smoothing:                      # the optimizer's smooth ground (the simulator keeps its own) [est]
     penetration: 5.0e-4           # m, softplus width of the penetration
     force: 0.5                    # N, softplus width of max(0, normal force)
     edge: 2.0e-3                  # m, sigmoid width of the beam's edge
     friction: 0.05                # m/s, eps of the friction's tanh(v/eps)
-  hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
+  hessian: auto                   # exact | gauss_newton | limited_memory | auto (exact for a free t_f,
+                                  #   gauss_newton for a fixed one) [measured: see docs/controllers.md]
   max_iterations: 300
   tolerance: 1.0e-6               # Ipopt tol
   threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see docs/controllers.md]

@@ -114,14 +114,58 @@ void solve_time_stats(const std::vector<SolveRecord>& solves, double& median, do
 
 // ---- offline ----
 
+namespace {
+/// The EDF bound the tracker allocates within: min_time plans use each EDF's whole range.
+double tracking_budget(const Config& cfg, const ThrustOcpOptions& o) {
+  return o.objective == OcpObjective::min_time ? cfg.model.thrusters.max_force : o.force_budget;
+}
+}  // namespace
+
 OptimalThrust::OptimalThrust(const Config& cfg, const ThrustOcpOptions& options)
-    : ocp_(ThrustOcp::whole_walk(cfg, options)), tracker_(cfg.model, cfg.pd, options.force_budget) {
+    : options_(options),
+      ocp_(ThrustOcp::whole_walk(cfg, options)),
+      tracker_(cfg.model, cfg.pd, tracking_budget(cfg, options)) {
   plan_ = ocp_->solve(pd_rollout_guess(cfg, *ocp_));
   solves_.push_back(record_of(plan_, 0.0));
   if (!plan_.success())
     throw std::runtime_error("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
                              " after " + std::to_string(plan_.iterations()) + " iterations");
   walk_cfg_ = stretch_walk(cfg, plan_.final_time);
+}
+
+std::string active_constraints(const ThrustOcp& ocp, const collocation::Solution& plan) {
+  const ThrustProblem& p = ocp.problem();
+  const Eigen::MatrixXd forces = ocp.edf_forces(plan.controls);
+  // Within these of a bound counts as on it (Ipopt relaxes bounds by about 1e-8).
+  constexpr double kForceTol = 1e-3, kAngleTol = 1e-5, kTimeTol = 1e-4;  // [N], [rad], [s]
+  long f_lo = 0, f_hi = 0, roll = 0, pitch = 0;
+  for (Eigen::Index j = 0; j < forces.cols(); ++j) {
+    bool lo = false, hi = false;
+    for (int i = 0; i < 4; ++i) {
+      lo = lo || forces(i, j) <= p.path_bounds.lower(i) + kForceTol;
+      hi = hi || forces(i, j) >= p.path_bounds.upper(i) - kForceTol;
+    }
+    f_lo += lo;
+    f_hi += hi;
+    const double pitch_j = plan.states(4, j), roll_j = plan.states(5, j);
+    if (std::isfinite(p.state.upper(4)) && std::abs(pitch_j) >= p.state.upper(4) - kAngleTol) ++pitch;
+    if (std::isfinite(p.state.upper(5)) && std::abs(roll_j) >= p.state.upper(5) - kAngleTol) ++roll;
+  }
+  std::string out;
+  auto add = [&](const char* name, long knots) {
+    if (knots == 0) return;
+    if (!out.empty()) out += ',';
+    out += std::string(name) + ':' + std::to_string(knots);
+  };
+  add("edf_force_min", f_lo);
+  add("edf_force_max", f_hi);
+  add("roll", roll);
+  add("pitch", pitch);
+  if (p.tf_lower < p.tf_upper) {
+    if (plan.final_time <= p.tf_lower + kTimeTol) out += out.empty() ? "t_f_min" : ",t_f_min";
+    if (plan.final_time >= p.tf_upper - kTimeTol) out += out.empty() ? "t_f_max" : ",t_f_max";
+  }
+  return out.empty() ? "none" : out;
 }
 
 ThrustCommand OptimalThrust::compute(const State& x, double t) {
@@ -132,8 +176,11 @@ ThrustCommand OptimalThrust::compute(const State& x, double t) {
 OptimizerReport OptimalThrust::report() const {
   OptimizerReport r;
   r.ipopt_status = plan_.status();
-  r.ipopt_iterations = plan_.iterations();
+  for (const SolveRecord& s : solves_) r.ipopt_iterations += s.iterations;
   r.t_f = plan_.final_time;
+  r.objective = to_string(options_.objective);
+  r.plan_distance_m = plan_.states(0, plan_.states.cols() - 1) - plan_.states(0, 0);
+  r.active_constraints = active_constraints(*ocp_, plan_);
   solve_time_stats(solves_, r.solve_ms_median, r.solve_ms_p95, r.solve_ms_max);
   r.solve_count = static_cast<long>(solves_.size());
   r.plan_tracking_error_deg = max_dev_ * kRadToDeg;
@@ -249,6 +296,7 @@ ThrustCommand MpcThrust::compute(const State& x, double t) {
 
 OptimizerReport MpcThrust::report() const {
   OptimizerReport r;
+  r.objective = to_string(OcpObjective::tracking);
   std::map<std::string, int> count;
   for (const SolveRecord& s : solves_) {
     ++count[s.status];

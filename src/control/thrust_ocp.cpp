@@ -36,10 +36,11 @@ Eigen::Matrix<double, 13, 1> ocp_state(const State& x, double sigma) {
 
 ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int intervals, double tf_lo,
                      double tf_hi, bool free_time_scale)
-    : cfg_(cfg), A_inv_(wrench_to_forces(cfg.model.thrusters)) {
+    : cfg_(cfg), gait_duration_(cfg.sim.duration), A_inv_(wrench_to_forces(cfg.model.thrusters)) {
   if (intervals < 1) throw std::invalid_argument("ThrustOcp: need at least one interval");
   const TrotGait gait = make_gait(cfg);
-  // The table covers the walk and a horizon past its end (the legs then stand still).
+  // The table covers the walk; horizons past its end see the gait go on (it repeats its
+  // last cycle), so the model has no jump where the walk ends.
   table_ = std::make_unique<JointTrajectoryTable>(gait, cfg.sim.duration);
 
   ThrustOcpModel f;
@@ -60,9 +61,22 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   base.set_state_bounds(lo, hi);
   base.set_final_time_bounds(tf_lo, tf_hi);
 
-  const ThrustRunningCost running =
-      ThrustRunningCost::from_weights(options.Q_attitude, options.Q_rate, options.R_wrench);
-  ThrustSpeedCost speed{options.speed_weight, cfg.gait.velocity, 0.0};
+  const bool min_time = options.objective == OcpObjective::min_time;
+  if (min_time) {
+    // |pitch| and |roll| bounded at every knot (Phi = (yaw, pitch, roll)).
+    lo(4) = -options.max_pitch;
+    hi(4) = options.max_pitch;
+    lo(5) = -options.max_roll;
+    hi(5) = options.max_roll;
+    base.set_state_bounds(lo, hi);
+  }
+  const double w_track = min_time ? options.min_time_tracking_weight : 1.0;
+  if (!(w_track > 0.0)) throw std::invalid_argument("ThrustOcp: the tracking weight must be > 0");
+  const ThrustRunningCost running = ThrustRunningCost::from_weights(
+      w_track * options.Q_attitude, w_track * options.Q_rate, w_track * options.R_wrench);
+  ThrustSpeedCost speed{w_track * options.speed_weight, cfg.gait.velocity, 0.0, 0.0};
+  if (options.objective == OcpObjective::time_weighted) speed.time_weight = options.time_weight;
+  if (min_time) speed = ThrustSpeedCost{0.0, cfg.gait.velocity, 0.0, 1.0};
   EdfForces edf{A_inv_};
   // L depends on the attitude, the body rates and the wrench only.
   const std::vector<int> cost_inputs = {3, 4, 5, 9, 10, 11, 13, 14, 15, 16};
@@ -70,7 +84,10 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
                      .with_terminal_cost(speed)
                      .with_path_constraint(edf, 4, {13, 14, 15, 16});  // the wrench only
   const double margin = std::min(options.force_margin, 0.25 * cfg.model.thrusters.max_force);
-  const double upper = std::min(cfg.model.thrusters.max_force, options.force_budget) - margin;
+  // min_time may use each EDF's whole range; the other objectives keep the thrust budget.
+  const double upper =
+      (min_time ? cfg.model.thrusters.max_force : std::min(cfg.model.thrusters.max_force, options.force_budget)) -
+      margin;
   problem.path_bounds = {Eigen::VectorXd::Constant(4, margin), Eigen::VectorXd::Constant(4, upper)};
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(free_time_scale ? 1 : 0);
   ThrustProblem full = problem.with_boundary_constraint(GaitTimeBoundary{T}, zero, zero);
@@ -83,8 +100,9 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
 
 std::unique_ptr<ThrustOcp> ThrustOcp::whole_walk(const Config& cfg, const ThrustOcpOptions& options) {
   const double T = cfg.sim.duration;
-  std::unique_ptr<ThrustOcp> ocp(
-      new ThrustOcp(cfg, options, options.intervals, options.tf_min_ratio * T, options.tf_max_ratio * T, true));
+  const bool fixed = options.objective == OcpObjective::tracking;
+  const double lo = fixed ? T : options.tf_min_ratio * T, hi = fixed ? T : options.tf_max_ratio * T;
+  std::unique_ptr<ThrustOcp> ocp(new ThrustOcp(cfg, options, options.intervals, lo, hi, true));
   ocp->set_start_state(0.0, ocp_state(initial_state(cfg)));
   return ocp;
 }
@@ -110,8 +128,27 @@ void ThrustOcp::set_start_state(double t0, const Eigen::Matrix<double, 13, 1>& x
   });
 }
 
+void ThrustOcp::set_final_time_range(double tf_lo, double tf_hi) {
+  if (!(tf_lo > 0.0) || !(tf_lo <= tf_hi))
+    throw std::invalid_argument("ThrustOcp: t_f range must satisfy 0 < lo <= hi");
+  const double T = gait_duration_;
+  transcription_->modify([&](ThrustProblem& p) {
+    if (p.state.lower(12) == p.state.upper(12) && p.num_boundary == 0)
+      throw std::invalid_argument("ThrustOcp: the receding horizon's t_f is fixed");
+    p.set_final_time_bounds(tf_lo, tf_hi);
+    for (collocation::Bounds* b : {&p.state, &p.initial_state, &p.final_state}) {
+      b->lower(12) = T / tf_hi;
+      b->upper(12) = T / tf_lo;
+    }
+  });
+}
+
 void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double tolerance,
                           const std::map<std::string, collocation::IpoptOption>& extra) {
+  if (hessian == OcpHessian::automatic) {
+    const ThrustProblem& p = problem();
+    hessian = p.tf_lower < p.tf_upper ? OcpHessian::exact : OcpHessian::gauss_newton;
+  }
   solve_options_ = collocation::SolveOptions{};
   solve_options_.hessian =
       hessian == OcpHessian::limited_memory ? collocation::HessianMode::limited_memory : collocation::HessianMode::exact;
@@ -125,6 +162,13 @@ void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double toleran
 
 collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
   transcription_->set_guess(guess);
+  collocation::SolveOptions o = solve_options_;
+  o.warm_start = {};
+  return collocation::solve(*transcription_, o);
+}
+
+collocation::Solution ThrustOcp::solve_from(const Eigen::VectorXd& y) {
+  transcription_->set_start(y);
   collocation::SolveOptions o = solve_options_;
   o.warm_start = {};
   return collocation::solve(*transcription_, o);

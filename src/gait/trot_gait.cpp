@@ -1,6 +1,7 @@
 #include "hrom/gait/trot_gait.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -52,7 +53,9 @@ TrotGait::TrotGait(const GaitOptions& o, const Model& model, const std::array<Ve
       segs.push_back(s);
       t = first_lift;
     }
-    while (t < horizon + T_c) {
+    // Two cycles past the horizon: the last cycle then lies after every first touch-down,
+    // where the gait repeats itself, and foot() continues it periodically from there.
+    while (t < horizon + 2.0 * T_c) {
       // Swing: from g to the touch-down point that centres the next stance under the hip.
       const double t_td = t + T_sw;
       const Vec3<double> g_td(v * t_td + hip_B_[leg](0) + 0.5 * v * T_st,
@@ -82,6 +85,8 @@ TrotGait::TrotGait(const GaitOptions& o, const Model& model, const std::array<Ve
       t += T_c;
     }
   }
+  periodic_end_ = segments_[0].back().t_end;
+  for (int leg = 1; leg < 4; ++leg) periodic_end_ = std::min(periodic_end_, segments_[leg].back().t_end);
 }
 
 double TrotGait::first_touchdown(int leg) const {
@@ -90,18 +95,20 @@ double TrotGait::first_touchdown(int leg) const {
   return 0.0;
 }
 
+double TrotGait::periodic_time(double t) const {
+  if (t < periodic_end_) return t;
+  const double T_c = cycle_time();
+  return t - T_c * (std::floor((t - periodic_end_) / T_c) + 1.0);
+}
+
 FootReference TrotGait::foot(int leg, double t) const {
   const std::vector<GaitSegment>& segs = segments_[leg];
+  t = periodic_time(t);
   // Segments are contiguous and sorted: find the one holding t.
   auto it = std::upper_bound(segs.begin(), segs.end(), t,
                              [](double tt, const GaitSegment& s) { return tt < s.t_end; });
   FootReference r;
-  if (it == segs.end()) {
-    const GaitSegment& last = segs.back();
-    r.p_B = last.curve.evaluate(1.0).p;
-    r.stance = last.stance;
-    return r;
-  }
+  if (it == segs.end()) it = std::prev(segs.end());  // t rounded onto the end
   const double T = it->t_end - it->t_begin;
   const double s = std::clamp((t - it->t_begin) / T, 0.0, 1.0);
   const CurvePoint c = it->curve.evaluate(s);

@@ -43,6 +43,7 @@ KeySpec count_key(std::string key, std::string desc, double hi, Field field) {
 OcpHessian hessian_from_string(const std::string& s) {
   if (s == "exact") return OcpHessian::exact;
   if (s == "gauss_newton") return OcpHessian::gauss_newton;
+  if (s == "auto") return OcpHessian::automatic;
   return OcpHessian::limited_memory;
 }
 
@@ -50,12 +51,31 @@ template <class Field>
 KeySpec hessian_key(std::string key, Field field) {
   KeySpec s{std::move(key), "",
             "Hessian of the Lagrangian Ipopt gets: exact (second-order AD through the dynamics), gauss_newton "
-            "(the cost's curvature only), limited_memory (Ipopt's L-BFGS)",
-            Kind::choice, Range{}, {"exact", "gauss_newton", "limited_memory"}, {}, {}};
+            "(the cost's curvature only), limited_memory (Ipopt's L-BFGS), auto (exact when t_f is free, "
+            "gauss_newton when it is fixed)",
+            Kind::choice, Range{}, {"exact", "gauss_newton", "limited_memory", "auto"}, {}, {}};
   s.set = [field](Config& c, const Value& v) { field(c) = hessian_from_string(v.text); };
   s.get = [field](const Config& c) { return Value{{}, to_string(field(c))}; };
   return s;
 }
+
+KeySpec objective_key() {
+  KeySpec s{"ocp.objective", "",
+            "what the offline plan optimizes: tracking (the paper's cost, t_f = sim.duration), time_weighted (the "
+            "paper's cost + ocp.time_weight t_f, t_f free), min_time (t_f + ocp.min_time_tracking_weight x the "
+            "paper's cost, t_f free, EDF forces within 0..max_force, |roll|, |pitch| bounded)",
+            Kind::choice, Range{}, {"tracking", "time_weighted", "min_time"}, {}, {}};
+  s.set = [](Config& c, const Value& v) {
+    c.ocp.objective = v.text == "min_time"        ? OcpObjective::min_time
+                      : v.text == "time_weighted" ? OcpObjective::time_weighted
+                                                  : OcpObjective::tracking;
+  };
+  s.get = [](const Config& c) { return Value{{}, to_string(c.ocp.objective)}; };
+  return s;
+}
+
+constexpr double kHalfPi = 1.5707963267948966;
+Range below_right_angle() { return Range{0.0, kHalfPi, true, true, "pi/2"}; }  // (0, pi/2)
 
 }  // namespace
 
@@ -80,9 +100,21 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            positive(), [](auto& c) -> auto& { return c.ocp.force_budget; }));
   out.push_back(count_key("ocp.intervals", "collocation intervals of the offline plan over the whole walk", 5000,
                           [](auto& c) -> auto& { return c.ocp.intervals; }));
-  out.push_back(scalar_key("ocp.tf_min_ratio", "-", "shortest walk the plan may pick, as a multiple of sim.duration",
+  out.push_back(objective_key());
+  out.push_back(scalar_key("ocp.time_weight", "1/s", "time_weighted: price on the walk's duration, per second",
+                           non_negative(), [](auto& c) -> auto& { return c.ocp.time_weight; }));
+  out.push_back(scalar_key("ocp.min_time_tracking_weight", "1/s",
+                           "min_time: weight of the paper's (tracking) cost beside t_f", positive(),
+                           [](auto& c) -> auto& { return c.ocp.min_time_tracking_weight; }));
+  out.push_back(scalar_key("ocp.max_roll", "rad", "min_time: |roll| bound at every knot of the plan",
+                           below_right_angle(), [](auto& c) -> auto& { return c.ocp.max_roll; }));
+  out.push_back(scalar_key("ocp.max_pitch", "rad", "min_time: |pitch| bound at every knot of the plan",
+                           below_right_angle(), [](auto& c) -> auto& { return c.ocp.max_pitch; }));
+  out.push_back(scalar_key("ocp.tf_min_ratio", "-",
+                           "time_weighted, min_time: shortest walk the plan may pick, as a multiple of sim.duration",
                            positive(), [](auto& c) -> auto& { return c.ocp.tf_min_ratio; }));
-  out.push_back(scalar_key("ocp.tf_max_ratio", "-", "longest walk the plan may pick, as a multiple of sim.duration",
+  out.push_back(scalar_key("ocp.tf_max_ratio", "-",
+                           "time_weighted, min_time: longest walk the plan may pick, as a multiple of sim.duration",
                            positive(), [](auto& c) -> auto& { return c.ocp.tf_max_ratio; }));
   out.push_back(scalar_key("ocp.smoothing.penetration", "m", "optimizer's ground: softplus width of the penetration",
                            positive(), [](auto& c) -> auto& { return c.ocp.smoothing.penetration; }));

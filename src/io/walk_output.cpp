@@ -70,10 +70,18 @@ JsonLine walk_summary(const WalkResult& r, const std::string& controller, const 
         .add("solve_ms_max", opt->solve_ms_max)
         .add("fallback_count", opt->fallback_count)
         .add("plan_tracking_error_deg", opt->plan_tracking_error_deg)
-        .add("plan_tracking_rms_deg", opt->plan_tracking_rms_deg);
+        .add("plan_tracking_rms_deg", opt->plan_tracking_rms_deg)
+        .add("objective", opt->objective);
+    // The whole-walk plan's own figures; the receding horizon has no single plan.
+    if (opt->active_constraints.empty()) {
+      j.add_null("plan_distance_m").add_null("active_constraints");
+    } else {
+      j.add("plan_distance_m", opt->plan_distance_m).add("active_constraints", opt->active_constraints);
+    }
   } else {
     for (const char* k : {"ipopt_status", "ipopt_iterations", "t_f", "solve_count", "solve_ms_median", "solve_ms_p95",
-                          "solve_ms_max", "fallback_count", "plan_tracking_error_deg", "plan_tracking_rms_deg"})
+                          "solve_ms_max", "fallback_count", "plan_tracking_error_deg", "plan_tracking_rms_deg",
+                          "objective", "plan_distance_m", "active_constraints"})
       j.add_null(k);
   }
   return j;

@@ -208,3 +208,74 @@ TEST_CASE("stretch_walk runs the same gait sigma times as fast", "[control][stre
     }
   }
 }
+
+namespace {
+/// A short walk (three gait cycles, 20 ms intervals) for the free-t_f solves.
+Config short_walk(OcpObjective objective, double time_weight) {
+  Config cfg = load_config(default_config_path());
+  cfg.sim.duration = 2.25;
+  cfg.ocp.intervals = 112;
+  cfg.ocp.objective = objective;
+  cfg.ocp.time_weight = time_weight;
+  return cfg;
+}
+}  // namespace
+
+TEST_CASE("free t_f on the HROM: the optimal cost is stationary in t_f, as re-solves at t_f +- delta show",
+          "[control][ocp][free_time]") {
+  // At an interior optimum t_f* of J_track(t_f) + w_t t_f, the envelope theorem says
+  // dJ_track*/dt_f = -w_t: re-solving with t_f fixed on either side measures it.
+  const double w_t = 10.0;
+  const Config cfg = short_walk(OcpObjective::time_weighted, w_t);
+  const OptimalThrust opt(cfg, cfg.ocp);
+  const collocation::Solution& plan = opt.plan();
+  REQUIRE(plan.status() == "Solve_Succeeded");
+  const double t_star = plan.final_time, T = cfg.sim.duration;
+  INFO("t_f* = " << t_star << " s");
+  REQUIRE(t_star > 1.01 * cfg.ocp.tf_min_ratio * T);
+  REQUIRE(t_star < 0.99 * cfg.ocp.tf_max_ratio * T);
+  // The EDF bounds may bind at some knots; t_f's do not: the price on time sets it.
+  const std::string active = active_constraints(*ThrustOcp::whole_walk(cfg, cfg.ocp), plan);
+  INFO("active: " << active);
+  CHECK(active.find("t_f_") == std::string::npos);
+
+  auto ocp = ThrustOcp::whole_walk(cfg, cfg.ocp);
+  ocp->configure(OcpHessian::exact, 200, 1e-9);
+  const double delta = 0.01 * t_star;
+  double J[2];
+  for (int k = 0; k < 2; ++k) {
+    const double t = t_star + (k == 0 ? -delta : delta);
+    ocp->set_final_time_range(t, t);
+    const collocation::Solution s = ocp->solve_from(plan.nlp.x);
+    REQUIRE(s.status() == "Solve_Succeeded");
+    J[k] = s.cost;
+    CHECK(s.cost >= plan.cost - 1e-6 * std::abs(plan.cost));  // the free optimum is the lower one
+  }
+  const double dJ_total = (J[1] - J[0]) / (2.0 * delta);  // of J_track + w_t t_f: 0 at t_f*
+  const double dJ_track = dJ_total - w_t;
+  INFO("dJ/dt_f = " << dJ_total << ", dJ_track/dt_f = " << dJ_track << " (expected -" << w_t << ")");
+  CHECK(std::abs(dJ_track + w_t) < 0.05 * w_t);
+}
+
+TEST_CASE("free t_f from the fixed-t_f optimum moves the way the price on time says", "[control][ocp][free_time]") {
+  // The tracking cost falls as the walk slows (slower steps disturb the body less): with
+  // no price on time t_f grows; with a price far above that slope it shrinks.
+  const double T = 2.25;
+  for (double w_t : {0.0, 200.0}) {
+    const Config cfg = short_walk(OcpObjective::time_weighted, w_t);
+    auto ocp = ThrustOcp::whole_walk(cfg, cfg.ocp);
+    ocp->set_final_time_range(T, T);
+    ocp->configure(OcpHessian::exact, 200, 1e-8);
+    const Config tracking = short_walk(OcpObjective::tracking, 0.0);
+    const OptimalThrust fixed_start(tracking, tracking.ocp);
+    const collocation::Solution fixed = ocp->solve_from(fixed_start.plan().nlp.x);
+    REQUIRE(fixed.success());
+    ocp->set_final_time_range(cfg.ocp.tf_min_ratio * T, cfg.ocp.tf_max_ratio * T);
+    const collocation::Solution free = ocp->solve_from(fixed.nlp.x);
+    INFO("w_t = " << w_t << ": t_f " << T << " -> " << free.final_time << " s, " << free.status());
+    REQUIRE(free.success());
+    if (w_t == 0.0) CHECK(free.final_time > 1.01 * T);
+    if (w_t > 0.0) CHECK(free.final_time < 0.99 * T);
+    CHECK(free.cost <= fixed.cost + 1e-9);
+  }
+}

@@ -97,3 +97,92 @@ TEST_CASE("thrust OCP model agrees with the full HROM dynamics when the legs fol
     CHECK((xbd.segment<3>(3) - euler(xd)).norm() < 1e-12);
   }
 }
+
+namespace {
+/// x_dot of the optimizer's model at gait time s for the body on its reference there
+/// (level, at the initial height, x advanced at the gait's velocity), with a hover wrench.
+Eigen::Matrix<double, 13, 1> reference_xdot(const ThrustOcpModel& f, const Config& cfg, double s) {
+  Eigen::Matrix<double, 13, 1> x = Eigen::Matrix<double, 13, 1>::Zero(), xd;
+  x.segment<3>(0) = cfg.init.position_W + Vec3<double>(cfg.gait.velocity * s, 0.0, 0.0);
+  x(6) = cfg.gait.velocity;
+  x(12) = 1.0;
+  const Eigen::Matrix<double, 4, 1> u(2.0, 0.0, 0.0, 0.0);
+  f(x, u, s, xd);
+  return xd;
+}
+}  // namespace
+
+TEST_CASE("thrust OCP model: x_dot has no jump at the gait's end or at any phase change", "[control][gait]") {
+  // The legs' table ends with the walk (3.5 s); horizons past it see the gait go on.
+  // Every jump of x_dot across a point s (from s - eps to s + eps) is bounded relative to
+  // the size of x_dot; a jump as at a held table's end (legs stopping at once: about 3.6
+  // m/s^2 forward, 100 rad/s^2 in pitch) fails it by orders of magnitude.
+  const Config cfg;
+  const double T = cfg.sim.duration;
+  const TrotGait gait = make_gait(cfg);
+  const JointTrajectoryTable table(gait, T);
+  ThrustOcpModel f;
+  f.model = cfg.model;
+  f.legs = &table;
+  std::vector<double> points = {T, table.duration()};
+  for (int leg = 0; leg < 4; ++leg)
+    for (const GaitSegment& seg : gait.segments(leg))
+      if (seg.t_end < T + 2.0 * gait.cycle_time()) points.push_back(seg.t_end);
+  CHECK(points.size() > 30);
+  constexpr double eps = 1e-9;  // a jump stays as eps shrinks; a smooth change shrinks with it
+  double worst = 0.0;
+  for (double s : points) {
+    const auto before = reference_xdot(f, cfg, s - eps), after = reference_xdot(f, cfg, s + eps);
+    const double jump = (after - before).cwiseAbs().maxCoeff();
+    const double size = 1.0 + before.cwiseAbs().maxCoeff();
+    INFO("s = " << s << ": jump " << jump << ", |x_dot| " << size - 1.0);
+    CHECK(jump < 1e-4 * size);
+    worst = std::max(worst, jump / size);
+  }
+  WARN("largest relative jump of x_dot across the gait's phase changes and its end: " << worst);
+}
+
+TEST_CASE("joint table and gait go on past their ends: periodic, continuous, equal to each other", "[gait]") {
+  const Config cfg;
+  const TrotGait gait = make_gait(cfg);
+  const JointTrajectoryTable table(gait, cfg.sim.duration);
+  const double T_c = gait.cycle_time();
+  CHECK(table.period() == T_c);
+  // Far past both ends the gait repeats itself every cycle, and the table equals it.
+  for (double s : {table.duration() + 0.123, cfg.sim.duration + 5.0 * T_c + 0.31, 40.0 + 0.017}) {
+    Eigen::Matrix<double, 12, 1> q, qd, q1, qd1;
+    table.evaluate(s, q, qd);
+    table.evaluate(s + T_c, q1, qd1);
+    CHECK((q - q1).cwiseAbs().maxCoeff() < 1e-9);
+    CHECK((qd - qd1).cwiseAbs().maxCoeff() < 1e-7);
+    for (int i = 0; i < 4; ++i) {
+      const JointReference r = gait.joints(i, s);
+      CHECK((r.q - q.segment<3>(3 * i)).cwiseAbs().maxCoeff() < 1e-8);
+      CHECK((r.q_dot - qd.segment<3>(3 * i)).cwiseAbs().maxCoeff() < 1e-5);
+    }
+  }
+  // Continuous where the table's samples end and where the gait's built segments end.
+  for (double s : {table.duration(), gait.periodic_time(1e9) + 0.0}) {
+    Eigen::Matrix<double, 12, 1> qa, qda, qb, qdb;
+    table.evaluate(s - 1e-9, qa, qda);
+    table.evaluate(s + 1e-9, qb, qdb);
+    CHECK((qa - qb).cwiseAbs().maxCoeff() < 1e-7);
+    CHECK((qda - qdb).cwiseAbs().maxCoeff() < 1e-5);
+  }
+  double end = 1e300;
+  for (int leg = 0; leg < 4; ++leg) end = std::min(end, gait.segments(leg).back().t_end);
+  for (int leg = 0; leg < 4; ++leg) {
+    // The references are C1 everywhere (their accelerations jump at lift-offs, by the
+    // swing profiles' design), and past the end they are the last cycle's.
+    const FootReference a = gait.foot(leg, end - 1e-9), b = gait.foot(leg, end + 1e-9);
+    CHECK((a.p_B - b.p_B).norm() < 1e-8);
+    CHECK((a.v_B - b.v_B).norm() < 1e-6);
+    for (double d : {1e-9, 0.1, 0.3, 0.6}) {
+      const FootReference past = gait.foot(leg, end + d), before = gait.foot(leg, end - T_c + d);
+      CHECK((past.p_B - before.p_B).norm() < 1e-9);
+      CHECK((past.v_B - before.v_B).norm() < 1e-8);
+      CHECK((past.a_B - before.a_B).norm() < 1e-6);
+      CHECK(past.stance == before.stance);
+    }
+  }
+}

@@ -14,14 +14,8 @@ endif()
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-function(run what)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "build_examples: ${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(run_out "${out}${err}" PARENT_SCOPE)
-endfunction()
+set(RUN_TAG build_examples)
+include("${CMAKE_CURRENT_LIST_DIR}/run_step.cmake")
 
 # expect(<what> <regex> <text>): the first group of regex in text, in `match`.
 function(expect what regex text)

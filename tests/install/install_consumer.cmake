@@ -13,14 +13,8 @@ set(prefix "${WORK_DIR}/prefix")
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 
-function(run what)
-  execute_process(COMMAND ${ARGN} WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "install_consumer: ${what} failed (${rc}):\n${out}\n${err}")
-  endif()
-  set(run_out "${out}${err}" PARENT_SCOPE)
-endfunction()
+set(RUN_TAG install_consumer)
+include("${CMAKE_CURRENT_LIST_DIR}/run_step.cmake")
 
 # 1. Install the build tree.
 run("cmake --install" ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${prefix}" --config ${CONFIG})

@@ -3,7 +3,7 @@
 // message names the key (and the value where there is one), and that nothing was
 // written: the row's folder (a pre-existing out.csv with known content, the config
 // files) is byte-identical afterwards, with no temporary `.<name>.tmp.*` left in it.
-// The README ("Bad input, faults and determinism") lists every row.
+// docs/robustness.md ("Bad input and its messages") lists every row.
 #include <catch2/catch.hpp>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -266,8 +266,8 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
       args_row("ocp.R_wrench not symmetric", "--set 'ocp.R_wrench=[[1,0.5,0,0],[0,1,0,0],[0,0,1,0],[0,0,0,1]]'",
                {"key 'ocp.R_wrench'", "symmetric"}),
       args_row("ocp.hessian unknown", "--set ocp.hessian=newton",
-               {"key 'ocp.hessian'", "'newton'", "one of exact, gauss_newton, limited_memory"}),
-      args_row("ocp.tf bounds crossed", "--set ocp.tf_min_ratio=1.2", {"ocp.tf_min_ratio", "<= ocp.tf_max_ratio = 1"}),
+               {"key 'ocp.hessian'", "'newton'", "one of exact, gauss_newton, limited_memory, auto"}),
+      args_row("ocp.tf bounds crossed", "--set ocp.tf_min_ratio=1.2", {"ocp.tf_min_ratio", "<= ocp.tf_max_ratio = 1.1"}),
       args_row("ocp.force_margin past half the EDF range", "--set ocp.force_margin=10",
                {"ocp.force_margin", "< thrusters.max_force / 2 = 9.8 N"}),
       args_row("mpc.period shorter than a control period", "--set mpc.period=0.0001",
@@ -327,7 +327,7 @@ TEST_CASE("bad output paths: a clear error before the run, nothing written", "[r
       args_row("not a regular file", "--output /dev/null", {"cannot write '/dev/null'", "not a regular file"}),
       // /proc passes the up-front check (root may write there) but refuses the
       // temporary: exit 1, after validation and before any output (a known gap: 2
-      // would be better; see the README, "Known gaps").
+      // would be better; see docs/robustness.md, "Known gaps").
       args_row("folder where no file can be created (/proc)", "--output /proc/hrom_walk_test.csv",
                {"cannot write '/proc/hrom_walk_test.csv'", "cannot create a temporary file in '/proc'"}, kFailure),
   };

@@ -1,5 +1,7 @@
 #pragma once
-/// Options of the optimal thrust controllers (config keys under `ocp.` and `mpc.`).
+/// \file
+/// Options of the optimal thrust controllers (the config's `ocp` and `mpc` sections).
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -13,13 +15,42 @@ namespace hrom {
 enum class OcpHessian {
   exact,          ///< exact, forward-over-forward AD through the dynamics
   gauss_newton,   ///< the cost's curvature only (collocation::LagrangianHessian::gauss_newton)
-  limited_memory  ///< Ipopt's L-BFGS
+  limited_memory,  ///< Ipopt's L-BFGS
+  /// exact when t_f is free (the Gauss-Newton model lacks the defects' curvature in t_f,
+  /// and Ipopt cycles on it), gauss_newton when t_f is fixed
+  automatic
 };
+/// The mode's name as the config writes it: "exact", "gauss_newton", "limited_memory",
+/// "auto".
 inline const char* to_string(OcpHessian h) {
   switch (h) {
     case OcpHessian::exact: return "exact";
     case OcpHessian::gauss_newton: return "gauss_newton";
     case OcpHessian::limited_memory: return "limited_memory";
+    case OcpHessian::automatic: return "auto";
+  }
+  return "?";
+}
+
+/// What the offline plan optimizes (`ocp.objective`).
+enum class OcpObjective {
+  /// The paper's cost J below, with t_f fixed at sim.duration.
+  tracking,
+  /// J + time_weight t_f, with t_f free in [tf_min_ratio, tf_max_ratio] sim.duration.
+  time_weighted,
+  /// t_f + min_time_tracking_weight J, t_f free as above: the gait's steps in the least
+  /// time, each EDF force within [0, max_force] and |roll|, |pitch| within max_roll,
+  /// max_pitch at every knot.
+  min_time
+};
+/// The objective's name as `ocp.objective` writes it: "tracking", "time_weighted",
+/// "min_time".
+/// The objective's name as the config writes it: "tracking", "time_weighted", "min_time".
+inline const char* to_string(OcpObjective o) {
+  switch (o) {
+    case OcpObjective::tracking: return "tracking";
+    case OcpObjective::time_weighted: return "time_weighted";
+    case OcpObjective::min_time: return "min_time";
   }
   return "?";
 }
@@ -45,15 +76,31 @@ struct ThrustOcpOptions {
   double force_budget = 3.9;
   /// Intervals of the offline plan over the whole walk.
   int intervals = 175;
-  /// Bounds on the walk's duration t_f as multiples of sim.duration: the gait stretches
-  /// with t_f, so the optimizer also picks the walking speed.
-  /// Default 1 and 1 (t_f fixed): with t_f free the default walk's plan did not converge
-  /// (docs/controllers.md).
-  double tf_min_ratio = 1.0, tf_max_ratio = 1.0;
+  /// What the offline plan optimizes.
+  OcpObjective objective = OcpObjective::tracking;
+  /// Price on the walk's duration under time_weighted [cost per s]. The default puts the
+  /// optimum near sim.duration on the default walk, where the tracking cost falls by about
+  /// 10 per second of t_f.
+  double time_weight = 10.0;
+  /// Weight of the tracking cost J under min_time (the time itself has weight 1 per s).
+  double min_time_tracking_weight = 0.01;
+  /// Attitude bounds of min_time at every knot [rad].
+  ///@{
+  double max_roll = 5.0 * M_PI / 180.0, max_pitch = 5.0 * M_PI / 180.0;
+  ///@}
+  /// Bounds on the walk's duration t_f as multiples of sim.duration under time_weighted
+  /// and min_time: the gait stretches with t_f (its steps stay, its swing and pause times
+  /// scale), so the optimizer picks the walking speed. From the PD guess the default walk
+  /// converges within 0.9..1.1 and not within 0.5..1.5 (docs/controllers.md).
+  ///@{
+  double tf_min_ratio = 0.9, tf_max_ratio = 1.1;
+  ///@}
   GroundSmoothing smoothing;  ///< the optimizer's contact model (the simulator keeps its own)
-  /// Gauss-Newton by default: from the PD guess the exact Hessian is indefinite far from
-  /// the optimum and Ipopt stalls (docs/controllers.md).
-  OcpHessian hessian = OcpHessian::gauss_newton;
+  /// auto by default: Gauss-Newton for a fixed t_f (from the PD guess the exact Hessian is
+  /// indefinite far from the optimum and Ipopt stalls, docs/controllers.md), exact for a
+  /// free one.
+  OcpHessian hessian = OcpHessian::automatic;
+  /// Ipopt's iteration limit for the plan.
   int max_iterations = 300;
   double tolerance = 1e-6;  ///< Ipopt tol
   /// Threads for the transcription's per-point derivatives (Transcription::set_threads).
@@ -72,9 +119,12 @@ struct MpcOptions {
   Mat4<double> R_wrench =
       Mat4<double>(Vec4<double>(1e-3, 0.1, 0.1, 0.1).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
   double horizon = 0.5;  ///< [s]
+  /// Collocation intervals over the horizon.
   int intervals = 25;
   double period = 0.02;  ///< re-solve every period [s]; the plan is tracked in between
+  /// How Ipopt gets the Hessian of each solve.
   OcpHessian hessian = OcpHessian::gauss_newton;
+  /// Ipopt's iteration limit per solve.
   int max_iterations = 50;
   double tolerance = 0.1;  ///< Ipopt tol (acceptable_tol is 10x)
   /// Ipopt's max_cpu_time per solve [s]; a solve that needs longer falls back to PD.

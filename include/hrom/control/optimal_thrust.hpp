@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The optimal thrust controllers (docs/controllers.md; the paper's
 /// "further improvement"): `optimal` solves the thrust problem of thrust_ocp.hpp once
 /// for the whole walk and tracks the plan; `mpc` re-solves a receding horizon every
@@ -23,10 +24,12 @@ namespace hrom {
 struct SolveRecord {
   double t = 0.0;            ///< walk time of the solve's first knot [s]
   std::string status;        ///< Ipopt's status name
+  /// Ipopt iterations.
   int iterations = 0;
   double wall_ms = 0.0;      ///< wall time of the solve [ms]
   double function_ms = 0.0;  ///< of it, in cost and constraint values [ms]
   double derivative_ms = 0.0;  ///< of it, in gradients, Jacobians and Hessians [ms]
+  /// The objective at the solve's result.
   double cost = 0.0;
   bool success = false;      ///< Solve_Succeeded or Solved_To_Acceptable_Level
 };
@@ -36,12 +39,25 @@ struct OptimizerReport {
   std::string ipopt_status;    ///< offline: the solve's; MPC: the most frequent
   long ipopt_iterations = 0;   ///< offline: the solve's; MPC: summed over all solves
   double t_f = 0.0;            ///< offline: the plan's walk duration; MPC: the horizon [s]
+  /// Median, 95th percentile and largest wall time of the solves [ms].
+  ///@{
   double solve_ms_median = 0.0, solve_ms_p95 = 0.0, solve_ms_max = 0.0;
+  ///@}
+  /// Ipopt solves run.
   long solve_count = 0;
   long fallback_count = 0;     ///< control periods that fell back to PD (MPC)
   double plan_tracking_error_deg = 0.0;  ///< max rotation angle between plan and walk [deg]
   double plan_tracking_rms_deg = 0.0;    ///< its RMS over the control periods [deg]
+  std::string objective;                 ///< offline: ocp.objective; MPC: tracking
+  double plan_distance_m = 0.0;          ///< offline: the plan's p_x,N - p_x,0 [m]; MPC: 0
+  /// Offline: the bounds the plan's optimum sits on, as `name:knots` entries joined by
+  /// ',' (edf_force_min, edf_force_max, roll, pitch) and t_f_min / t_f_max; "none" when
+  /// the optimum is interior (a free t_f is then set by the price on time). MPC: "".
+  std::string active_constraints;
 };
+
+/// The bounds a whole-walk plan sits on (OptimizerReport::active_constraints).
+std::string active_constraints(const ThrustOcp& ocp, const collocation::Solution& plan);
 
 /// Feed-forward from a solution plus PD on the deviation from it.
 class PlanTracker {
@@ -61,10 +77,13 @@ class PlanTracker {
 /// Statistics of a series of solve times [ms]: median, 95th percentile, max.
 void solve_time_stats(const std::vector<SolveRecord>& solves, double& median, double& p95, double& max);
 
+/// The offline optimal controller: one plan of the whole walk, solved in the
+/// constructor, tracked with PD on the deviation (PlanTracker).
 class OptimalThrust final : public ThrustController {
  public:
-  /// Solves the whole walk of cfg (initial guess: the PD walk's rollout). Throws
-  /// std::runtime_error when Ipopt does not converge (the message names the status).
+  /// Solves the whole walk of cfg for options.objective (initial guess: the PD walk's
+  /// rollout). Throws std::runtime_error when Ipopt does not converge (the message names
+  /// the status).
   OptimalThrust(const Config& cfg, const ThrustOcpOptions& options);
   std::string name() const override { return "optimal"; }
   ThrustCommand compute(const State& x, double t) override;
@@ -76,10 +95,13 @@ class OptimalThrust final : public ThrustController {
   /// The walk config to simulate the plan with: the gait stretched to t_f (sim.duration
   /// = t_f; swing and pause times over sigma, velocity times sigma).
   const Config& walk_config() const { return walk_cfg_; }
+  /// The plan's Ipopt solve(s), in order.
   const std::vector<SolveRecord>& solves() const { return solves_; }
+  /// The plan's solves and its tracking so far (the summary's optimizer keys).
   OptimizerReport report() const;
 
  private:
+  ThrustOcpOptions options_;
   std::unique_ptr<ThrustOcp> ocp_;
   collocation::Solution plan_;
   Config walk_cfg_;
@@ -100,15 +122,21 @@ std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptio
 /// it MUMPS's per-solve workspace costs about a quarter of each solve in page faults.
 class MpcThrust final : public ThrustController {
  public:
+  /// The problem of `ocp` with `mpc`'s weights over `mpc.horizon`, for the walk of `cfg`;
+  /// the first solve runs at the first compute().
   MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc);
   std::string name() const override { return "mpc"; }
   ThrustCommand compute(const State& x, double t) override;
 
+  /// Every solve so far, in time order.
   const std::vector<SolveRecord>& solves() const { return solves_; }
+  /// The solves so far and the tracking (the summary's optimizer keys).
   OptimizerReport report() const;
   /// Keep every successful solve's plan (for --plan); off by default.
   bool keep_plans = false;
+  /// The kept plans (with keep_plans), in time order.
   const std::vector<collocation::Solution>& plans() const { return plans_; }
+  /// EDF forces (4 x (N+1)) of a plan's knots.
   Eigen::MatrixXd plan_forces(const collocation::Solution& plan) const { return ocp_->edf_forces(plan.controls); }
   /// Called after each solve (for progress output); may be empty.
   std::function<void(const SolveRecord&)> on_solve;

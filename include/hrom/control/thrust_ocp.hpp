@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The HROM thrust problem on the generic Hermite–Simpson transcription
 /// (docs/model.md §11, §12): states are the body's 12 plus the gait's
 /// time scale sigma (thrust_ocp_model.hpp), controls the EDF wrench (f_z, m_x, m_y,
@@ -23,9 +24,13 @@ namespace hrom {
 /// sum of squares |r|^2 of r = (C_a^T e, C_w^T w, C_u^T u) with Q = C C^T (Cholesky), so
 /// the Gauss-Newton Hessian needs r's first derivatives only.
 struct ThrustRunningCost {
+  /// Size of r: 3 attitude, 3 rate and 4 wrench residuals.
   static constexpr int kResiduals = 10;
+  /// Cholesky factors of Q_attitude, Q_rate and R_wrench (lower triangular).
+  ///@{
   Mat3<double> C_attitude = Mat3<double>::Identity(), C_rate = Mat3<double>::Identity();
   Mat4<double> C_wrench = Mat4<double>::Identity();
+  ///@}
 
   /// From the weights, each symmetric positive definite (std::invalid_argument otherwise).
   static ThrustRunningCost from_weights(const Mat3<double>& Q_attitude, const Mat3<double>& Q_rate,
@@ -51,6 +56,7 @@ struct ThrustRunningCost {
       r(6 + i) = ru;
     }
   }
+  /// L = |r(x, u)|^2.
   template <class X, class U, class S>
   S operator()(const X& x, const U& u, const S& t) const {
     Eigen::Matrix<S, kResiduals, 1> r;
@@ -59,21 +65,26 @@ struct ThrustRunningCost {
   }
 };
 
-/// Terminal cost on the average forward speed over the horizon.
+/// Terminal cost: weight on the average forward speed's error over the horizon, plus a
+/// price on the horizon's length, w_v ((p_x,N - p_x,0) / t_f - v_ref)^2 + w_t t_f.
 struct ThrustSpeedCost {
-  double weight = 0.0;    ///< [s^2/m^2]
-  double v_ref = 0.1;     ///< [m/s]
-  double x_start = 0.0;   ///< p_x at the first knot (fixed by the initial state) [m]
+  double weight = 0.0;       ///< w_v [s^2/m^2]
+  double v_ref = 0.1;        ///< [m/s]
+  double x_start = 0.0;      ///< p_x at the first knot (fixed by the initial state) [m]
+  double time_weight = 0.0;  ///< w_t [cost per s]
+  /// phi(x_N, t_f).
   template <class X, class S>
   S operator()(const X& x_N, const S& t_f) const {
     const S dv = (x_N(0) - S(x_start)) / t_f - S(v_ref);
-    return S(S(weight) * dv * dv);
+    return S(S(weight) * dv * dv + S(time_weight) * t_f);
   }
 };
 
 /// The EDF forces g = T = A^-1 u (4), bounded to [0, max_force] by the path bounds.
 struct EdfForces {
+  /// A^-1: the EDF forces T (4) [N] of a wrench u (4).
   Mat4<double> wrench_to_forces = Mat4<double>::Identity();
+  /// g = A^-1 u.
   template <class X, class U, class G>
   void operator()(const X& /*x*/, const U& u, G& g) const {
     using S = typename G::Scalar;
@@ -89,6 +100,7 @@ struct EdfForces {
 /// only; the fixed horizon has no boundary row).
 struct GaitTimeBoundary {
   double gait_duration = 0.0;  ///< T_nominal [s]
+  /// r(0) = sigma t_f - T_nominal, with sigma from x_0 (nothing when r is empty).
   template <class X, class S, class R>
   void operator()(const X& x_0, const X& /*x_N*/, const S& t_f, R& r) const {
     if (r.size() == 0) return;
@@ -96,9 +108,12 @@ struct GaitTimeBoundary {
   }
 };
 
+/// The thrust problem: the optimizer's model, the paper's cost, the speed cost, the EDF
+/// bounds and the gait-time boundary.
 using ThrustProblem =
     collocation::Problem<ThrustOcpModel::nx, ThrustOcpModel::nu, ThrustOcpModel, ThrustRunningCost,
                          ThrustSpeedCost, EdfForces, GaitTimeBoundary>;
+/// Its Hermite-Simpson transcription.
 using ThrustTranscription = collocation::Transcription<ThrustProblem>;
 
 /// Body state (13) of the optimizer from a 36-state: p, Phi, v, w, sigma.
@@ -108,8 +123,9 @@ Eigen::Matrix<double, 13, 1> ocp_state(const State& x, double sigma = 1.0);
 /// sparsity patterns). Not copyable: the transcription points into the table.
 class ThrustOcp {
  public:
-  /// The whole walk of `cfg` (gait time 0 .. sim.duration) from its initial state,
-  /// t_f free in [tf_min_ratio, tf_max_ratio] sim.duration.
+  /// The whole walk of `cfg` (gait time 0 .. sim.duration) from its initial state, with
+  /// the cost, bounds and t_f range of options.objective (t_f = sim.duration under
+  /// tracking, else free in [tf_min_ratio, tf_max_ratio] sim.duration).
   static std::unique_ptr<ThrustOcp> whole_walk(const Config& cfg, const ThrustOcpOptions& options);
   /// A receding horizon: `intervals` intervals over `horizon` s with sigma = 1 and t_f
   /// fixed; its start time and state are set by set_start_state before each solve.
@@ -126,6 +142,11 @@ class ThrustOcp {
   /// Pin the first knot to time t0 [s] and body state x0 (13; its sigma is ignored: the
   /// time scale keeps its range). The legs are at gait time sigma t.
   void set_start_state(double t0, const Eigen::Matrix<double, 13, 1>& x0);
+  /// Bounds of the next solves on t_f [s] (and so on the gait's time scale sigma =
+  /// T_nominal / t_f); lo == hi fixes it.
+  void set_final_time_range(double tf_lo, double tf_hi);
+  /// The nominal gait duration T_nominal = sigma t_f the horizon covers [s].
+  double gait_duration() const { return gait_duration_; }
   /// Hessian mode, iteration limit and tolerance of the next solves; extra Ipopt options
   /// (name -> value) are applied last.
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
@@ -136,9 +157,15 @@ class ThrustOcp {
   collocation::Solution solve(const collocation::Guess& guess);
   /// Solve from a primal-dual point (sizes of this transcription).
   collocation::Solution solve(const collocation::WarmStart& warm);
+  /// Solve from a primal point only (a decision vector of this transcription), e.g. the
+  /// solution of the same problem under other bounds.
+  collocation::Solution solve_from(const Eigen::VectorXd& y);
 
+  /// The transcription the solves run on.
   ThrustTranscription& transcription() { return *transcription_; }
+  /// The problem as last set (start state, t_f range).
   const ThrustProblem& problem() const { return transcription_->problem(); }
+  /// The config the problem was built from.
   const Config& config() const { return cfg_; }
   /// EDF forces (4 x K) of wrenches (4 x K).
   Eigen::MatrixXd edf_forces(const Eigen::MatrixXd& wrenches) const { return A_inv_ * wrenches; }
@@ -148,6 +175,7 @@ class ThrustOcp {
             bool free_time_scale);
 
   Config cfg_;
+  double gait_duration_ = 0.0;
   Mat4<double> A_inv_;
   std::unique_ptr<JointTrajectoryTable> table_;
   std::unique_ptr<ThrustTranscription> transcription_;

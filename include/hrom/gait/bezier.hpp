@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// Bezier curves of any degree in R^3, with first and second derivatives in the
 /// curve parameter s in [0, 1]. The gait uses degree 6 (7 control points).
 #include <array>
@@ -14,6 +15,7 @@ struct CurvePoint {
   Vec3<double> ddp = Vec3<double>::Zero();  ///< d^2B/ds^2
 };
 
+/// A Bezier curve in R^3 with N control points (degree N - 1), s in [0, 1].
 template <int N>
 struct Bezier {
   static_assert(N >= 3, "a Bezier curve with two derivatives needs at least 3 control points");
@@ -44,6 +46,7 @@ struct Bezier {
   }
 };
 
+/// The gait's curves: degree 6, 7 control points.
 using Bezier7 = Bezier<7>;
 
 }  // namespace hrom

@@ -1,7 +1,11 @@
 #pragma once
+/// \file
 /// The gait's joint references as a table in gait time, evaluable for any scalar:
 /// the thrust optimizer differentiates the leg motion with respect to time (and so
-/// to t_f) through the same cubic Hermite interpolant the table stores.
+/// to t_f) through the same cubic Hermite interpolant the table stores. Past its end
+/// the table repeats its last gait cycle, as the gait itself does (TrotGait::foot), so
+/// a horizon that reaches past the walk sees the legs walk on, not stop.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <stdexcept>
@@ -13,14 +17,19 @@
 
 namespace hrom {
 
+/// The twelve joints' references sampled in gait time, with a cubic Hermite
+/// interpolant between samples (see the file comment).
 class JointTrajectoryTable {
  public:
   JointTrajectoryTable() = default;
-  /// Samples gait.joints() every `step` seconds of gait time over [0, duration].
-  JointTrajectoryTable(const TrotGait& gait, double duration, double step = 1e-3) : step_(step) {
+  /// Samples gait.joints() every `step` seconds of gait time over [0, duration], or
+  /// over two gait cycles if that is longer (the last cycle must lie past every first
+  /// touch-down to be a period of the gait).
+  JointTrajectoryTable(const TrotGait& gait, double duration, double step = 1e-3)
+      : step_(step), period_(gait.cycle_time()) {
     if (!(step > 0.0) || !(duration > 0.0))
       throw std::invalid_argument("JointTrajectoryTable: step and duration must be > 0");
-    const long n = static_cast<long>(std::ceil(duration / step));
+    const long n = static_cast<long>(std::ceil(std::max(duration, 2.0 * period_) / step));
     q_.resize(n + 1);
     q_dot_.resize(n + 1);
     for (long k = 0; k <= n; ++k) {
@@ -32,14 +41,24 @@ class JointTrajectoryTable {
     }
   }
 
+  /// The sampling step in gait time [s].
   double step() const { return step_; }
+  /// The gait cycle the table repeats past its end [s].
+  double period() const { return period_; }
+  /// How far s [s] is shifted back to land in the table: 0 inside it, whole periods past
+  /// its end.
+  double wrap_shift(double s) const {
+    const double end = duration();
+    return s < end ? 0.0 : period_ * (std::floor((s - end) / period_) + 1.0);
+  }
   /// Taylor coefficients of the interpolant at gait time s [s]: q(s + d) = sum_k c[k] d^k
-  /// exactly for |d| inside s's cubic piece (k = 0..3; 12 joints each). Outside the
-  /// table q is constant (c[1..3] = 0), as evaluate() holds it.
+  /// exactly for |d| inside s's cubic piece (k = 0..3; 12 joints each). Before s = 0
+  /// q is held at its first sample (c[1..3] = 0), as evaluate() holds it.
   void taylor(double s, std::array<JointVec<double>, 4>& c) const {
     const long last = static_cast<long>(q_.size()) - 1;
-    if (!(s > 0.0) || s >= duration()) {
-      c[0] = q_[s > 0.0 ? last : 0];
+    s -= wrap_shift(s);
+    if (!(s > 0.0)) {
+      c[0] = q_[0];
       c[1].setZero();
       c[2].setZero();
       c[3].setZero();
@@ -60,17 +79,19 @@ class JointTrajectoryTable {
       c[3](j) = b / (h * h * h);
     }
   }
+  /// The gait time the samples cover [s].
   double duration() const { return step_ * static_cast<double>(q_.size() - 1); }
 
   /// Joints q(s) and their rates dq/ds (12 each) at gait time s [s], by the cubic
-  /// Hermite interpolant of the samples (C1 in s); held constant outside the table.
+  /// Hermite interpolant of the samples (C1 in s); held constant before s = 0 and
+  /// repeating the last gait cycle past the table's end.
   template <class S>
-  void evaluate(const S& s, Eigen::Matrix<S, 12, 1>& q, Eigen::Matrix<S, 12, 1>& q_dot) const {
+  void evaluate(const S& s_in, Eigen::Matrix<S, 12, 1>& q, Eigen::Matrix<S, 12, 1>& q_dot) const {
+    const S s = s_in - S(wrap_shift(value(s_in)));
     const double sv = value(s);
     const long last = static_cast<long>(q_.size()) - 1;
-    if (!(sv > 0.0) || sv >= duration()) {
-      const long k = sv > 0.0 ? last : 0;
-      q = q_[k].template cast<S>();
+    if (!(sv > 0.0)) {
+      q = q_[0].template cast<S>();
       q_dot.setZero();
       return;
     }
@@ -91,6 +112,7 @@ class JointTrajectoryTable {
 
  private:
   double step_ = 1e-3;
+  double period_ = 0.0;
   std::vector<JointVec<double>> q_, q_dot_;
 };
 

@@ -1,4 +1,5 @@
 #pragma once
+/// \file
 /// The narrow-path trot of the paper (Results section; docs/model.md §8, "two readings of the
 /// gait"): diagonal pairs FR+HL and FL+HR in phase, the pairs out of phase, each
 /// swing followed by a pause with all four feet down. Every foot's first swing
@@ -29,7 +30,11 @@ namespace hrom {
 
 /// One piece of a foot's reference: a swing or a stance over [t_begin, t_end].
 struct GaitSegment {
+  /// Start and end time of the segment [s].
+  ///@{
   double t_begin = 0.0, t_end = 0.0;
+  ///@}
+  /// Stance (the foot on the ground) or swing.
   bool stance = true;
   Bezier7 curve;  ///< in body axes relative to the CoM [m], parameter s = (t - t_begin) / duration
 };
@@ -39,17 +44,23 @@ struct FootReference {
   Vec3<double> p_B = Vec3<double>::Zero();  ///< [m]
   Vec3<double> v_B = Vec3<double>::Zero();  ///< [m/s]
   Vec3<double> a_B = Vec3<double>::Zero();  ///< [m/s^2]
+  /// Whether the foot is in stance at that time.
   bool stance = true;
 };
 
 /// Joint reference of one leg: (phi, gamma, l) and its first two time derivatives.
 struct JointReference {
+  /// (phi [rad], gamma [rad], l [m]).
   Vec3<double> q = Vec3<double>::Zero();
+  /// Its rate [rad/s, rad/s, m/s].
   Vec3<double> q_dot = Vec3<double>::Zero();
+  /// Its second derivative [rad/s^2, rad/s^2, m/s^2].
   Vec3<double> q_ddot = Vec3<double>::Zero();
+  /// ok, or which reach limit the foot reference breaks.
   IkStatus status = IkStatus::ok;
 };
 
+/// The narrow-path trot as foot and joint references over time (see the file comment).
 class TrotGait {
  public:
   /// Builds the foot curves for [0, horizon] s. `feet0_B` are the feet at t = 0 in
@@ -58,8 +69,13 @@ class TrotGait {
   TrotGait(const GaitOptions& options, const Model& model, const std::array<Vec3<double>, 4>& feet0_B,
            double horizon);
 
-  /// Foot reference of `leg` at time t [s] (held at the last segment's end past the horizon).
+  /// Foot reference of `leg` at time t [s]. Past the built segments the gait goes on:
+  /// after its first cycle it repeats every cycle_time() in body axes, and foot()
+  /// continues it periodically, so references stay smooth over any horizon.
   FootReference foot(int leg, double t) const;
+  /// The time in the built segments whose reference equals t's: t itself before the
+  /// segments' end, else t shifted back by whole cycles into the last cycle [s].
+  double periodic_time(double t) const;
   /// Joint reference of `leg` at t by the inverse kinematics: q from the foot position,
   /// q_dot = J^-1 v, q_ddot = J^-1 (a - J_dot q_dot).
   JointReference joints(int leg, double t) const;
@@ -68,8 +84,11 @@ class TrotGait {
   /// Reference body position at t in the frame of the initial body pose [m].
   Vec3<double> body_position(double t) const { return Vec3<double>(options_.velocity * t, 0.0, 0.0); }
 
+  /// `leg`'s swings and stances in time order.
   const std::vector<GaitSegment>& segments(int leg) const { return segments_[leg]; }
+  /// The options the gait was built from.
   const GaitOptions& options() const { return options_; }
+  /// T_c = 2 (swing_time + pause_time) [s]: both pairs' swings and pauses.
   double cycle_time() const { return 2.0 * (options_.swing_time + options_.pause_time); }
   /// Time of the first touch-down of `leg` on the centre line (end of its first swing).
   double first_touchdown(int leg) const;
@@ -79,6 +98,7 @@ class TrotGait {
   std::array<Vec3<double>, 4> hip_B_;
   LegLimits limits_;
   std::array<std::vector<GaitSegment>, 4> segments_;
+  double periodic_end_ = 0.0;  ///< where every leg's segments still hold: the earliest last t_end [s]
 };
 
 /// Is leg i in diagonal pair A (FR, HL), which swings first?
