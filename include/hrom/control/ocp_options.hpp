@@ -38,14 +38,14 @@ enum class OcpObjective {
   tracking,
   /// J + time_weight t_f, with t_f free in [tf_min_ratio, tf_max_ratio] sim.duration.
   time_weighted,
-  /// t_f + min_time_tracking_weight J, t_f free as above: the gait's steps in the least
-  /// time, each EDF force within [0, max_force] and |roll|, |pitch| within max_roll,
+  /// t_f + min_time_tracking_weight times J's running sum (no speed term), t_f free as
+  /// above: the gait's steps in the least time, each EDF force within [force_margin,
+  /// max_force - force_margin] (not the budget) and |roll|, |pitch| within max_roll,
   /// max_pitch at every knot.
   min_time
 };
 /// The objective's name as `ocp.objective` writes it: "tracking", "time_weighted",
 /// "min_time".
-/// The objective's name as the config writes it: "tracking", "time_weighted", "min_time".
 inline const char* to_string(OcpObjective o) {
   switch (o) {
     case OcpObjective::tracking: return "tracking";
