@@ -63,7 +63,7 @@ KeySpec objective_key() {
   KeySpec s{"ocp.objective", "",
             "what the offline plan optimizes: tracking (the paper's cost, t_f = sim.duration), time_weighted (the "
             "paper's cost + ocp.time_weight t_f, t_f free), min_time (t_f + ocp.min_time_tracking_weight x the "
-            "paper's cost, t_f free, EDF forces within 0..max_force, |roll|, |pitch| bounded)",
+            "paper's running cost, t_f free, EDF forces up to max_force - force_margin, |roll|, |pitch| bounded)",
             Kind::choice, Range{}, {"tracking", "time_weighted", "min_time"}, {}, {}};
   s.set = [](Config& c, const Value& v) {
     c.ocp.objective = v.text == "min_time"        ? OcpObjective::min_time
@@ -104,7 +104,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
   out.push_back(scalar_key("ocp.time_weight", "1/s", "time_weighted: price on the walk's duration, per second",
                            non_negative(), [](auto& c) -> auto& { return c.ocp.time_weight; }));
   out.push_back(scalar_key("ocp.min_time_tracking_weight", "1/s",
-                           "min_time: weight of the paper's (tracking) cost beside t_f", positive(),
+                           "min_time: weight of the paper's running (tracking) cost beside t_f", positive(),
                            [](auto& c) -> auto& { return c.ocp.min_time_tracking_weight; }));
   out.push_back(scalar_key("ocp.max_roll", "rad", "min_time: |roll| bound at every knot of the plan",
                            below_right_angle(), [](auto& c) -> auto& { return c.ocp.max_roll; }));
