@@ -74,7 +74,7 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   if (!(w_track > 0.0)) throw std::invalid_argument("ThrustOcp: the tracking weight must be > 0");
   const ThrustRunningCost running = ThrustRunningCost::from_weights(
       w_track * options.Q_attitude, w_track * options.Q_rate, w_track * options.R_wrench);
-  ThrustSpeedCost speed{w_track * options.speed_weight, cfg.gait.velocity, 0.0, 0.0};
+  ThrustSpeedCost speed{options.speed_weight, cfg.gait.velocity, 0.0, 0.0};
   if (options.objective == OcpObjective::time_weighted) speed.time_weight = options.time_weight;
   if (min_time) speed = ThrustSpeedCost{0.0, cfg.gait.velocity, 0.0, 1.0};
   EdfForces edf{A_inv_};

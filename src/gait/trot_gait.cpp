@@ -1,8 +1,8 @@
 #include "hrom/gait/trot_gait.hpp"
 
 #include <algorithm>
-#include <iterator>
 #include <cmath>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 

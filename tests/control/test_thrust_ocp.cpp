@@ -279,3 +279,14 @@ TEST_CASE("free t_f from the fixed-t_f optimum moves the way the price on time s
     CHECK(free.cost <= fixed.cost + 1e-9);
   }
 }
+
+TEST_CASE("the receding horizon solves the tracking problem whatever the offline plan's objective",
+          "[control][ocp]") {
+  ThrustOcpOptions ocp;
+  ocp.objective = OcpObjective::min_time;
+  MpcOptions mpc;
+  mpc.Q_attitude = 7.0 * Mat3<double>::Identity();
+  const ThrustOcpOptions r = receding_problem_options(ocp, mpc);
+  CHECK(r.objective == OcpObjective::tracking);
+  CHECK(r.Q_attitude == mpc.Q_attitude);
+}

@@ -139,6 +139,7 @@ struct MpcOptions {
 
 /// The receding horizon's problem: `ocp` with the weights of `mpc`.
 inline ThrustOcpOptions receding_problem_options(ThrustOcpOptions ocp, const MpcOptions& mpc) {
+  ocp.objective = OcpObjective::tracking;  // ocp.objective is the offline plan's: a horizon's t_f is fixed
   ocp.Q_attitude = mpc.Q_attitude;
   ocp.Q_rate = mpc.Q_rate;
   ocp.R_wrench = mpc.R_wrench;

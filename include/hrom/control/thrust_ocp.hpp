@@ -148,7 +148,8 @@ class ThrustOcp {
   /// The nominal gait duration T_nominal = sigma t_f the horizon covers [s].
   double gait_duration() const { return gait_duration_; }
   /// Hessian mode, iteration limit and tolerance of the next solves; extra Ipopt options
-  /// (name -> value) are applied last.
+  /// (name -> value) are applied last. OcpHessian::automatic is resolved against the t_f
+  /// range at this call: configure again after set_final_time_range.
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
                  const std::map<std::string, collocation::IpoptOption>& extra = {});
   /// Threads for the per-point derivatives (collocation::Transcription::set_threads).
