@@ -9,15 +9,11 @@
 namespace hrom::io_detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHalfPi = 1.57079632679489661923;
 
 Range any() { return Range{}; }
-Range positive() { return Range{0.0, kInf, true, false, {}}; }
-Range non_negative() { return Range{0.0, kInf, false, false, {}}; }
 Range unit_interval() { return Range{0.0, 1.0, false, false, {}}; }
 Range up_to_right_angle() { return Range{0.0, kHalfPi, true, false, "pi/2"}; }   // (0, pi/2]
-Range below_right_angle() { return Range{0.0, kHalfPi, true, true, "pi/2"}; }    // (0, pi/2)
 
 KeySpec inertia_key() {
   KeySpec s{"body.inertia", "kg m^2",

@@ -53,6 +53,11 @@ struct Range {
   std::string describe() const;
 };
 
+/// The ranges both schema files use: (0, inf), [0, inf), (0, pi/2).
+inline Range positive() { return Range{0.0, std::numeric_limits<double>::infinity(), true, false, {}}; }
+inline Range non_negative() { return Range{0.0, std::numeric_limits<double>::infinity(), false, false, {}}; }
+inline Range below_right_angle() { return Range{0.0, 1.57079632679489661923, true, true, "pi/2"}; }
+
 /// One row of the schema.
 struct KeySpec {
   std::string key;          ///< dotted, e.g. "ground.stiffness"

@@ -7,9 +7,6 @@
 namespace hrom::io_detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
-Range positive() { return Range{0.0, kInf, true, false, {}}; }
-Range non_negative() { return Range{0.0, kInf, false, false, {}}; }
 Range count(double hi) { return Range{1.0, hi, false, false, {}, true}; }
 
 /// A symmetric positive-definite N x N weight (3 diagonal values or a full list).
@@ -73,9 +70,6 @@ KeySpec objective_key() {
   s.get = [](const Config& c) { return Value{{}, to_string(c.ocp.objective)}; };
   return s;
 }
-
-constexpr double kHalfPi = 1.5707963267948966;
-Range below_right_angle() { return Range{0.0, kHalfPi, true, true, "pi/2"}; }  // (0, pi/2)
 
 }  // namespace
 
