@@ -32,6 +32,7 @@ terrain:
   type: beam                      # flat | beam | none (free flight)
   width: 0.10                     # m, beam width (across y; the beam runs along world x, centred on y = 0) [est: robot ~0.46 m wide]
   height: 0.0                     # m, surface height in the world
+  depth: 0.15                     # m, beam: how far below its top the sides reach (a foot below the top is pushed sideways) [est]
 
 thrusters:
   # EDF positions from the CoM in body axes, m, order FR, HR, FL, HL [notes: near the torso corners]
@@ -41,6 +42,10 @@ thrusters:
   spin: [1, -1, -1, 1]            # spin direction of each EDF (+1 / -1), diagonal pairs alike [est]
 
 init:
+  stance: terrain                 # terrain: feet stand on the surface, legs and CoM height derived (init.legs and the
+                                  #   height in init.position unused); configured: init.* as given, every foot on a
+                                  #   surface; free: as given, unchecked
+  edge_margin: 0.005              # m, terrain stance on a beam: least distance of a foot from the edge [est]
   position: [0.0, 0.0, 0.46865]   # m, CoM; standing at nominal_length with m g / (4 k) penetration
   euler: [0.0, 0.0, 0.0]          # rad, yaw, pitch, roll
   velocity: [0.0, 0.0, 0.0]       # m/s, world axes
@@ -83,6 +88,8 @@ fall:
   min_height: 0.25                # m, CoM above the surface below which the walk has fallen
   max_roll: 0.7854                # rad (45 deg)
   max_pitch: 0.7854               # rad (45 deg)
+  max_unsupported_time: 0.3       # s, longest time with no foot on a surface (= gait.swing_time) [est]
+  max_rise: 0.1                   # m, CoM rise above its initial height [est]
 
 ocp:
   # The optimal thrust problem (docs/model.md §11): J = sum over knots of e'Q e + w'Q_rate w + u'R u,

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
     hrom::PdThrust controller(cfg.model, cfg.pd);
 
     /// The walk calls back at cfg.sim.output_rate; here it tracks the lowest CoM.
-    double min_height_W_m = cfg.init.position_W.z();
+    double min_height_W_m = hrom::pos(hrom::initial_state(cfg)).z();
     const hrom::WalkResult walk = hrom::run_walk(cfg, controller, [&](const hrom::WalkSample& sample) {
       min_height_W_m = std::min(min_height_W_m, hrom::pos(sample.x).z());
     });

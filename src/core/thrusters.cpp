@@ -58,6 +58,23 @@ Vec4<double> bounded_least_squares(const Eigen::MatrixXd& M, const Eigen::Vector
   return best;
 }
 
+/// bounded_least_squares with, in addition, sum T <= cap. The problem is strictly convex
+/// (reg > 0), so when the optimum without the cap breaks it, the cap is active there:
+/// the optimum is the one with sum T = cap as an equality.
+Vec4<double> capped_least_squares(const Eigen::MatrixXd& M, const Eigen::VectorXd& b, const Eigen::MatrixXd& C,
+                                  const Eigen::VectorXd& d, const Vec4<double>& T0, double reg, double lb,
+                                  double ub, double cap) {
+  const Vec4<double> T = bounded_least_squares(M, b, C, d, T0, reg, lb, ub);
+  if (T.sum() <= cap) return T;
+  Eigen::MatrixXd C_cap(C.rows() + 1, 4);
+  C_cap.topRows(C.rows()) = C;
+  C_cap.bottomRows(1).setOnes();
+  Eigen::VectorXd d_cap(d.size() + 1);
+  d_cap.head(d.size()) = d;
+  d_cap(d.size()) = cap;
+  return bounded_least_squares(M, b, C_cap, d_cap, T0, reg, lb, ub);
+}
+
 }  // namespace
 
 Allocation allocate_thrust(const Thrusters& th, const Vec4<double>& wrench) {
@@ -73,22 +90,25 @@ Allocation allocate_thrust(const Thrusters& th, const Vec4<double>& wrench) {
   out.saturated = true;
   const Vec4<double> T_clip = T_exact.cwiseMax(lb).cwiseMin(ub);
   constexpr double kReg = 1e-10;  // picks the solution nearest the clipped wish when not unique
+  // No stage may lift more than asked: the EDFs' total stays at most the wanted f_z.
+  const double cap = std::max(0.0, wrench(0));
 
   // Stage 1: roll and pitch torques (rows 1, 2 of A) as closely as the bounds allow.
   const Eigen::MatrixXd A_rp = A.middleRows(1, 2);
   const Eigen::VectorXd w_rp = wrench.segment(1, 2);
-  const Vec4<double> T1 = bounded_least_squares(A_rp, w_rp, Eigen::MatrixXd(0, 4),
-                                                Eigen::VectorXd(0), T_clip, kReg, lb, ub);
+  const Vec4<double> T1 = capped_least_squares(A_rp, w_rp, Eigen::MatrixXd(0, 4), Eigen::VectorXd(0), T_clip,
+                                               kReg, lb, ub, cap);
   const Eigen::VectorXd rp_met = A_rp * T1;
   out.roll_pitch_met = (rp_met - w_rp).lpNorm<Eigen::Infinity>() <=
                        1e-6 * (1.0 + w_rp.lpNorm<Eigen::Infinity>());
 
-  // Stage 2: keep those torques, then lift and yaw (rows 0, 3) in least squares.
+  // Stage 2: keep those torques, then lift and yaw (rows 0, 3) in least squares, the
+  // lift still capped: yaw is what gives, never by lifting more.
   Eigen::MatrixXd A_fm(2, 4);
   A_fm.row(0) = A.row(0);
   A_fm.row(1) = A.row(3);
   const Eigen::Vector2d w_fm(wrench(0), wrench(3));
-  out.forces_N = bounded_least_squares(A_fm, w_fm, A_rp, rp_met, T1, kReg, lb, ub);
+  out.forces_N = capped_least_squares(A_fm, w_fm, A_rp, rp_met, T1, kReg, lb, ub, cap);
   out.achieved = A * out.forces_N;
   return out;
 }

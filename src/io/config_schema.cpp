@@ -53,6 +53,20 @@ KeySpec terrain_type_key() {
   return s;
 }
 
+KeySpec init_stance_key() {
+  KeySpec s{"init.stance", "",
+            "initial stance: terrain (feet standing on the surface, legs and CoM height derived), configured "
+            "(init.position and init.legs; every foot on a surface) or free (as configured, unchecked)",
+            Kind::choice, any(), {"terrain", "configured", "free"}, {}, {}};
+  s.set = [](Config& c, const Value& v) {
+    c.init.stance = v.text == "configured" ? InitialStance::configured
+                    : v.text == "free"     ? InitialStance::free
+                                           : InitialStance::terrain;  // the choice list admits no other text
+  };
+  s.get = [](const Config& c) { return Value{{}, to_string(c.init.stance)}; };
+  return s;
+}
+
 }  // namespace
 
 void append_model_keys(std::vector<KeySpec>& out) {
@@ -93,6 +107,8 @@ void append_model_keys(std::vector<KeySpec>& out) {
                            [](auto& c) -> auto& { return c.model.terrain.width; }));
   out.push_back(scalar_key("terrain.height", "m", "surface height in the world", any(),
                            [](auto& c) -> auto& { return c.model.terrain.height; }));
+  out.push_back(scalar_key("terrain.depth", "m", "beam: how far below its top the beam's sides reach", positive(),
+                           [](auto& c) -> auto& { return c.model.terrain.depth; }));
 
   out.push_back(vec3x4_key("thrusters.positions", "m", "EDF positions from the CoM in body axes, FR HR FL HL", any(),
                            [](auto& c) -> auto& { return c.model.thrusters.position_B; }));
@@ -105,7 +121,12 @@ void append_model_keys(std::vector<KeySpec>& out) {
 }
 
 void append_walk_keys(std::vector<KeySpec>& out) {
-  out.push_back(list_key(Kind::vec3, "init.position", "m", "initial CoM position, world axes", any(),
+  out.push_back(init_stance_key());
+  out.push_back(scalar_key("init.edge_margin", "m",
+                           "terrain stance on a beam: least distance of a foot from the edge (at most a quarter "
+                           "of the width)",
+                           non_negative(), [](auto& c) -> auto& { return c.init.edge_margin; }));
+  out.push_back(list_key(Kind::vec3, "init.position", "m", "initial CoM position, world axes (terrain stance: x and y only)", any(),
                          [](auto& c) -> auto& { return c.init.position_W; }));
   out.push_back(list_key(Kind::vec3, "init.euler", "rad", "initial yaw, pitch, roll", any(),
                          [](auto& c) -> auto& { return c.init.euler; }));
@@ -113,7 +134,7 @@ void append_walk_keys(std::vector<KeySpec>& out) {
                          [](auto& c) -> auto& { return c.init.velocity_W; }));
   out.push_back(list_key(Kind::vec3, "init.omega", "rad/s", "initial angular velocity, body axes", any(),
                          [](auto& c) -> auto& { return c.init.omega_B; }));
-  out.push_back(vec3x4_key("init.legs", "rad, rad, m", "initial (phi, gamma, l) per leg, FR HR FL HL", any(),
+  out.push_back(vec3x4_key("init.legs", "rad, rad, m", "initial (phi, gamma, l) per leg, FR HR FL HL (configured and free stances)", any(),
                            [](auto& c) -> auto& { return c.init.legs; }));
 
   out.push_back(scalar_key("gait.velocity", "m/s", "forward velocity reference", non_negative(),
@@ -164,6 +185,11 @@ void append_walk_keys(std::vector<KeySpec>& out) {
                            [](auto& c) -> auto& { return c.fall.max_roll; }));
   out.push_back(scalar_key("fall.max_pitch", "rad", "|pitch| above which the walk has fallen", below_right_angle(),
                            [](auto& c) -> auto& { return c.fall.max_pitch; }));
+  out.push_back(scalar_key("fall.max_unsupported_time", "s",
+                           "longest time with no foot on a surface before the walk has fallen (not on none terrain)",
+                           positive(), [](auto& c) -> auto& { return c.fall.max_unsupported_time; }));
+  out.push_back(scalar_key("fall.max_rise", "m", "CoM rise above its initial height above which the walk has fallen",
+                           positive(), [](auto& c) -> auto& { return c.fall.max_rise; }));
 }
 
 namespace {

@@ -21,12 +21,13 @@ long steps_per_period(double rate_hz, double dt) {
   return std::max(1L, std::lround(1.0 / (rate_hz * dt)));
 }
 
-/// Why the state counts as fallen, or FallReason::none.
-FallReason check_fall(const Config& cfg, const State& x, std::string& msg) {
+/// Why the state counts as fallen, or FallReason::none; z_start is the CoM's initial height [m].
+FallReason check_fall(const Config& cfg, const State& x, double z_start, std::string& msg) {
   // (x * 0).sum() is 0 exactly when every entry is finite: x.allFinite(), vectorized.
   const bool finite = (x.array() * 0.0).sum() == 0.0;
   if (finite && std::abs(x(4)) < kSingularPitch && x(2) - cfg.model.terrain.height >= cfg.fall.min_height &&
-      std::abs(x(5)) <= cfg.fall.max_roll && std::abs(x(4)) <= cfg.fall.max_pitch)
+      std::abs(x(5)) <= cfg.fall.max_roll && std::abs(x(4)) <= cfg.fall.max_pitch &&
+      x(2) - z_start <= cfg.fall.max_rise)
     return FallReason::none;  // the common case, without building any message
   std::ostringstream os;
   if (!finite) {
@@ -58,7 +59,22 @@ FallReason check_fall(const Config& cfg, const State& x, std::string& msg) {
     msg = os.str();
     return FallReason::pitch;
   }
+  if (x(2) - z_start > cfg.fall.max_rise) {
+    os << "CoM rose " << x(2) - z_start << " m above its initial height, more than fall.max_rise "
+       << cfg.fall.max_rise << " m";
+    msg = os.str();
+    return FallReason::rise;
+  }
   return FallReason::none;
+}
+
+/// Whether a foot of x is carried by a top face of the terrain (ContactFace::top).
+bool supported(const Model& model, const State& x, const Mat3<double>& R_WB) {
+  for (int i = 0; i < 4; ++i) {
+    const Vec3<double> p = pos(x) + R_WB * (model.hip_B[i] + leg_forward_kinematics(Vec3<double>(leg(x, i))));
+    if (model.terrain.contact_face(p(0), p(1), p(2)) == ContactFace::top) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -69,25 +85,18 @@ const char* to_string(FallReason r) {
     case FallReason::height: return "height";
     case FallReason::roll: return "roll";
     case FallReason::pitch: return "pitch";
+    case FallReason::unsupported: return "unsupported";
+    case FallReason::rise: return "rise";
     case FallReason::not_finite: return "not_finite";
     case FallReason::euler_singularity: return "euler_singularity";
   }
   return "?";
 }
 
-State initial_state(const Config& cfg) {
-  State x = State::Zero();
-  pos(x) = cfg.init.position_W;
-  euler(x) = cfg.init.euler;
-  vel(x) = cfg.init.velocity_W;
-  omega(x) = cfg.init.omega_B;
-  for (int i = 0; i < 4; ++i) leg(x, i) = cfg.init.legs[i];
-  return x;
-}
-
 TrotGait make_gait(const Config& cfg) {
+  const State x0 = initial_state(cfg);
   std::array<Vec3<double>, 4> feet0_B;
-  for (int i = 0; i < 4; ++i) feet0_B[i] = cfg.model.hip_B[i] + leg_forward_kinematics(cfg.init.legs[i]);
+  for (int i = 0; i < 4; ++i) feet0_B[i] = cfg.model.hip_B[i] + leg_forward_kinematics(Vec3<double>(leg(x0, i)));
   TrotGait gait(cfg.gait, cfg.model, feet0_B, cfg.sim.duration);
   // Every foot reference must be reachable: sample the whole walk every millisecond.
   const long n = std::lround(cfg.sim.duration / 1e-3);
@@ -118,7 +127,10 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
   const long output_every = steps_per_period(cfg.sim.output_rate, dt);
 
   State x = initial_state(cfg);
-  const double x0 = x(0);
+  const double x0 = x(0), z_start = x(2);
+  // Support is checked at each control period, where there is a surface to stand on.
+  const bool check_support = model.terrain.type != TerrainType::none;
+  double t_supported = 0.0;  // last control instant with a foot on a top face
   JointReferenceWindow refs;
   ThrustCommand cmd;
 
@@ -188,6 +200,21 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
     const double t = k * dt;
     if (to_control-- == 0) {
       to_control = control_every - 1;
+      const Mat3<double> R = rotation_zyx<double>(euler(x));
+      if (check_support) {
+        if (supported(model, x, R)) {
+          t_supported = t;
+        } else if (t - t_supported > cfg.fall.max_unsupported_time) {
+          std::ostringstream os;
+          os << "no foot on a surface for " << t - t_supported << " s, more than fall.max_unsupported_time "
+             << cfg.fall.max_unsupported_time << " s";
+          res.fell = true;
+          res.fall_reason = FallReason::unsupported;
+          res.fall_time_s = t;
+          res.fall_message = os.str();
+          break;
+        }
+      }
       refs.update(gait, t);
       set_refs();
       cmd = controller.compute(x, t);
@@ -196,7 +223,6 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
       if (cmd.saturated) ++n_saturated;
       res.thrust_max_N = std::max(res.thrust_max_N, cmd.forces_N.maxCoeff());
       res.thrust_min_N = std::min(res.thrust_min_N, cmd.forces_N.minCoeff());
-      const Mat3<double> R = rotation_zyx<double>(euler(x));
       const double c = std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0);
       const double angle = std::acos(c);
       sum_err2 += angle * angle;
@@ -212,7 +238,7 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
     rk4_step(f, t, dt, x);
 
     std::string msg;
-    const FallReason why = check_fall(cfg, x, msg);
+    const FallReason why = check_fall(cfg, x, z_start, msg);
     if (why != FallReason::none) {
       res.fell = true;
       res.fall_reason = why;

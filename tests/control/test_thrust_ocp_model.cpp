@@ -8,6 +8,8 @@
 
 using namespace hrom;
 
+// The smooth ground models the top face and its edges, where the optimizer's feet stand;
+// the beam's sides (a foot deeper than its distance to the edge) are the simulator's only.
 TEST_CASE("smooth ground tends to the hard ground as the smoothing widths vanish", "[ground][smooth]") {
   const Ground g;
   Terrain beam;
@@ -18,16 +20,23 @@ TEST_CASE("smooth ground tends to the hard ground as the smoothing widths vanish
   sm.friction = g.smoothing;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> y(-0.08, 0.08), z(-0.004, 0.002), v(-0.2, 0.2);
-  int compared = 0;
+  int compared = 0, on_side = 0;
   for (int k = 0; k < 500; ++k) {
     const Vec3<double> p(0.3, y(rng), z(rng)), vel(v(rng), v(rng), v(rng));
     if (std::abs(std::abs(p(1)) - 0.05) < 1e-4 || std::abs(p(2)) < 1e-5) continue;  // away from the switches
-    const Vec3<double> hard = ground_force(g, beam, p, vel).force_W;
+    const FootContact<double> c = ground_force(g, beam, p, vel);
+    if (c.face == ContactFace::side) {
+      ++on_side;
+      continue;
+    }
+    const Vec3<double> hard = c.force_W;
     const Vec3<double> soft = smooth_ground_force(g, sm, beam, p, vel);
     CHECK((hard - soft).norm() < 1e-4 * (1.0 + hard.norm()));
     ++compared;
   }
+  INFO(on_side << " points on a side face");
   CHECK(compared > 400);
+  CHECK(on_side < 25);  // within 4 mm of the edges only
 }
 
 TEST_CASE("thrust OCP model: AD Jacobian equals finite differences", "[control][derivatives]") {

@@ -85,9 +85,10 @@ TEST_CASE("torque-free asymmetric body conserves energy and momentum at RK4's or
   CHECK(errL[0] / errL[1] < 22.0);
 }
 
-TEST_CASE("standing still on flat ground settles at m g / (4 k)", "[dynamics][ground]") {
+TEST_CASE("standing still on flat ground or a beam's top settles at m g / (4 k)", "[dynamics][ground]") {
   Model m;
-  m.terrain.type = TerrainType::flat;
+  m.terrain.type = GENERATE(TerrainType::flat, TerrainType::beam);
+  m.terrain.width = 0.10;  // the hips' width, 0.09 m, fits with 5 mm to spare
   State x = standing_state(m, m.nominal_leg_length);
   const ThrustVec<double> T = ThrustVec<double>::Zero();
   const JointVec<double> q0 = legs(x);
@@ -103,7 +104,7 @@ TEST_CASE("standing still on flat ground settles at m g / (4 k)", "[dynamics][gr
   const double mg = m.mass * 9.81;
   double fz = 0.0;
   for (int i = 0; i < 4; ++i) {
-    REQUIRE(data.contacts[i].in_contact);
+    REQUIRE(data.contacts[i].face == ContactFace::top);
     fz += data.contacts[i].force_W(2);
     CHECK(data.feet[i].p_W(2) == Approx(-mg / (4 * m.ground.stiffness)).epsilon(1e-6));
     CHECK(data.contacts[i].force_W.head<2>().norm() < 1e-9);

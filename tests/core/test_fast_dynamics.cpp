@@ -40,15 +40,19 @@ double max_rel_diff(const State& a, const State& b) {
 TEST_CASE("FastDynamics equals dynamics<double> to round-off", "[fast_dynamics]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  for (TerrainType type : {TerrainType::beam, TerrainType::flat, TerrainType::none}) {
+  // beam_shallow: sides only 6 mm deep, so that some feet are below them.
+  enum Case { beam, beam_shallow, flat, none };
+  for (Case kase : {beam, beam_shallow, flat, none}) {
+    const TerrainType type = kase == flat ? TerrainType::flat : kase == none ? TerrainType::none : TerrainType::beam;
     Model m;
     m.terrain.type = type;
     m.terrain.height = 0.002;
+    if (kase == beam_shallow) m.terrain.depth = 0.008;
     Mat3<double> I;  // a full inertia, so no term hides behind a zero
     I << 0.03, 0.002, -0.001, 0.002, 0.07, 0.003, -0.001, 0.003, 0.08;
     m.set_inertia(I);
     const FastDynamics fast(m);
-    int feet_in_contact = 0, feet_total = 0;
+    int feet_in_contact = 0, feet_total = 0, feet_on_side = 0;
     double worst = 0.0, spread = 0.0;
     for (int n = 0; n < 2000; ++n) {
       const State x = random_state(m, rng);
@@ -61,7 +65,10 @@ TEST_CASE("FastDynamics equals dynamics<double> to round-off", "[fast_dynamics]"
       dynamics<double>(m, x, uL, T, ref, &data);
       fast(x, uL, T, got, StateTrig::exact(x));
       fast(x, uL, fast.thrust(T), got_load, StateTrig::exact(x));
-      for (const auto& c : data.contacts) feet_in_contact += c.in_contact;
+      for (const auto& c : data.contacts) {
+        feet_in_contact += c.in_contact;
+        feet_on_side += c.face == ContactFace::side;
+      }
       feet_total += 4;
       worst = std::max(worst, max_rel_diff(got, ref));
       State x_ulp = x, ref_ulp;
@@ -70,12 +77,15 @@ TEST_CASE("FastDynamics equals dynamics<double> to round-off", "[fast_dynamics]"
       spread = std::max(spread, max_rel_diff(ref_ulp, ref));
       REQUIRE(got_load == got);  // the ThrustLoad overload is the same arithmetic
     }
-    INFO("terrain " << to_string(type) << ": " << feet_in_contact << " of " << feet_total
-                    << " feet in contact, max relative difference " << worst
+    INFO("case " << int(kase) << ", terrain " << to_string(type) << ": " << feet_in_contact << " of " << feet_total
+                    << " feet in contact, " << feet_on_side << " on a side, max relative difference " << worst
                     << ", the reference's one-ulp spread " << spread);
     CHECK(worst <= 4.0 * spread + 1e-15);
     CHECK(worst < 1e-11);
+    if (type == TerrainType::beam) CHECK(feet_on_side > feet_total / 400);  // the sides are covered too
+    else CHECK(feet_on_side == 0);
     if (type == TerrainType::none) CHECK(feet_in_contact == 0);
+    else if (kase == beam_shallow) CHECK(feet_in_contact > feet_total / 20);  // many feet are below the sides
     else {
       CHECK(feet_in_contact > feet_total / 10);     // both cases well covered
       CHECK(feet_in_contact < 4 * feet_total / 5);

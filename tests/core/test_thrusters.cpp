@@ -1,4 +1,5 @@
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <random>
 
 #include "hrom/core/thrusters.hpp"
@@ -47,13 +48,18 @@ TEST_CASE("allocation keeps every force in bounds and roll/pitch first when infe
     CHECK((a.forces_N.array() >= 0.0).all());
     CHECK((a.forces_N.array() <= Tmax).all());
   }
-  SECTION("negative lift with a roll wish: roll met, lift as low as it goes") {
+  SECTION("no lift asked, a roll wish: no EDF pushes (the torque would need lift)") {
     const Allocation a = allocate_thrust(th, Vec4<double>(-5.0, 0.5, 0.0, 0.0));
     CHECK(a.saturated);
-    CHECK(a.roll_pitch_met);
-    CHECK(a.achieved(1) == Approx(0.5).margin(1e-9));
-    CHECK((a.forces_N.array() >= 0.0).all());
-    CHECK(a.achieved(0) == Approx(0.5 / 0.1).margin(1e-6));  // two left EDFs, nothing else
+    CHECK_FALSE(a.roll_pitch_met);
+    CHECK(a.forces_N.norm() < 1e-9);
+  }
+  SECTION("little lift, a large roll wish: roll as far as that lift goes") {
+    const Allocation a = allocate_thrust(th, Vec4<double>(2.0, 0.5, 0.0, 0.0));
+    CHECK_FALSE(a.roll_pitch_met);
+    CHECK(a.achieved(0) <= 2.0 + 1e-9);
+    CHECK(a.achieved(1) == Approx(2.0 * 0.1).margin(1e-6));  // all of it on the left EDFs
+    CHECK(a.achieved(2) == Approx(0.0).margin(1e-6));
   }
   SECTION("roll torque beyond reach: saturates at the most the EDFs make") {
     const Allocation a = allocate_thrust(th, Vec4<double>(20.0, 10.0, 0.0, 0.0));
@@ -61,16 +67,39 @@ TEST_CASE("allocation keeps every force in bounds and roll/pitch first when infe
     CHECK_FALSE(a.roll_pitch_met);
     CHECK((a.forces_N.array() >= -1e-12).all());
     CHECK((a.forces_N.array() <= Tmax + 1e-12).all());
-    CHECK(a.achieved(1) == Approx(2 * Tmax * 0.1).margin(1e-6));
+    // All of the 20 N asked on the two left EDFs (y = 0.1 m), none more.
+    CHECK(a.achieved(1) == Approx(20.0 * 0.1).margin(1e-6));
+    CHECK(a.forces_N.sum() <= 20.0 + 1e-9);
   }
   SECTION("random wishes never leave the bounds") {
     std::mt19937 rng(6);
     std::uniform_real_distribution<double> fz(-20, 120), m(-6, 6), mz(-1, 1);
     for (int k = 0; k < 200; ++k) {
-      const Allocation a = allocate_thrust(th, Vec4<double>(fz(rng), m(rng), m(rng), mz(rng)));
+      const Vec4<double> wish(fz(rng), m(rng), m(rng), mz(rng));
+      const Allocation a = allocate_thrust(th, wish);
       CHECK((a.forces_N.array() >= -1e-12).all());
       CHECK((a.forces_N.array() <= Tmax + 1e-12).all());
       CHECK((th.allocation_matrix() * a.forces_N - a.achieved).norm() < 1e-9);
+      CHECK(a.forces_N.sum() <= std::max(0.0, wish(0)) + 1e-9);  // never more lift than asked
     }
   }
+}
+
+TEST_CASE("a large yaw wish never buys lift: the total stays at the wanted f_z", "[thrusters]") {
+  const Thrusters th;
+  const double k_tau = th.torque_coefficient;
+  for (double f_z : {2.0, 10.8, 30.0})
+    for (double m_z : {5.0, -5.0}) {
+      const Allocation a = allocate_thrust(th, Vec4<double>(f_z, 0.0, 0.0, m_z));
+      INFO("f_z " << f_z << " N, m_z " << m_z << " N m: T = " << a.forces_N.transpose());
+      CHECK(a.saturated);
+      CHECK(a.forces_N.sum() <= f_z + 1e-9);
+      CHECK(a.roll_pitch_met);  // yaw gives, roll and pitch stay
+      CHECK(std::abs(a.achieved(1)) < 1e-9);
+      CHECK(std::abs(a.achieved(2)) < 1e-9);
+      // With zero roll and pitch, the most yaw a total f_z makes is k_tau f_z (one diagonal
+      // pair carries it all); lift and yaw in least squares take that corner here.
+      CHECK(a.achieved(0) == Approx(f_z).margin(1e-6));
+      CHECK(a.achieved(3) == Approx(std::copysign(k_tau * f_z, m_z)).margin(1e-6));
+    }
 }

@@ -74,7 +74,7 @@ void check_csv_up_to(const Fault& f, double fall_time) {
 
 TEST_CASE("a walk started at the Euler singularity: exit 3, euler_singularity at the first step", "[robustness][faults]") {
   for (const std::string pitch : {"1.5703", "1.5707963267948966", "-1.5705"}) {
-    const Fault f = run_fault("singular", "--set 'init.euler=[0," + pitch + ",0]'");
+    const Fault f = run_fault("singular", "--set init.stance=free --set 'init.euler=[0," + pitch + ",0]'");
     INFO("pitch " << pitch << ": exit " << f.run.exit_code << "\n" << f.run.out << f.err);
     CHECK(f.run.exit_code == kFell);
     CHECK(f.summary.at("fell") == "true");
@@ -94,7 +94,7 @@ TEST_CASE("a state driven to Inf mid-walk: exit 3, not_finite with its time, the
   // Free flight without gravity, drifting along x at 1e306 m/s from x = 1.79e308 m:
   // x overflows to +inf after (DBL_MAX - 1.79e308) / 1e306 = 0.7694 s, while height,
   // roll and pitch stay fine, so only the finiteness check can catch it.
-  const Fault f = run_fault("drift", "--set body.gravity=0 --set terrain.type=flat "
+  const Fault f = run_fault("drift", "--set body.gravity=0 --set terrain.type=none --set init.stance=free "
                                      "--set 'init.position=[1.79e308,0,10]' --set 'init.velocity=[1e306,0,0]'");
   INFO("exit " << f.run.exit_code << "\n" << f.run.out << f.err);
   CHECK(f.run.exit_code == kFell);
@@ -112,8 +112,9 @@ TEST_CASE("a state driven to Inf mid-walk: exit 3, not_finite with its time, the
 }
 
 TEST_CASE("NaN in the first step: exit 3, not_finite at dt, the first row kept", "[robustness][faults]") {
+  // omega_x and omega_y at 1e200 rad/s: omega x (I omega) is inf - inf, NaN in the first step.
   // omega^2 overflows: inf - inf = NaN in the first RK4 step.
-  const Fault f = run_fault("nan", "--set 'init.omega=[1e200,0,0]'");
+  const Fault f = run_fault("nan", "--set 'init.omega=[1e200,1e200,0]'");
   INFO("exit " << f.run.exit_code << "\n" << f.run.out << f.err);
   CHECK(f.run.exit_code == kFell);
   CHECK(f.summary.at("fall_reason") == "not_finite");
@@ -126,14 +127,14 @@ TEST_CASE("NaN in the first step: exit 3, not_finite at dt, the first row kept",
 TEST_CASE("the default controller (mpc) meets NaN and the Euler singularity the same way", "[robustness][faults]") {
   // Its first solve sees the bad state: Ipopt stops on the invalid numbers, that period
   // falls back to PD, and the simulator's checks end the walk at the first step.
-  const Fault nan = run_fault("mpc_nan", "--set 'init.omega=[1e200,0,0]'", "");
+  const Fault nan = run_fault("mpc_nan", "--set 'init.omega=[1e200,1e200,0]'", "");
   INFO("exit " << nan.run.exit_code << "\n" << nan.run.out << nan.err);
   CHECK(nan.run.exit_code == kFell);
   CHECK(nan.summary.at("controller") == "mpc");
   CHECK(nan.summary.at("fall_reason") == "not_finite");
   CHECK(nan.summary.at("fallback_count") == "1");
   check_csv_up_to(nan, 1e-4);
-  const Fault singular = run_fault("mpc_singular", "--set 'init.euler=[0,1.5707963267948966,0]'", "");
+  const Fault singular = run_fault("mpc_singular", "--set init.stance=free --set 'init.euler=[0,1.5707963267948966,0]'", "");
   INFO("exit " << singular.run.exit_code << "\n" << singular.run.out << singular.err);
   CHECK(singular.run.exit_code == kFell);
   CHECK(singular.summary.at("fall_reason") == "euler_singularity");

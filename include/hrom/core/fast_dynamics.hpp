@@ -40,6 +40,7 @@ class FastDynamics {
     surface_ = model.terrain.type != TerrainType::none;
     beam_ = model.terrain.type == TerrainType::beam;
     half_width_ = 0.5 * model.terrain.width;
+    depth_ = model.terrain.depth;
     for (int i = 0; i < 4; ++i) {
       thrust_mx_[i] = model.thrusters.position_B[i](1);
       thrust_my_[i] = model.thrusters.position_B[i](0);
@@ -112,8 +113,19 @@ class FastDynamics {
       if (beam_) contact &= int(std::abs(foot_y(0)) <= half_width_) | int(std::abs(foot_y(1)) <= half_width_) << 1;
       if (!surface_) contact = 0;
       if (contact == 0) continue;  // both feet in the air: no force, no velocity needed
-      const bool touch[2] = {(contact & 1) != 0, (contact & 2) != 0};
-      const bool both = contact == 3;
+      // Inside a beam: below its sides there is nothing; nearer a side than the top, the
+      // side pushes (Terrain::contact_face), in `side` and apart from the top's lanes.
+      int side = 0;
+      if (beam_)
+        for (int j = 0; j < 2; ++j) {
+          if (!(contact >> j & 1)) continue;
+          if (-z(j) > depth_) contact &= ~(1 << j);
+          else if (-z(j) > half_width_ - std::abs(foot_y(j))) side |= 1 << j;
+        }
+      if (contact == 0) continue;
+      const int top = contact & ~side;
+      const bool touch[2] = {(top & 1) != 0, (top & 2) != 0};
+      const bool both = top == 3;
       const A2 qx = R00 * rx + R01 * ry + R02 * rz;
       // The feet's velocities v + R (w x r_B + J q_dot); J q_dot from the products above.
       const A2 pd(x(StateLayout::qd_L + 3 * i0), x(StateLayout::qd_L + 3 * i1));
@@ -135,6 +147,15 @@ class FastDynamics {
       if (!both)
         for (int j = 0; j < 2; ++j)
           if (!touch[j]) gx(j) = gy(j) = 0.0;
+      for (int j = 0; j < 2; ++j) {
+        if (!(side >> j & 1)) continue;
+        // ground_force's side face: normal s e_y by the depth width/2 - s y, friction on x and z.
+        const double sgn = foot_y(j) >= 0.0 ? 1.0 : -1.0;
+        const double u_n = ground_.normal(-(half_width_ - sgn * foot_y(j)), sgn * fvy(j));
+        gx(j) = ground_.friction(fvx(j), u_n);
+        gy(j) = sgn * u_n;
+        u_z(j) = ground_.friction(fvz(j), u_n);
+      }
       fx2 += gx; fy2 += gy; fz2 += u_z;
       mx2 += qy * u_z - qz * gy;
       my2 += qz * gx - qx * u_z;
@@ -172,7 +193,7 @@ class FastDynamics {
   double inv_mass_;
   Vec3<double> gravity_;
   Mat3<double> inertia_, inertia_inv_;
-  double height_, half_width_;
+  double height_, half_width_, depth_;
   bool surface_, beam_;
   /// The diagonal pairs: FR with HL, HR with FL.
   static constexpr int kPairs[2][2] = {{FR, HL}, {HR, FL}};

@@ -7,7 +7,8 @@
 ///   u_t = -s(v_t) u_z sgn_eps(v_t) - mu_v v_t           for t = x and y separately
 ///   s(v) = mu_c - (mu_c - mu_s) exp(-v^2 / v_s^2),      s(0) = mu_s, s(inf) = mu_c
 /// sgn_eps(v) = tanh(v / eps) is the smooth sign; eps (`ground.smoothing`) is a named
-/// parameter, not a hidden constant.
+/// parameter, not a hidden constant. A beam's side face (terrain.hpp) pushes by the same
+/// law along its outward normal +-y, with depth width/2 - |y|, and friction along x and z.
 #include <cmath>
 
 #include "hrom/core/fast_math.hpp"
@@ -56,26 +57,40 @@ template <class S> S friction_force(const GroundTpl<S>& g, const S& v, const S& 
 template <class S> struct FootContact {
   /// Force on the foot [N], world axes: friction along x and y, normal along z.
   Vec3<S> force_W = Vec3<S>::Zero();
-  /// Whether the foot is below the surface, on it (force_W may still be zero when the
-  /// foot is leaving fast).
+  /// Whether the foot is inside the terrain, touching one of its faces (force_W may
+  /// still be zero when the foot is leaving fast).
   bool in_contact = false;
+  /// The face that pushes it (ContactFace::none when not in contact).
+  ContactFace face = ContactFace::none;
 };
 
-/// Force [N, world axes] on a foot at p_W [m] moving with v_W [m/s].
-/// Zero where the terrain has no surface under the foot or the foot is above it.
+/// Force [N, world axes] on a foot at p_W [m] moving with v_W [m/s]: zero where the
+/// foot is not inside the terrain, else from the face that pushes it
+/// (Terrain::contact_face).
 template <class S>
 FootContact<S> ground_force(const GroundTpl<S>& g, const Terrain& terrain, const Vec3<S>& p_W,
                             const Vec3<S>& v_W) {
   FootContact<S> c;
-  if (!terrain.has_surface(p_W(0), p_W(1))) return c;
-  const S z = p_W(2) - terrain.surface_height(p_W(0), p_W(1));
-  if (!(value(z) < 0.0)) return c;
+  c.face = terrain.contact_face(p_W(0), p_W(1), p_W(2));
+  if (c.face == ContactFace::none) return c;
   c.in_contact = true;
-  S u_z = -g.stiffness * z - g.damping * v_W(2);
-  if (value(u_z) < 0.0) u_z = S(0.0);  // the surface pushes, never pulls
-  c.force_W(0) = friction_force(g, v_W(0), u_z);
-  c.force_W(1) = friction_force(g, v_W(1), u_z);
-  c.force_W(2) = u_z;
+  if (c.face == ContactFace::top) {
+    const S z = p_W(2) - terrain.surface_height(p_W(0), p_W(1));
+    S u_z = -g.stiffness * z - g.damping * v_W(2);
+    if (value(u_z) < 0.0) u_z = S(0.0);  // the surface pushes, never pulls
+    c.force_W(0) = friction_force(g, v_W(0), u_z);
+    c.force_W(1) = friction_force(g, v_W(1), u_z);
+    c.force_W(2) = u_z;
+    return c;
+  }
+  // A side: outward normal n = s e_y, depth width/2 - s y, its rate -s y_dot.
+  const double s = value(p_W(1)) >= 0.0 ? 1.0 : -1.0;
+  const S depth = S(0.5 * terrain.width) - s * p_W(1);
+  S u_n = g.stiffness * depth - g.damping * (s * v_W(1));
+  if (value(u_n) < 0.0) u_n = S(0.0);
+  c.force_W(0) = friction_force(g, v_W(0), u_n);
+  c.force_W(1) = s * u_n;
+  c.force_W(2) = friction_force(g, v_W(2), u_n);
   return c;
 }
 

@@ -3,8 +3,15 @@
 /// Walking surfaces. A terrain answers two questions about a point (x, y) in the
 /// world: is there surface under it, and at what height. `flat` is an infinite
 /// plane, `beam` a narrow path of width `width` along the world x axis centred on
-/// y = 0 (a foot that misses it falls past: no side walls are modelled), `none`
+/// y = 0, a solid whose sides reach `depth` below its top (docs/model.md §4), `none`
 /// has no surface at all (free flight).
+///
+/// A foot inside the solid is pushed out by the face it is nearest to: the top face
+/// pushes it up when its depth below the top is at most its distance to the nearest
+/// side, else that side pushes it sideways. So a foot that comes down from above is
+/// carried by the top, and a foot below the top that swings into the beam's footprint
+/// meets the side (with the same compliant law), never a normal force of its whole
+/// depth. The underside is not modelled: below `depth` there is nothing.
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -34,7 +41,11 @@ inline TerrainType terrain_type_from_string(const std::string& s) {
   throw std::invalid_argument("terrain.type: '" + s + "' is not one of flat, beam, none");
 }
 
-/// Terrain parameters: kind, beam width [m] and surface height [m] in the world.
+/// Which face of the terrain pushes a foot: none, the top (up, along world z) or a
+/// side of the beam (sideways, along world y, away from the beam's centre line).
+enum class ContactFace { none, top, side };
+
+/// Terrain parameters: kind, beam width and depth [m] and surface height [m] in the world.
 struct Terrain {
   /// What kind of surface.
   TerrainType type = TerrainType::beam;
@@ -42,6 +53,8 @@ struct Terrain {
   double width = 0.10;
   /// Height of the surface in the world [m].
   double height = 0.0;
+  /// Beam: how far below the top its sides reach [m] (used by beam only).
+  double depth = 0.15;
 
   /// True when there is walking surface under (x, y). Decided on plain values, so
   /// it is a branch and never carries derivatives.
@@ -55,6 +68,24 @@ struct Terrain {
   }
   /// Height of the surface under (x, y) [m]; only meaningful where has_surface().
   template <class S> S surface_height(const S& /*x*/, const S& /*y*/) const { return S(height); }
+
+  /// The face that pushes a foot at (x, y, z) [m, world], ContactFace::none when the
+  /// foot is not inside the terrain. Decided on plain values (a branch, no derivatives).
+  /// For a beam, the foot is inside when |y| <= width / 2 (as has_surface) and
+  /// 0 < height - z <= depth; then the top pushes when height - z <= width / 2 - |y|.
+  template <class S> ContactFace contact_face(const S& x, const S& y, const S& z) const {
+    const double below = height - value(z);  // depth under the top [m]
+    if (!(below > 0.0)) return ContactFace::none;
+    switch (type) {
+      case TerrainType::flat: return ContactFace::top;
+      case TerrainType::beam: {
+        if (!has_surface(x, y) || below > depth) return ContactFace::none;
+        return below <= 0.5 * width - std::abs(value(y)) ? ContactFace::top : ContactFace::side;
+      }
+      case TerrainType::none: return ContactFace::none;
+    }
+    return ContactFace::none;
+  }
 };
 
 }  // namespace hrom

@@ -69,9 +69,11 @@ struct Allocation {
 };
 
 /// Forces T in [0, max_force]^4 for a wanted (f_z [N], m_x, m_y, m_z [N m]) in body axes.
-/// A feasible wish is met exactly (T = A^-1 w). Otherwise priorities apply: roll and
-/// pitch torques first (met exactly when any bounded T can), then lift and yaw as
-/// closely as the remaining freedom allows, in least squares.
+/// A feasible wish is met exactly (T = A^-1 w). Otherwise the total force never exceeds
+/// the wanted f_z (no lift the controller did not ask for), and yaw is given up before
+/// roll and pitch: roll and pitch torques first (met exactly when any bounded T can),
+/// then lift and yaw together as closely as the remaining freedom allows, in least
+/// squares, both stages within the lift cap.
 Allocation allocate_thrust(const Thrusters& th, const Vec4<double>& wrench);
 
 }  // namespace hrom

@@ -15,8 +15,35 @@ struct SimOptions {
   double output_rate = 200.0;   ///< CSV rows per second [Hz]
 };
 
+/// Where the walk's initial stance comes from (`init.stance`):
+/// - terrain: standing on the surface (sim/walk.hpp, initial_state()): each foot under
+///   its hip, moved inward onto a beam too narrow for the hips' width, the legs by
+///   inverse kinematics and the CoM height at static equilibrium; init.legs and the
+///   height in init.position are not used. On `none` terrain there is nothing to stand
+///   on and the configured stance is used.
+/// - configured: init.position and init.legs as given; every foot must have surface
+///   under it.
+/// - free: init.position and init.legs as given, unchecked (a start in the air or off
+///   the beam, asked for explicitly).
+enum class InitialStance { terrain, configured, free };
+
+/// The stance's name as `init.stance` writes it: "terrain", "configured", "free".
+inline const char* to_string(InitialStance s) {
+  switch (s) {
+    case InitialStance::terrain: return "terrain";
+    case InitialStance::configured: return "configured";
+    case InitialStance::free: return "free";
+  }
+  return "?";
+}
+
 /// Initial state: body pose and velocities, and the leg joints (phi, gamma, l) per leg.
 struct InitialState {
+  /// Where the stance comes from; terrain by default.
+  InitialStance stance = InitialStance::terrain;
+  /// terrain stance on a beam: the least distance of a foot from the beam's edge [m]
+  /// (at most half the beam's half width is used on narrower beams).
+  double edge_margin = 0.005;
   Vec3<double> position_W = Vec3<double>(0.0, 0.0, 0.46865);  ///< CoM [m]
   Vec3<double> euler = Vec3<double>::Zero();                   ///< yaw, pitch, roll [rad]
   Vec3<double> velocity_W = Vec3<double>::Zero();              ///< [m/s]
@@ -29,6 +56,10 @@ struct InitialState {
 /// When the walk counts as fallen and stops.
 struct FallLimits {
   double min_height = 0.25;  ///< CoM above the terrain surface [m]
+  /// Longest time with no foot carried by a surface (a top face) [s]; not checked on
+  /// `none` terrain.
+  double max_unsupported_time = 0.3;
+  double max_rise = 0.1;     ///< CoM rise above its initial height [m]
   double max_roll = 0.7854;  ///< |roll| [rad] (45 degrees)
   double max_pitch = 0.7854; ///< |pitch| [rad] (45 degrees)
 };

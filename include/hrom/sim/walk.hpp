@@ -28,11 +28,13 @@ struct WalkSample {
 };
 
 /// Why a walk stopped early: none (it did not), the CoM below fall.min_height above the
-/// surface, |roll| or |pitch| past fall.max_roll / fall.max_pitch, a state that is not
-/// finite, or the pitch at the Z-Y-X Euler angles' singularity (+-90 deg).
-enum class FallReason { none, height, roll, pitch, not_finite, euler_singularity };
+/// surface, |roll| or |pitch| past fall.max_roll / fall.max_pitch, no foot carried by a
+/// surface for longer than fall.max_unsupported_time (unsupported), the CoM more than
+/// fall.max_rise above where it started (rise), a state that is not finite, or the
+/// pitch at the Z-Y-X Euler angles' singularity (+-90 deg).
+enum class FallReason { none, height, roll, pitch, unsupported, rise, not_finite, euler_singularity };
 /// The reason's name as the summary writes it: "none", "height", "roll", "pitch",
-/// "not_finite", "euler_singularity".
+/// "unsupported", "rise", "not_finite", "euler_singularity".
 const char* to_string(FallReason r);
 
 /// What run_walk() measured over the whole walk (the summary line's metrics).
@@ -69,7 +71,10 @@ struct WalkResult {
   long steps = 0;
 };
 
-/// The state the config's `init.*` describes (joint rates zero).
+/// The state the walk starts from (36; joint rates zero), as `init.stance` says
+/// (InitialStance): standing on the terrain by default, else init.* as configured.
+/// Throws ConfigError naming the key when the terrain stance is out of the legs' reach
+/// (init.stance) or a configured foot has no surface under it (init.legs).
 State initial_state(const Config& cfg);
 
 /// The trot for this config, with every foot reference checked for reach over the
