@@ -2,10 +2,14 @@
 """plot_sweep.py: a heatmap of one summary key of a sweep over two swept keys.
 
 Usage:
-  apps/plot_sweep.py DIR/sweep.csv --x KEY --y KEY --value SUMMARY_KEY [--out heatmap.png]
-                     [--where KEY=VALUE ...] [--agg mean|min|max] [--title TEXT] [--quiet]
+  apps/plot_sweep.py DIR/sweep.csv [DIR2/sweep.csv ...] --x KEY --y KEY --value SUMMARY_KEY
+                     [--out heatmap.png] [--label TEXT ...] [--where KEY=VALUE ...]
+                     [--agg mean|min|max] [--title TEXT] [--quiet]
 
 e.g. apps/plot_sweep.py out/sweep/sweep.csv --x terrain.width --y thrusters.max_force --value fell
+Several sweep.csv files (e.g. the same grid under two controllers) are drawn side by
+side, one panel each, titled by --label (one per file, in order; default: the file's
+folder name).
 Booleans (fell) are drawn as 0/1 (1 = true), empty cells (e.g. fall_time_s of a run that
 walked) as blank. When the sweep has more swept keys than --x and --y, pick a slice with
 --where KEY=VALUE or combine the runs of each cell with --agg (default mean; the title
@@ -51,7 +55,9 @@ def label(key, unit):
 def parse_args(argv):
     p = argparse.ArgumentParser(prog="plot_sweep.py", description=__doc__.split("\n", 1)[1].strip(),
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("csv", help="sweep.csv written by apps/sweep")
+    p.add_argument("csv", nargs="+", help="sweep.csv written by apps/sweep (several: one panel each)")
+    p.add_argument("--label", action="append", default=[], metavar="TEXT",
+                   help="panel title of each CSV, in order (default: the CSV's folder name)")
     p.add_argument("--x", required=True, help="swept key on the x axis")
     p.add_argument("--y", required=True, help="swept key on the y axis")
     p.add_argument("--value", required=True, help="summary key drawn as colour, e.g. fell, distance_m")
@@ -65,6 +71,8 @@ def parse_args(argv):
     a = p.parse_args(argv)
     if not a.out.lower().endswith(".png"):
         p.error("--out: '%s' must end in .png" % a.out)
+    if a.label and len(a.label) != len(a.csv):
+        p.error("--label: %d given for %d CSV files; give one per file or none" % (len(a.label), len(a.csv)))
     return a
 
 
@@ -86,68 +94,66 @@ def sort_values(vals):
         return sorted(vals)
 
 
-def main(argv):
-    args = parse_args(argv)
-    np, plt = common.require_matplotlib(PROG)
-    try:
-        try:
-            with open(args.csv, newline="") as f:
-                rows = list(csv.DictReader(f))
-        except OSError as e:
-            raise common.InputError("%s: cannot read: %s" % (args.csv, e.strerror or e))
-        if not rows:
-            raise common.InputError("%s: no data rows" % args.csv)
-        columns = list(rows[0].keys())
-        for opt, key in (("--x", args.x), ("--y", args.y), ("--value", args.value)):
-            if key not in columns:
-                raise common.InputError("%s: no column '%s'; the columns are: %s"
-                                        % (opt, key, ", ".join(columns)))
-        if args.x == args.y:
-            raise common.InputError("--x and --y are both '%s'; give two different swept keys" % args.x)
-        swept = columns[:columns.index("controller")] if "controller" in columns else [args.x, args.y]
-        for w in args.where:
-            k, sep, v = w.partition("=")
-            if not sep or k not in columns:
-                raise common.InputError("--where '%s': not KEY=VALUE with KEY a column of %s" % (w, args.csv))
-            rows = [r for r in rows if r[k] == v or (_float_eq(r[k], v))]
-            if not rows:
-                raise common.InputError("--where '%s': no run has this value" % w)
-        try:
-            vals = [to_number(r[args.value]) for r in rows]
-        except ValueError:
-            raise common.InputError("--value %s: the column is not numeric or true/false (e.g. '%s')"
-                                    % (args.value, rows[0][args.value]))
-        xs, ys = sort_values({r[args.x] for r in rows}), sort_values({r[args.y] for r in rows})
-    except common.InputError as e:
-        sys.stderr.write("%s: error: %s\n" % (PROG, e))
-        return common.EXIT_BAD_INPUT
+class Table:
+    """One sweep.csv reduced to a grid of cells over (--x, --y)."""
 
+
+def load_table(path, args, np):
+    """Read, check and grid one sweep.csv; raises common.InputError naming the file."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        raise common.InputError("%s: cannot read: %s" % (path, e.strerror or e))
+    if not rows:
+        raise common.InputError("%s: no data rows" % path)
+    columns = list(rows[0].keys())
+    for opt, key in (("--x", args.x), ("--y", args.y), ("--value", args.value)):
+        if key not in columns:
+            raise common.InputError("%s: %s: no column '%s'; the columns are: %s"
+                                    % (path, opt, key, ", ".join(columns)))
+    if args.x == args.y:
+        raise common.InputError("--x and --y are both '%s'; give two different swept keys" % args.x)
+    swept = columns[:columns.index("controller")] if "controller" in columns else [args.x, args.y]
+    for w in args.where:
+        k, sep, v = w.partition("=")
+        if not sep or k not in columns:
+            raise common.InputError("--where '%s': not KEY=VALUE with KEY a column of %s" % (w, path))
+        rows = [r for r in rows if r[k] == v or (_float_eq(r[k], v))]
+        if not rows:
+            raise common.InputError("%s: --where '%s': no run has this value" % (path, w))
+    try:
+        vals = [to_number(r[args.value]) for r in rows]
+    except ValueError:
+        raise common.InputError("%s: --value %s: the column is not numeric or true/false (e.g. '%s')"
+                                % (path, args.value, rows[0][args.value]))
+    t = Table()
+    t.xs, t.ys = sort_values({r[args.x] for r in rows}), sort_values({r[args.y] for r in rows})
     cells = {}
     for r, v in zip(rows, vals):
         cells.setdefault((r[args.x], r[args.y]), []).append(v)
     agg = {"mean": np.nanmean, "min": np.nanmin, "max": np.nanmax}[args.agg]
-    grid = np.full((len(ys), len(xs)), np.nan)
-    count = np.zeros((len(ys), len(xs)), dtype=int)
+    t.grid = np.full((len(t.ys), len(t.xs)), np.nan)
+    t.count = np.zeros((len(t.ys), len(t.xs)), dtype=int)
     import warnings
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells stay NaN
         for (x, y), v in cells.items():
-            grid[ys.index(y), xs.index(x)] = agg(np.array(v))
-            count[ys.index(y), xs.index(x)] = len(v)
-    combined = count.max() > 1
-    others = [k for k in swept if k not in (args.x, args.y)]
+            t.grid[t.ys.index(y), t.xs.index(x)] = agg(np.array(v))
+            t.count[t.ys.index(y), t.xs.index(x)] = len(v)
+    t.combined = t.count.max() > 1
+    t.others = [k for k in swept if k not in (args.x, args.y)]
+    t.is_bool = args.value == "fell" or all(r[args.value].strip().lower() in ("true", "false") for r in rows)
+    return t
 
-    is_bool = args.value == "fell" or all(r[args.value].strip().lower() in ("true", "false") for r in rows)
-    fig, ax = plt.subplots(figsize=(max(6.0, 1.1 * len(xs) + 3.5), max(4.5, 0.7 * len(ys) + 3.0)))
+
+def draw_panel(fig, ax, t, args, np, plt, panel_title):
+    """One heatmap of table t on ax."""
     from matplotlib import colors
+    grid, count, xs, ys, is_bool, combined = t.grid, t.count, t.xs, t.ys, t.is_bool, t.combined
     if is_bool and not combined:
         cmap = colors.ListedColormap(["#4daf4a", "#e41a1c"])
-        im = ax.imshow(grid, origin="lower", cmap=cmap, vmin=0, vmax=1, aspect="auto")
-        from matplotlib.patches import Patch
-        name = "fell" if args.value == "fell" else args.value
-        ax.legend(handles=[Patch(color="#4daf4a", label="%s = false (0)" % name),
-                           Patch(color="#e41a1c", label="%s = true (1)" % name)],
-                  loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
+        ax.imshow(grid, origin="lower", cmap=cmap, vmin=0, vmax=1, aspect="auto")
     else:
         cmap = plt.get_cmap("RdYlGn_r" if is_bool else "viridis").copy()
         cmap.set_bad("0.85")
@@ -183,16 +189,47 @@ def main(argv):
     ax.grid(False)
     ax.set_xlabel(label(args.x, KEY_UNITS.get(args.x)))
     ax.set_ylabel(label(args.y, KEY_UNITS.get(args.y)))
-    unit = unit_of_summary(args.value)
-    title = args.title or "Sweep: %s%s over %s and %s" % (
-        args.value, " [%s]" % unit if unit and not is_bool else "", args.x, args.y)
     sub = []
     if args.where:
         sub.append("where " + ", ".join(args.where))
     if combined:
-        sub.append("%s over %s" % (args.agg, ", ".join(k for k in others if k not in
+        sub.append("%s over %s" % (args.agg, ", ".join(k for k in t.others if k not in
                                                          [w.partition("=")[0] for w in args.where]) or "repeats"))
-    ax.set_title(title + ("\n(" + "; ".join(sub) + ")" if sub else ""))
+    ax.set_title(panel_title + ("\n(" + "; ".join(sub) + ")" if sub else ""))
+
+
+def main(argv):
+    args = parse_args(argv)
+    np, plt = common.require_matplotlib(PROG)
+    try:
+        tables = [load_table(path, args, np) for path in args.csv]
+    except common.InputError as e:
+        sys.stderr.write("%s: error: %s\n" % (PROG, e))
+        return common.EXIT_BAD_INPUT
+
+    n = len(tables)
+    nx = max(len(t.xs) for t in tables)
+    ny = max(len(t.ys) for t in tables)
+    fig, axes = plt.subplots(1, n, squeeze=False,
+                             figsize=(n * max(6.0, 1.1 * nx + 3.5) - (n - 1) * 2.0, max(4.5, 0.7 * ny + 3.0)))
+    unit = unit_of_summary(args.value)
+    is_bool = all(t.is_bool for t in tables)
+    title = args.title or "Sweep: %s%s over %s and %s" % (
+        args.value, " [%s]" % unit if unit and not is_bool else "", args.x, args.y)
+    for k, (t, ax) in enumerate(zip(tables, axes[0])):
+        if n == 1:
+            panel_title = title
+        else:
+            panel_title = args.label[k] if args.label else os.path.basename(os.path.dirname(os.path.abspath(args.csv[k])))
+        draw_panel(fig, ax, t, args, np, plt, panel_title)
+    if n > 1:
+        fig.suptitle(title)
+    if is_bool and not any(t.combined for t in tables):
+        from matplotlib.patches import Patch
+        name = "fell" if args.value == "fell" else args.value
+        axes[0][-1].legend(handles=[Patch(color="#4daf4a", label="%s = false (0)" % name),
+                                    Patch(color="#e41a1c", label="%s = true (1)" % name)],
+                           loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0)
     fig.tight_layout()
     try:
         common.ensure_dir(os.path.dirname(os.path.abspath(args.out)))

@@ -45,7 +45,8 @@ init:
   stance: terrain                 # terrain: feet stand on the surface, legs and CoM height derived (init.legs and the
                                   #   height in init.position unused); configured: init.* as given, every foot on a
                                   #   surface; free: as given, unchecked
-  edge_margin: 0.005              # m, terrain stance on a beam: least distance of a foot from the edge [est]
+  edge_margin: 0.005              # m, terrain stance on a beam: least distance of a foot from the edge; a foot under
+                                  #   its hip nearer than that stands at gait.stance_width instead [est]
   position: [0.0, 0.0, 0.46865]   # m, CoM; standing at nominal_length with m g / (4 k) penetration
   euler: [0.0, 0.0, 0.0]          # rad, yaw, pitch, roll
   velocity: [0.0, 0.0, 0.0]       # m/s, world axes

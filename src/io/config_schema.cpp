@@ -124,7 +124,7 @@ void append_walk_keys(std::vector<KeySpec>& out) {
   out.push_back(init_stance_key());
   out.push_back(scalar_key("init.edge_margin", "m",
                            "terrain stance on a beam: least distance of a foot from the edge (at most a quarter "
-                           "of the width)",
+                           "of the width); a foot under its hip nearer than that stands at the gait's stance width",
                            non_negative(), [](auto& c) -> auto& { return c.init.edge_margin; }));
   out.push_back(list_key(Kind::vec3, "init.position", "m", "initial CoM position, world axes (terrain stance: x and y only)", any(),
                          [](auto& c) -> auto& { return c.init.position_W; }));

@@ -39,7 +39,7 @@ void check_feet_on_surface(const Model& model, const State& x) {
 
 /// Standing on the terrain: feet on the top face, legs by inverse kinematics, the CoM at
 /// the height where the feet sink m g / (4 k) (docs/model.md §4).
-State terrain_state(const Model& model, const InitialState& init) {
+State terrain_state(const Model& model, const InitialState& init, double stance_width) {
   State x = configured_state(init);
   const Mat3<double> R = rotation_zyx<double>(init.euler);
   const Terrain& terrain = model.terrain;
@@ -54,7 +54,8 @@ State terrain_state(const Model& model, const InitialState& init) {
     hip_z_mean += 0.25 * hip_W[i](2);
   }
   x(2) = terrain.height - sink + h - hip_z_mean;
-  // On a beam, no foot nearer its edge than the margin (at most half the half width).
+  // On a beam, no foot nearer its edge than the margin (at most half the half width): a
+  // foot whose hip is farther out stands where the gait puts it, at +-stance_width / 2.
   double y_max = std::numeric_limits<double>::infinity();
   if (terrain.type == TerrainType::beam) {
     const double half = 0.5 * terrain.width;
@@ -62,7 +63,8 @@ State terrain_state(const Model& model, const InitialState& init) {
   }
   for (int i = 0; i < 4; ++i) {
     const double y_hip = init.position_W(1) + hip_W[i](1);
-    const double y_foot = std::clamp(y_hip, -y_max, y_max);
+    const double y_gait = std::clamp((model.hip_B[i](1) < 0.0 ? -0.5 : 0.5) * stance_width, -y_max, y_max);
+    const double y_foot = std::abs(y_hip) <= y_max ? y_hip : y_gait;
     // Foot from the hip, world axes; z written so that a level body gets -h exactly.
     const Vec3<double> d_W(0.0, y_foot - y_hip, hip_z_mean - hip_W[i](2) - h);
     const IkResult ik = leg_inverse_kinematics(R.transpose() * d_W, model.leg_limits);
@@ -83,7 +85,7 @@ State terrain_state(const Model& model, const InitialState& init) {
 State initial_state(const Config& cfg) {
   const InitialState& init = cfg.init;
   const bool no_surface = cfg.model.terrain.type == TerrainType::none;
-  if (init.stance == InitialStance::terrain && !no_surface) return terrain_state(cfg.model, init);
+  if (init.stance == InitialStance::terrain && !no_surface) return terrain_state(cfg.model, init, cfg.gait.stance_width);
   const State x = configured_state(init);
   if (init.stance == InitialStance::configured) check_feet_on_surface(cfg.model, x);
   return x;

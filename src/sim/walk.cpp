@@ -131,6 +131,7 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
   // Support is checked at each control period, where there is a surface to stand on.
   const bool check_support = model.terrain.type != TerrainType::none;
   double t_supported = 0.0;  // last control instant with a foot on a top face
+  bool supported_now = true;  // at the last control instant
   JointReferenceWindow refs;
   ThrustCommand cmd;
 
@@ -202,7 +203,8 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
       to_control = control_every - 1;
       const Mat3<double> R = rotation_zyx<double>(euler(x));
       if (check_support) {
-        if (supported(model, x, R)) {
+        supported_now = supported(model, x, R);
+        if (supported_now) {
           t_supported = t;
         } else if (t - t_supported > cfg.fall.max_unsupported_time) {
           std::ostringstream os;
@@ -238,7 +240,14 @@ WalkResult run_walk(const Config& cfg, ThrustController& controller,
     rk4_step(f, t, dt, x);
 
     std::string msg;
-    const FallReason why = check_fall(cfg, x, z_start, msg);
+    FallReason why = check_fall(cfg, x, z_start, msg);
+    if (why == FallReason::height && check_support && !supported_now) {
+      // Dropped with no foot on a surface (e.g. off the beam): that is the cause to name.
+      std::ostringstream os;
+      os << "no foot on a surface for " << (k + 1) * dt - t_supported << " s, then " << msg;
+      msg = os.str();
+      why = FallReason::unsupported;
+    }
     if (why != FallReason::none) {
       res.fell = true;
       res.fall_reason = why;

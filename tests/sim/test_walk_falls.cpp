@@ -47,7 +47,11 @@ TEST_CASE("starting beside a narrow beam is a fall at once, not a launch", "[wal
     INFO("width " << w << ": " << r.result.fall_message);
     CHECK(r.result.fell);
     CHECK(r.result.fall_time_s < 0.35);
-    CHECK((r.result.fall_reason == FallReason::height || r.result.fall_reason == FallReason::unsupported));
+    // It drops below fall.min_height before fall.max_unsupported_time, with no foot on a
+    // surface: the reason names the lost support.
+    CHECK(r.result.fall_reason == FallReason::unsupported);
+    CHECK(r.result.fall_message.find("no foot on a surface for") != std::string::npos);
+    CHECK(r.result.fall_message.find("fall.min_height") != std::string::npos);
     CHECK(r.z_max < 0.46865 + 0.01);  // never pushed up by a side
   }
 }

@@ -43,6 +43,17 @@ for v in fell distance_m fall_time_s; do
   is_png "$work/heat_$v.png" || fail "plot_sweep.py --value $v"
 done
 
+# Two sweeps side by side, one panel each, titled by --label; a label count that does not
+# match the files is bad input.
+cp "$work/sweep.csv" "$work/sweep_b.csv"
+"$apps/plot_sweep.py" "$work/sweep.csv" "$work/sweep_b.csv" --label pd --label mpc --x terrain.width \
+  --y thrusters.max_force --value fell --out "$work/heat_two.png" --quiet
+is_png "$work/heat_two.png" || fail "plot_sweep.py with two CSVs"
+rc=0; "$apps/plot_sweep.py" "$work/sweep.csv" "$work/sweep_b.csv" --label pd --x terrain.width \
+  --y thrusters.max_force --value fell --out "$work/heat_bad.png" --quiet 2>"$work/err.txt" || rc=$?
+[ "$rc" = 2 ] && grep -q -- "--label: 1 given for 2 CSV files" "$work/err.txt" && [ ! -e "$work/heat_bad.png" ] ||
+  fail "plot_sweep.py --label count: exit $rc, $(cat "$work/err.txt")"
+
 # Bad input: exit code 2 and a message.
 rc=0; "$apps/plot_walk.py" "$work/sweep.csv" --quiet 2>"$work/err.txt" || rc=$?
 [ "$rc" = 2 ] && grep -q "missing column" "$work/err.txt" || fail "a non-walk CSV: exit $rc, $(cat "$work/err.txt")"

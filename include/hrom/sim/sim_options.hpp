@@ -17,10 +17,10 @@ struct SimOptions {
 
 /// Where the walk's initial stance comes from (`init.stance`):
 /// - terrain: standing on the surface (sim/walk.hpp, initial_state()): each foot under
-///   its hip, moved inward onto a beam too narrow for the hips' width, the legs by
-///   inverse kinematics and the CoM height at static equilibrium; init.legs and the
-///   height in init.position are not used. On `none` terrain there is nothing to stand
-///   on and the configured stance is used.
+///   its hip, or where the gait's stance puts it (+-gait.stance_width / 2) on a beam too
+///   narrow for the hips' width, the legs by inverse kinematics and the CoM height at
+///   static equilibrium; init.legs and the height in init.position are not used. On
+///   `none` terrain there is nothing to stand on and the configured stance is used.
 /// - configured: init.position and init.legs as given; every foot must have surface
 ///   under it.
 /// - free: init.position and init.legs as given, unchecked (a start in the air or off
@@ -42,7 +42,8 @@ struct InitialState {
   /// Where the stance comes from; terrain by default.
   InitialStance stance = InitialStance::terrain;
   /// terrain stance on a beam: the least distance of a foot from the beam's edge [m]
-  /// (at most half the beam's half width is used on narrower beams).
+  /// (at most a quarter of the width is used on narrower beams); a foot under its hip
+  /// that would be nearer stands at the gait's stance width instead.
   double edge_margin = 0.005;
   Vec3<double> position_W = Vec3<double>(0.0, 0.0, 0.46865);  ///< CoM [m]
   Vec3<double> euler = Vec3<double>::Zero();                   ///< yaw, pitch, roll [rad]

@@ -29,9 +29,10 @@ struct WalkSample {
 
 /// Why a walk stopped early: none (it did not), the CoM below fall.min_height above the
 /// surface, |roll| or |pitch| past fall.max_roll / fall.max_pitch, no foot carried by a
-/// surface for longer than fall.max_unsupported_time (unsupported), the CoM more than
-/// fall.max_rise above where it started (rise), a state that is not finite, or the
-/// pitch at the Z-Y-X Euler angles' singularity (+-90 deg).
+/// surface for longer than fall.max_unsupported_time or a height fall while none is
+/// (unsupported), the CoM more than fall.max_rise above where it started (rise), a
+/// state that is not finite, or the pitch at the Z-Y-X Euler angles' singularity
+/// (+-90 deg).
 enum class FallReason { none, height, roll, pitch, unsupported, rise, not_finite, euler_singularity };
 /// The reason's name as the summary writes it: "none", "height", "roll", "pitch",
 /// "unsupported", "rise", "not_finite", "euler_singularity".
