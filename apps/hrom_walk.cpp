@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -33,6 +34,34 @@ constexpr int kExitOptimizer = 4; // the optimal controller's plan did not conve
 struct BadInput : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+/// Whether paths a and b name one file: the same inode when both exist (hard links
+/// too), else the same absolute path once symlinks and '..' are resolved.
+bool same_file(const std::string& a, const std::string& b) {
+  namespace fs = std::filesystem;
+  std::error_code ea, eb;
+  if (fs::exists(a, ea) && fs::exists(b, eb)) {
+    const bool same = fs::equivalent(a, b, ea);
+    return !ea && same;
+  }
+  const fs::path ca = fs::weakly_canonical(fs::absolute(a, ea), ea);
+  const fs::path cb = fs::weakly_canonical(fs::absolute(b, eb), eb);
+  return !ea && !eb && ca == cb;
+}
+
+/// Throws BadInput when two of the named files are one: an output that is also the
+/// config, or two outputs that are one file, would lose one of them. `files` holds
+/// (option, path); empty paths and '-' (stdout) are skipped.
+void check_distinct_files(const std::vector<std::pair<std::string, std::string>>& files) {
+  for (std::size_t i = 0; i < files.size(); ++i)
+    for (std::size_t j = i + 1; j < files.size(); ++j) {
+      const auto& [opt_a, a] = files[i];
+      const auto& [opt_b, b] = files[j];
+      if (a.empty() || b.empty() || a == "-" || b == "-" || !same_file(a, b)) continue;
+      throw BadInput(opt_a + " '" + a + "' and " + opt_b + " '" + b +
+                     "' are the same file (after links and '..'): give each its own path");
+    }
+}
 
 /// Progress on stderr for runs long enough to wait for (more than a second), only when
 /// stderr is a terminal: simulated time done, elapsed and remaining wall time.
@@ -169,6 +198,7 @@ int main(int argc, char** argv) {
       throw BadInput(std::string(plan_path.empty() ? "--solves" : "--plan") + " needs --controller optimal or mpc (got '" +
                      controller_name + "')");
     (void)hrom::make_gait(cfg);  // reachability of the whole gait, before anything is written
+    check_distinct_files({{"--config", config_path}, {"--output", output}, {"--plan", plan_path}, {"--solves", solves_path}});
     hrom::AtomicFile::check_writable(output);
     for (const std::string* p : {&plan_path, &solves_path})
       if (!p->empty()) {

@@ -13,6 +13,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "support/run_command.hpp"
@@ -41,6 +42,8 @@ struct Row {
   std::string prefix;
   /// chmod applied to paths in the folder after the files are written: name -> mode.
   std::vector<std::pair<std::string, mode_t>> modes;
+  /// Links made in the folder after the files: name -> target, symbolic (true) or hard.
+  std::vector<std::tuple<std::string, std::string, bool>> links;
 };
 
 void write_text(const fs::path& path, const std::string& bytes) {
@@ -80,6 +83,10 @@ void run_rows(const std::string& table, const std::vector<Row>& rows) {
     write_text(dir / "out.csv", kSentinel);
     for (const auto& [name, bytes] : row.files) write_text(dir / name, bytes);
     for (const auto& [name, mode] : row.modes) ::chmod((dir / name).c_str(), mode);
+    for (const auto& [name, target, symbolic] : row.links) {
+      if (symbolic) fs::create_symlink(target, dir / name);
+      else fs::create_hard_link(dir / target, dir / name);
+    }
     std::string args = replace_all(row.args, "{dir}", dir.string());
     if (args.find("--output") == std::string::npos) args += " --output " + (dir / "out.csv").string();
     const auto before = snapshot(dir);
@@ -336,6 +343,31 @@ TEST_CASE("bad output paths: a clear error before the run, nothing written", "[r
   rows[1].files = {{"sub/keep.txt", "keep\n"}};
   rows[2].files = {{"sub/keep.txt", "keep\n"}};
   run_rows("out", rows);
+}
+
+TEST_CASE("an output that is an input, or two outputs that are one file: exit 2 before the run",
+          "[robustness][bad-input][output]") {
+  const std::string same = "are the same file (after links and '..')";
+  std::vector<Row> rows = {
+      args_row("--output is the config", "--config my.yaml --output my.yaml",
+               {"--config 'my.yaml' and --output 'my.yaml' " + same}),
+      args_row("--output is the config, spelled through ..", "--config my.yaml --output sub/../my.yaml",
+               {"--config 'my.yaml' and --output 'sub/../my.yaml' " + same}),
+      args_row("--config is a symlink to the output", "--config link.yaml --output my.yaml",
+               {"--config 'link.yaml' and --output 'my.yaml' " + same}),
+      args_row("--plan is a symlink to --output", "--controller mpc --output out.csv --plan link.csv",
+               {"--output 'out.csv' and --plan 'link.csv' " + same}),
+      args_row("--solves is a hard link to --output", "--controller mpc --output out.csv --solves hard.csv",
+               {"--output 'out.csv' and --solves 'hard.csv' " + same}),
+      args_row("--plan and --solves one new file", "--controller optimal --plan p.csv --solves ./p.csv",
+               {"--plan 'p.csv' and --solves './p.csv' " + same}),
+  };
+  const std::string config = "sim:\n  duration: 0.01\n";
+  for (Row& r : rows) r.files = {{"my.yaml", config}, {"sub/keep.txt", "keep\n"}};
+  rows[2].links = {{"link.yaml", "my.yaml", true}};
+  rows[3].links = {{"link.csv", "out.csv", true}};
+  rows[4].links = {{"hard.csv", "out.csv", false}};
+  run_rows("same", rows);
 }
 
 TEST_CASE("read-only output file and folder: exit 2, the old file untouched", "[robustness][bad-input][output]") {
