@@ -238,17 +238,33 @@ Config load(const std::string& text, const std::string& source, const std::vecto
   return loader.finish();
 }
 
+/// The most a config file may hold [bytes]: the shipped one is about 10 kB, and a file
+/// far larger is a mistake (a log, a device) that YAML would take long to refuse.
+constexpr long kMaxConfigBytes = 1L << 20;
+
 std::string read_file(const std::string& path) {
   const std::string what = path + ": cannot read the config file: ";
   struct stat st;
   if (::stat(path.c_str(), &st) != 0) throw ConfigError("", what + os_error(errno));
   if (S_ISDIR(st.st_mode)) throw ConfigError("", what + "it is a folder");
+  // A FIFO would block the open, a device (/dev/zero) never end: regular files only,
+  // decided before opening.
+  if (!S_ISREG(st.st_mode))
+    throw ConfigError("", what + "it is not a regular file (a pipe, device or socket)");
+  const auto too_big = [&](long bytes) {
+    return ConfigError("", what + "it holds " + std::to_string(bytes) + " bytes or more, more than the " +
+                               std::to_string(kMaxConfigBytes) + " a config file may hold");
+  };
+  if (st.st_size > kMaxConfigBytes) throw too_big(static_cast<long>(st.st_size));
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) throw ConfigError("", what + os_error(errno));
   std::string text;
   char buf[1 << 14];
   std::size_t n;
-  while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) text.append(buf, n);
+  while ((n = std::fread(buf, 1, sizeof buf, f.get())) > 0) {
+    text.append(buf, n);
+    if (static_cast<long>(text.size()) > kMaxConfigBytes) throw too_big(static_cast<long>(text.size()));  // it grew
+  }
   if (std::ferror(f.get())) throw ConfigError("", what + os_error(errno));
   return text;
 }

@@ -370,6 +370,29 @@ TEST_CASE("an output that is an input, or two outputs that are one file: exit 2 
   run_rows("same", rows);
 }
 
+TEST_CASE("a config that never ends: refused at once, not read", "[robustness][bad-input][config]") {
+  // Each run is bounded by `timeout 20`: a hang would be exit 124, not 2.
+  const std::string big(2u << 20, '#');  // 2 MiB of comment
+  std::vector<Row> rows = {
+      args_row("/dev/zero", "--config /dev/zero", {"/dev/zero: cannot read the config file: it is not a regular file"}),
+      args_row("/dev/urandom", "--config /dev/urandom", {"/dev/urandom: cannot read the config file: it is not a regular"}),
+      args_row("2 MiB", "--config big.yaml", {"big.yaml: cannot read the config file: it holds 2097152 bytes",
+                                              "more than the 1048576 a config file may hold"}),
+  };
+  rows[2].files = {{"big.yaml", big}};
+  for (Row& r : rows) r.prefix = "timeout 20 ";
+  run_rows("endless", rows);
+  // A FIFO nobody writes to: outside the row folder, whose snapshot would block on it.
+  const fs::path fifo = fs::path(HROM_TEST_TMP) / (std::to_string(getpid()) + "_config.fifo");
+  fs::remove(fifo);
+  REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
+  const CommandResult r = run_command("timeout 20 " + kExe + " --config " + fifo.string() + " --output - 2>&1");
+  fs::remove(fifo);
+  INFO(r.out);
+  CHECK(r.exit_code == kBadInput);
+  CHECK(r.out.find("config.fifo: cannot read the config file: it is not a regular file") != std::string::npos);
+}
+
 TEST_CASE("read-only output file and folder: exit 2, the old file untouched", "[robustness][bad-input][output]") {
   const std::optional<std::string> prefix = other_user_prefix();
   if (!prefix) {
