@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
+
 #include "hrom/io/output.hpp"
 
 namespace hrom {
@@ -66,6 +68,28 @@ std::optional<RuleViolation> rate_rule(const char* rate_key, double rate, double
   return v;
 }
 
+/// A period of `steps` whole units, within round-off: its nearest whole count, or 0
+/// when it is not whole.
+long whole(double steps) {
+  const double n = std::round(steps);
+  return n >= 1.0 && std::abs(steps - n) <= 1e-6 * n ? static_cast<long>(n) : 0;
+}
+
+/// `key`'s rate [Hz] must give a whole number of RK4 steps per period (the walk acts on
+/// steps only; a rate between two would be met only on average, silently).
+std::optional<RuleViolation> whole_steps_rule(const char* key, double rate, double dt, const char* what) {
+  const double steps = 1.0 / (rate * dt);
+  if (whole(steps) > 0) return std::nullopt;
+  const double lo = std::floor(steps), hi = std::ceil(steps);
+  std::string nearest = limit(1.0 / (hi * dt)) + " Hz (" + num(hi) + " steps)";
+  if (lo >= 1.0) nearest = limit(1.0 / (lo * dt)) + " Hz (" + num(lo) + " steps) or " + nearest;
+  RuleViolation v;
+  v.keys.push_back({key, std::string("a whole number of sim.dt steps per period (") + what + " only at a step): " +
+                             num(rate) + " Hz is " + limit(steps) + " steps of " + num(dt) + " s; the nearest are " +
+                             nearest});
+  return v;
+}
+
 /// The joint tracking u = kp e + kd e_dot is stiff: its fastest root |lambda| must stay
 /// well inside RK4's stability region (|lambda dt| < 2.78 on the real axis).
 std::optional<RuleViolation> joint_gain_rule(const Config& c) {
@@ -97,6 +121,29 @@ std::optional<RuleViolation> duration_rule(const Config& c) {
                         {"sim.dt", "<= sim.duration = " + num(T) + " s (at least one RK4 step)"}}};
 }
 
+/// A rigid body's principal moments obey the triangle inequality, each at most the sum
+/// of the other two (I_xx = integral of y^2 + z^2 dm, and so on).
+std::optional<RuleViolation> inertia_rule(const Config& c) {
+  const Eigen::SelfAdjointEigenSolver<Mat3<double>> es(c.model.inertia_B(), Eigen::EigenvaluesOnly);
+  const Vec3<double> I = es.eigenvalues();  // ascending
+  if (I(2) <= (I(0) + I(1)) * (1.0 + 1e-9)) return std::nullopt;
+  return RuleViolation{{{"body.inertia", "the inertia of a rigid body, whose largest principal moment is at most "
+                                             "the sum of the other two: here " + limit(I(2)) + " > " + limit(I(0)) +
+                                             " + " + limit(I(1))}}};
+}
+
+/// The four EDFs must make any (f_z, m_x, m_y, m_z): an invertible allocation matrix.
+std::optional<RuleViolation> allocation_rule(const Config& c) {
+  const Eigen::JacobiSVD<Mat4<double>> svd(c.model.thrusters.allocation_matrix());
+  const Vec4<double> sv = svd.singularValues();  // descending
+  if (sv(3) > 1e-9 * sv(0)) return std::nullopt;
+  const std::string why = "part of an invertible allocation matrix (lift, roll, pitch and yaw per EDF; this one is "
+                          "singular, condition " + (sv(3) > 0.0 ? limit(sv(0) / sv(3)) : std::string("inf")) +
+                          "): four EDFs must make any lift and torque, so place them at the corners of a rectangle "
+                          "around the CoM, with a non-zero torque coefficient and diagonal pairs of opposite spin";
+  return RuleViolation{{{"thrusters.positions", why}, {"thrusters.torque_coefficient", why}, {"thrusters.spin", why}}};
+}
+
 /// The optimal controllers' bounds and periods.
 std::optional<RuleViolation> ocp_rule(const Config& c) {
   const ThrustOcpOptions& o = c.ocp;
@@ -115,6 +162,15 @@ std::optional<RuleViolation> ocp_rule(const Config& c) {
     return RuleViolation{{{"mpc.period", ">= 1 / sim.control_rate = " + limit(control_period) +
                                              " s (a solve starts at a control period)"},
                           {"sim.control_rate", ">= 1 / mpc.period = " + limit(1.0 / c.mpc.period) + " Hz"}}};
+  const double periods = c.mpc.period * c.sim.control_rate;
+  if (whole(periods) == 0) {
+    const double lo = std::floor(periods), hi = std::ceil(periods);
+    return RuleViolation{{{"mpc.period", "a whole number of control periods 1/sim.control_rate = " +
+                                             limit(control_period) + " s (a solve starts at a control period): " +
+                                             num(c.mpc.period) + " s is " + limit(periods) + " of them; the nearest are " +
+                                             limit(lo * control_period) + " s and " + limit(hi * control_period) +
+                                             " s"}}};
+  }
   return std::nullopt;
 }
 
@@ -145,6 +201,17 @@ std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
   if (auto v = duration_rule(c)) return v;
   if (auto v = rate_rule("sim.control_rate", c.sim.control_rate, c.sim.dt, "the controller runs")) return v;
   if (auto v = rate_rule("sim.output_rate", c.sim.output_rate, c.sim.dt, "a row is written")) return v;
+  if (auto v = whole_steps_rule("sim.control_rate", c.sim.control_rate, c.sim.dt, "the controller runs")) return v;
+  if (auto v = whole_steps_rule("sim.output_rate", c.sim.output_rate, c.sim.dt, "a row is written")) return v;
+  // The joint references are sampled at the control rate: a swing must span several.
+  constexpr double kMinSwingPeriods = 10.0;
+  if (c.gait.swing_time * c.sim.control_rate < kMinSwingPeriods * (1.0 - 1e-9))
+    return RuleViolation{{{"gait.swing_time", ">= 10 / sim.control_rate = " + limit(kMinSwingPeriods / c.sim.control_rate) +
+                                                  " s (the legs follow references sampled at the control rate)"},
+                          {"sim.control_rate", ">= 10 / gait.swing_time = " + limit(kMinSwingPeriods / c.gait.swing_time) +
+                                                   " Hz"}}};
+  if (auto v = inertia_rule(c)) return v;
+  if (auto v = allocation_rule(c)) return v;
   if (auto v = ocp_rule(c)) return v;
   return std::nullopt;
 }
@@ -159,9 +226,15 @@ const std::vector<std::string>& rules_between_keys() {
       "tracking (its stability limit is 2.78)",
       "sim.dt <= sim.duration <= 10000 s",
       "sim.control_rate <= 1/sim.dt and sim.output_rate <= 1/sim.dt: at most once per RK4 step",
+      "1/(sim.control_rate sim.dt) and 1/(sim.output_rate sim.dt) whole numbers: the controller runs and rows "
+      "are written at steps only",
+      "gait.swing_time >= 10/sim.control_rate: the legs follow references sampled at the control rate",
+      "body.inertia: its largest principal moment at most the sum of the other two (a rigid body's)",
+      "thrusters.positions, thrusters.torque_coefficient, thrusters.spin: an invertible allocation matrix (the "
+      "EDFs make any lift and torque)",
       "ocp.tf_min_ratio <= ocp.tf_max_ratio",
       "2 ocp.force_margin < thrusters.max_force and 2 ocp.force_margin < ocp.force_budget",
-      "mpc.period >= 1/sim.control_rate: a solve starts at a control period",
+      "mpc.period a whole multiple of 1/sim.control_rate (at least one): a solve starts at a control period",
   };
   return rules;
 }

@@ -176,9 +176,9 @@ TEST_CASE("inertia as three diagonal values or as a symmetric 3x3 list") {
   const Config diag = load_config_from_string("body: {inertia: [0.1, 0.2, 0.3]}");
   CHECK(diag.model.inertia_B() == Mat3<double>(Vec3<double>(0.1, 0.2, 0.3).asDiagonal()));
   const Config full =
-      load_config_from_string("body:\n  inertia: [[0.1, 0.01, 0], [0.01, 0.2, -0.02], [0, -0.02, 0.3]]\n");
+      load_config_from_string("body:\n  inertia: [[0.15, 0.01, 0], [0.01, 0.2, -0.02], [0, -0.02, 0.3]]\n");
   Mat3<double> I;
-  I << 0.1, 0.01, 0, 0.01, 0.2, -0.02, 0, -0.02, 0.3;
+  I << 0.15, 0.01, 0, 0.01, 0.2, -0.02, 0, -0.02, 0.3;
   CHECK(full.model.inertia_B() == I);
   CHECK((full.model.inertia_inv_B() * I - Mat3<double>::Identity()).norm() < 1e-12);
   // The dump writes the full matrix back and it reloads exactly.
@@ -212,7 +212,7 @@ TEST_CASE("max_stable_dt follows 0.2 min(sqrt(m/(4k)), m/(4d))") {
   CHECK(std::isinf(max_stable_dt(m)));
   // The shipped step is within the limit, and a step just above the limit is refused.
   CHECK(Config().sim.dt <= max_stable_dt(Config().model));
-  CHECK_NOTHROW(load_config_from_string("", {"sim.dt=0.00087", "sim.control_rate=1000"}));
+  CHECK_NOTHROW(load_config_from_string("", {"sim.dt=0.0008", "sim.control_rate=1250", "sim.output_rate=250"}));
   CHECK_THROWS_AS(load_config_from_string("", {"sim.dt=0.00089"}), ConfigError);
 }
 
