@@ -170,6 +170,8 @@ int main(int argc, char** argv) {
   ControllerChoice choice;
   std::string duration_set, rate_set;  // the overrides --duration and --rate became
   try {
+    if (app.count("--config") && config_path.empty())
+      throw BadInput("--config '': empty path (leave --config out for the default config)");
     if (config_path.empty()) config_path = hrom::default_config_path();
     // --duration and --rate, when given, are the first overrides (so a --set of the same key
     // wins), in exact round-trip text, and errors about them name the option.

@@ -296,7 +296,13 @@ void validate_config(const Config& config, const std::string& source_name) {
 std::string default_config_path() {
   const std::string file = "/husky_carbon.yaml";
   std::vector<std::string> tried;
-  if (const char* env = std::getenv("HROM_CONFIG_DIR"); env && *env) tried.push_back(env + file);
+  if (const char* env = std::getenv("HROM_CONFIG_DIR"); env && *env) {
+    // Set on purpose: a folder without the file is a mistake to report, not to step over.
+    if (is_regular_file(env + file)) return env + file;
+    throw ConfigError("", "HROM_CONFIG_DIR is '" + std::string(env) + "', which has no husky_carbon.yaml (" + env +
+                              file + " is not a readable regular file); unset it or point it at the folder that "
+                              "holds the file");
+  }
   // An installed program finds the config installed beside it (<prefix>/bin/.. /share/hrom/config),
   // whatever prefix `cmake --install --prefix` chose, before it looks at the source tree.
   {

@@ -238,9 +238,10 @@ TEST_CASE("default_config_path prefers $HROM_CONFIG_DIR, then the source tree") 
   const std::string saved = old ? old : "";
   ::unsetenv("HROM_CONFIG_DIR");
   CHECK(default_config_path() == kConfigDir + "/husky_carbon.yaml");
-  // A folder without the file is skipped.
+  // A folder without the file is an error, not a silent fallback.
   ::setenv("HROM_CONFIG_DIR", "/nonexistent-hrom-dir", 1);
-  CHECK(default_config_path() == kConfigDir + "/husky_carbon.yaml");
+  CHECK_THROWS_WITH(default_config_path(), Catch::Contains("HROM_CONFIG_DIR is '/nonexistent-hrom-dir'") &&
+                                               Catch::Contains("has no husky_carbon.yaml"));
   // A folder with it wins.
   const std::string dir = std::string(HROM_SOURCE_CONFIG_DIR) + "/.";
   ::setenv("HROM_CONFIG_DIR", dir.c_str(), 1);

@@ -315,7 +315,7 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
 }
 
 TEST_CASE("bad options: exit 2 naming the option and the value, nothing written", "[robustness][bad-input]") {
-  const std::vector<Row> rows = {
+  std::vector<Row> rows = {
       args_row("duration 0", "--duration 0", {"--duration 0", "sim.duration", "must be > 0 [s]"}),
       args_row("duration -1", "--duration -1", {"--duration -1", "> 0"}),
       args_row("duration nan", "--duration nan", {"--duration nan", "finite"}),
@@ -337,7 +337,11 @@ TEST_CASE("bad options: exit 2 naming the option and the value, nothing written"
       args_row("unknown flag", "--frobnicate", {"frobnicate"}),
       args_row("option without its value", "--output {dir}/out.csv --config", {"--config: 1 required TEXT missing"}),
       args_row("--set without its value", "--output {dir}/out.csv --set", {"--set: 1 required TEXT missing"}),
+      // Not a silent fall-back to the default config.
+      args_row("--config ''", "--config ''", {"--config '': empty path"}),
+      args_row("HROM_CONFIG_DIR without the file", "", {"HROM_CONFIG_DIR is '/nonexistent-hrom'", "has no husky_carbon.yaml"}),
   };
+  rows.back().prefix = "HROM_CONFIG_DIR=/nonexistent-hrom ";
   run_rows("opt", rows);
 }
 

@@ -84,8 +84,10 @@ std::string config_value_text(const Config& config, const std::string& key);
 /// and damping time m/(4d) an explicit step must resolve. +inf when k = d = 0.
 double max_stable_dt(const Model& model);
 
-/// The shipped default config file: $HROM_CONFIG_DIR, then the source tree's
-/// config/, then the installed share/hrom/config/, whichever has husky_carbon.yaml.
+/// The shipped default config file: $HROM_CONFIG_DIR's husky_carbon.yaml when that
+/// variable is set (ConfigError when the folder lacks it), else the first of
+/// share/hrom/config/ beside the program, the source tree's config/ and the installed
+/// share/hrom/config/ that has it.
 std::string default_config_path();
 
 /// Every key the config understands, with its unit and meaning, for help and docs.
