@@ -72,7 +72,7 @@ class Loader {
 
   /// One "key=value" argument; `index` counts the overrides from 0.
   void apply_override(const std::string& arg, int index) {
-    const std::string source = "--set " + arg;
+    const std::string source = "--set " + shown(arg);
     const std::size_t eq = arg.find('=');
     if (eq == std::string::npos)
       throw ConfigError("", source + ": expected key=value, e.g. --set ground.stiffness=6000");
@@ -111,7 +111,7 @@ class Loader {
 
   static ConfigError unknown_key(const std::string& path, const std::string& source) {
     const std::string near = nearest_key(path);
-    std::string msg = source + ": unknown key '" + path + "'";
+    std::string msg = source + ": unknown key '" + shown(path) + "'";
     if (!near.empty())
       msg += " (did you mean '" + near + "'?)";
     else

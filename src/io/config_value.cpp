@@ -16,7 +16,8 @@
 namespace hrom::io_detail {
 namespace {
 
-enum class NumberText { ok, not_a_number, not_finite };
+enum class NumberText { ok, not_a_number, not_finite, too_small };
+constexpr const char* kTooSmall = "0 or a number a double can hold (|x| >= 2.2e-308; this one is too small)";
 
 /// Read a whole YAML scalar as a double with std::from_chars (never locale-dependent,
 /// unlike iostreams and strtod). Accepts a leading '+' (YAML does); "inf", ".inf",
@@ -33,7 +34,14 @@ NumberText read_number(const std::string& text, double& out) {
   if (first == last || *first == '+' || *first == ' ') return NumberText::not_a_number;
   const std::from_chars_result r = std::from_chars(first, last, out, std::chars_format::general);
   if (r.ptr != last) return NumberText::not_a_number;
-  if (r.ec == std::errc::result_out_of_range) return NumberText::not_finite;
+  if (r.ec == std::errc::result_out_of_range) {
+    // Out of range both ways: a negative exponent, or none and a leading "0.", underflows.
+    const std::size_t e = t.find_first_of("eE");
+    const bool tiny = e != std::string::npos ? t.find('-', e) == e + 1
+                                             : t.find("0.") == static_cast<std::size_t>(first - t.data()) ||
+                                                   t.find("-0.") == static_cast<std::size_t>(first - t.data());
+    return tiny ? NumberText::too_small : NumberText::not_finite;
+  }
   if (r.ec != std::errc()) return NumberText::not_a_number;
   return std::isfinite(out) ? NumberText::ok : NumberText::not_finite;
 }
@@ -121,6 +129,9 @@ void read_list(const KeySpec& spec, const YAML::Node& node, std::size_t n, const
       case NumberText::not_a_number: throw value_error(source, spec.key, at + describe_node(e), "a number", spec.unit);
       case NumberText::not_finite:
         throw value_error(source, spec.key, at + describe_node(e), "a finite number", spec.unit);
+      case NumberText::too_small:
+        throw value_error(source, spec.key, at + describe_node(e),
+                          kTooSmall, spec.unit);
     }
   }
 }
@@ -172,8 +183,8 @@ std::string describe_node(const YAML::Node& node) {
   if (node.IsMap()) return "a map";
   if (node.IsScalar()) {
     double v;
-    if (read_number(node.Scalar(), v) != NumberText::not_a_number) return node.Scalar();
-    return "'" + node.Scalar() + "'";
+    if (read_number(node.Scalar(), v) != NumberText::not_a_number) return shown(node.Scalar());
+    return "'" + shown(node.Scalar()) + "'";
   }
   std::string s = "[";
   for (std::size_t i = 0; i < node.size() && s.size() <= 80; ++i) {
@@ -183,6 +194,22 @@ std::string describe_node(const YAML::Node& node) {
   s += "]";
   if (s.size() > 80) s = s.substr(0, 76) + "...]";  // a message, not a dump
   return s;
+}
+
+std::string shown(const std::string& text) {
+  constexpr std::size_t kMaxShown = 64;
+  static const char* hex = "0123456789abcdef";
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && i < kMaxShown; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\t') out += "\\t";
+    else if (c == '\n') out += "\\n";
+    else if (c == '\r') out += "\\r";
+    else if (c < 0x20 || c == 0x7f) out += std::string("\\x") + hex[c >> 4] + hex[c & 15];
+    else out += static_cast<char>(c);
+  }
+  if (text.size() > kMaxShown) out += "... (" + std::to_string(text.size()) + " bytes)";
+  return out;
 }
 
 collocation::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
@@ -244,7 +271,11 @@ Value parse_value(const KeySpec& spec, const YAML::Node& node, const std::string
       const NumberText r = read_number(node.Scalar(), x);
       if (r != NumberText::ok)
         throw value_error(source, spec.key, describe_node(node),
-                          r == NumberText::not_finite ? "a finite number" : "a number", spec.unit);
+                          r == NumberText::not_finite ? "a finite number"
+                          : r == NumberText::too_small
+                              ? kTooSmall
+                              : "a number",
+                          spec.unit);
       v.numbers.push_back(x);
       break;
     }

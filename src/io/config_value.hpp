@@ -46,4 +46,9 @@ std::string format_value(const KeySpec& spec, const Value& value);
 /// style (shortened when long), "a map", "an empty value".
 std::string describe_node(const YAML::Node& node);
 
+/// `text` as a message shows it: control bytes escaped (\t, \n, \r, \xHH) and at most
+/// 64 bytes of it, the rest counted ("... (5000 bytes)"), so that a message stays one
+/// readable line whatever the input.
+std::string shown(const std::string& text);
+
 }  // namespace hrom::io_detail
