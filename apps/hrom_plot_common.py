@@ -4,6 +4,7 @@ Runs under Debian's /usr/bin/python3 with python3-matplotlib (which brings numpy
 python3-pil). Not a public API: the scripts import it from their own folder.
 """
 import csv
+import math
 import os
 import sys
 
@@ -54,10 +55,12 @@ class InputError(Exception):
 
 
 def read_csv_columns(path, np, required=()):
-    """Read a CSV with one header line into {column: float array}. Non-numeric cells
-    become NaN. Raises InputError naming the problem."""
+    """Read a CSV with one header line into {column: float array}. Every cell of a
+    `required` column must be a finite number; other non-numeric cells become NaN.
+    Raises InputError naming the file and the problem (a binary file included), before
+    any figure is drawn."""
     try:
-        with open(path, newline="") as f:
+        with open(path, newline="", encoding="utf-8") as f:
             reader = csv.reader(f)
             try:
                 header = next(reader)
@@ -66,6 +69,10 @@ def read_csv_columns(path, np, required=()):
             rows = [r for r in reader if r]
     except OSError as e:
         raise InputError("%s: cannot read: %s" % (path, e.strerror or e))
+    except UnicodeDecodeError as e:
+        raise InputError("%s: not a text CSV (a byte that is not UTF-8 at offset %d)" % (path, e.start))
+    except csv.Error as e:
+        raise InputError("%s: not a CSV: %s" % (path, e))
     header = [h.strip() for h in header]
     missing = [c for c in required if c not in header]
     if missing:
@@ -74,6 +81,7 @@ def read_csv_columns(path, np, required=()):
         raise InputError("%s: no data rows (header only)" % path)
     n = len(header)
     data = np.full((len(rows), n), np.nan)
+    must = set(header.index(c) for c in required)
     for i, r in enumerate(rows):
         if len(r) != n:
             raise InputError("%s: line %d has %d cells, the header has %d" % (path, i + 2, len(r), n))
@@ -82,6 +90,9 @@ def read_csv_columns(path, np, required=()):
                 data[i, j] = float(cell)
             except ValueError:
                 pass
+            if j in must and not math.isfinite(data[i, j]):
+                raise InputError("%s: line %d, column '%s': '%s' is not a finite number"
+                                 % (path, i + 2, header[j], cell.strip()[:40]))
     return {name: data[:, j] for j, name in enumerate(header)}
 
 

@@ -101,10 +101,14 @@ class Table:
 def load_table(path, args, np):
     """Read, check and grid one sweep.csv; raises common.InputError naming the file."""
     try:
-        with open(path, newline="") as f:
+        with open(path, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
     except OSError as e:
         raise common.InputError("%s: cannot read: %s" % (path, e.strerror or e))
+    except UnicodeDecodeError as e:
+        raise common.InputError("%s: not a text CSV (a byte that is not UTF-8 at offset %d)" % (path, e.start))
+    except csv.Error as e:
+        raise common.InputError("%s: not a CSV: %s" % (path, e))
     if not rows:
         raise common.InputError("%s: no data rows" % path)
     columns = list(rows[0].keys())

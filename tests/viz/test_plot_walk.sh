@@ -57,6 +57,24 @@ rc=0; "$apps/plot_sweep.py" "$work/sweep.csv" "$work/sweep_b.csv" --label pd --x
 # Bad input: exit code 2 and a message.
 rc=0; "$apps/plot_walk.py" "$work/sweep.csv" --quiet 2>"$work/err.txt" || rc=$?
 [ "$rc" = 2 ] && grep -q "missing column" "$work/err.txt" || fail "a non-walk CSV: exit $rc, $(cat "$work/err.txt")"
+# A walk CSV with a nan cell, and a binary file: one line naming the file, exit 2, no figure.
+awk -F, -v OFS=, 'NR == 5 { $1 = "nan" } { print }' "$work/walk.csv" >"$work/nan.csv"
+head -c 4096 /dev/urandom >"$work/binary.csv"
+for bad in nan binary; do
+  for tool in plot_walk compare_walks; do
+    rm -rf "$work/bad_out"; mkdir -p "$work/bad_out"
+    if [ $tool = plot_walk ]; then args=("$work/$bad.csv" --out "$work/bad_out"); else
+      args=("$work/$bad.csv" "$work/walk.csv" --out "$work/bad_out/c.png"); fi
+    rc=0; "$apps/$tool.py" "${args[@]}" --quiet 2>"$work/err.txt" || rc=$?
+    [ "$rc" = 2 ] && [ "$(wc -l <"$work/err.txt")" = 1 ] && grep -q "$bad.csv: " "$work/err.txt" &&
+      ! grep -q Traceback "$work/err.txt" && [ -z "$(ls -A "$work/bad_out")" ] ||
+      fail "$tool on $bad.csv: exit $rc, $(cat "$work/err.txt")"
+  done
+done
+grep -q "line 5, column 't': 'nan' is not a finite number" <("$apps/plot_walk.py" "$work/nan.csv" --quiet 2>&1) ||
+  fail "plot_walk.py on nan.csv does not name the line and column"
+rc=0; "$apps/plot_sweep.py" "$work/binary.csv" --x a --y b --value c --out "$work/bad.png" --quiet 2>"$work/err.txt" || rc=$?
+[ "$rc" = 2 ] && grep -q "not a text CSV" "$work/err.txt" || fail "plot_sweep.py on a binary file: exit $rc, $(cat "$work/err.txt")"
 
 # Without matplotlib: exit code 4 and the install hint.
 mkdir -p "$work/nompl/matplotlib"
