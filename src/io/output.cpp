@@ -3,7 +3,11 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
+#include <cstring>
+#include <mutex>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -45,6 +49,61 @@ mode_t current_umask() {
     }
   }
   return 022;
+}
+
+/// The temporaries alive now, for the signal handler below: a fixed table of slots
+/// (free, being written, ready), so that the handler only reads finished entries and
+/// calls nothing but unlink(2), which is async-signal-safe.
+struct TempSlot {
+  std::atomic<int> state{0};  // 0 free, 1 being filled, 2 ready
+  char path[4096];
+};
+constexpr int kTempSlots = 32;
+TempSlot g_temps[kTempSlots];
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
+
+/// SIGINT, SIGTERM, SIGHUP: remove every live temporary, then die of the same signal
+/// (the default action, so the exit status says which).
+extern "C" void remove_temps_and_reraise(int sig) {
+  for (TempSlot& slot : g_temps)
+    if (slot.state.load() == 2) ::unlink(slot.path);
+  ::signal(sig, SIG_DFL);
+  ::raise(sig);
+}
+
+/// Installs the handler once, for each of the three signals whose action is still the
+/// default (a program's own handler, or an ignored signal, is left alone).
+void install_temp_cleanup() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+      struct sigaction old_action;
+      if (::sigaction(sig, nullptr, &old_action) != 0 || old_action.sa_handler != SIG_DFL) continue;
+      struct sigaction action {};
+      action.sa_handler = remove_temps_and_reraise;
+      sigemptyset(&action.sa_mask);
+      ::sigaction(sig, &action, nullptr);
+    }
+  });
+}
+
+/// Registers `path` for removal on a signal; returns its slot, or -1 when none is free
+/// or the path is too long (the temporary then only goes on a normal exit).
+int register_temp(const std::string& path) {
+  install_temp_cleanup();
+  if (path.size() >= sizeof(TempSlot::path)) return -1;
+  for (int i = 0; i < kTempSlots; ++i) {
+    int expected = 0;
+    if (!g_temps[i].state.compare_exchange_strong(expected, 1)) continue;
+    std::memcpy(g_temps[i].path, path.c_str(), path.size() + 1);
+    g_temps[i].state.store(2);
+    return i;
+  }
+  return -1;
+}
+
+void unregister_temp(int slot) {
+  if (slot >= 0) g_temps[slot].state.store(0);
 }
 
 }  // namespace
@@ -99,6 +158,7 @@ AtomicFile::AtomicFile(std::string path, bool sync_to_disk) : path_(std::move(pa
   fd_ = ::mkostemp(buf.data(), O_CLOEXEC);
   if (fd_ < 0) fail(path_, "cannot create a temporary file in '" + dir + "'", errno);
   temp_path_.assign(buf.data());
+  temp_slot_ = register_temp(temp_path_);
   // mkstemp makes 0600; give the file the mode a plain open() would, or the old file's.
   struct stat st;
   const mode_t mode = ::stat(path_.c_str(), &st) == 0 ? (st.st_mode & 07777) : (0666 & ~current_umask());
@@ -125,6 +185,8 @@ void AtomicFile::discard() noexcept {
     ::unlink(temp_path_.c_str());
     temp_path_.clear();
   }
+  unregister_temp(temp_slot_);
+  temp_slot_ = -1;
 }
 
 void AtomicFile::commit() {
@@ -160,6 +222,8 @@ void AtomicFile::commit() {
     fail(path_, "renaming the temporary file into place failed", err);
   }
   temp_path_.clear();
+  unregister_temp(temp_slot_);
+  temp_slot_ = -1;
   committed_ = true;
 }
 

@@ -419,6 +419,29 @@ TEST_CASE("a config that never ends: refused at once, not read", "[robustness][b
   CHECK(r.out.find("config.fifo: cannot read the config file: it is not a regular file") != std::string::npos);
 }
 
+TEST_CASE("an interrupted run leaves no temporary and the old outputs as they were", "[robustness][output][signals]") {
+  for (const std::string sig : {"INT", "TERM", "HUP"}) {
+    const fs::path dir = row_dir("signal_" + sig, 0);
+    write_text(dir / "out.csv", kSentinel);
+    write_text(dir / "plan.csv", kSentinel);
+    // A walk of 300 s under mpc takes minutes: the signal comes mid-walk, the outputs'
+    // temporaries open.
+    const CommandResult r = run_command("timeout -s " + sig + " 1.5 " + kExe + " --quiet --duration 300 --output " +
+                                        (dir / "out.csv").string() + " --plan " + (dir / "plan.csv").string() +
+                                        " 2>&1");
+    INFO("SIG" << sig << ": exit " << r.exit_code << ": " << r.out);
+    CHECK(r.exit_code == 124);  // timeout's code for a command it had to signal
+    const auto after = snapshot(dir);
+    CHECK(after.size() == 2);
+    for (const auto& [rel, content] : after) {
+      INFO("left behind: " << rel);
+      CHECK(rel.find(".tmp.") == std::string::npos);
+      CHECK(content == kSentinel);
+    }
+    fs::remove_all(dir);
+  }
+}
+
 TEST_CASE("read-only output file and folder: exit 2, the old file untouched", "[robustness][bad-input][output]") {
   const std::optional<std::string> prefix = other_user_prefix();
   if (!prefix) {

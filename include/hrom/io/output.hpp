@@ -23,8 +23,10 @@ std::string format_double(double v, int significant_digits = 0);
 /// A file written under a temporary name in the target's folder and renamed onto the
 /// target by commit(), so readers see either the old file or the complete new one,
 /// never a partial or clobbered file. Not committed (destroyed, or an error) means the
-/// temporary is removed and an existing target is untouched. A process that is killed
-/// mid-write leaves only a hidden temporary `.<name>.tmp.XXXXXX` beside the target.
+/// temporary is removed and an existing target is untouched. On SIGINT, SIGTERM or
+/// SIGHUP (when the program has not set its own handler) every live temporary is
+/// removed before the process dies of the signal; only an uncatchable kill (SIGKILL)
+/// mid-write leaves a hidden temporary `.<name>.tmp.XXXXXX` beside the target.
 /// The path "-" writes to std::cout (no temporary; commit() flushes it).
 /// A new file gets mode 0666 minus the umask; a replaced file keeps its mode. A target
 /// that is a symbolic link is replaced by the file (the link's target is not written).
@@ -65,6 +67,7 @@ class AtomicFile {
   bool sync_ = false;
   bool committed_ = false;
   int fd_ = -1;
+  int temp_slot_ = -1;  // its entry in the table a SIGINT/SIGTERM/SIGHUP handler cleans
   std::unique_ptr<Buffer> buffer_;
   std::unique_ptr<std::ostream> stream_;
 };
