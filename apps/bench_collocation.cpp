@@ -1,14 +1,18 @@
 /// hrom-bench-collocation: Kelly's (2017) cart-pole swing-up, stated exactly as
-/// in the literature so the figures compare, solved three ways in one run:
-/// exact AD Jacobian + exact Hessian, AD Jacobian + limited-memory Hessian, and
-/// a dense central-difference Jacobian + limited-memory Hessian (fmincon's
-/// default). Also times one Jacobian evaluation for several N (linear in N).
+/// in the literature so the figures compare, solved four ways in one run:
+/// exact AD Jacobian + exact Hessian by Dual2 (the default), the same with the
+/// Hessian by Eigen's nested AutoDiffScalar (the reference second-order AD),
+/// AD Jacobian + limited-memory Hessian, and a dense central-difference Jacobian +
+/// limited-memory Hessian (fmincon's default). Also times one Jacobian and one
+/// Hessian evaluation for several N (linear in N).
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,6 +44,11 @@ auto cart_pole(int N) {
   return p;
 }
 using CartPoleProblem = decltype(cart_pole(1));
+/// The same problem with the exact Hessian by Eigen's nested AutoDiffScalar.
+struct CartPoleNested : CartPoleProblem {
+  static constexpr SecondOrderAD kSecondOrderAD = SecondOrderAD::nested_forward;
+  explicit CartPoleNested(const CartPoleProblem& p) : CartPoleProblem(p) {}
+};
 
 /// A 12-state, 4-input quadrotor-like body (the size of the receding-horizon thrust
 /// problem): x = (position, roll-pitch-yaw, velocity, body rates), u = four thrusts.
@@ -96,7 +105,7 @@ struct Row {
   std::string variant;
   int repeats = 0;
   int iterations = 0;
-  double solve_ms = 0.0, derivative_ms = 0.0, cost = 0.0;
+  double solve_ms = 0.0, derivative_ms = 0.0, ipopt_ms = 0.0, cost = 0.0;
   std::string status;
 };
 
@@ -106,32 +115,88 @@ double median(std::vector<double> v) {
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-Row run(int N, const std::string& variant, int repeats, int mumps_mem_percent = 10) {
-  const auto problem = cart_pole(N);
-  Transcription<CartPoleProblem> tr(problem);
-  tr.set_guess(linear_guess(problem, Eigen::Vector4d::Zero(), Eigen::Vector4d(1.0, kPi, 0, 0),
-                            2.0));
+/// One variant's transcription of the cart-pole on N intervals, ready to solve.
+struct Variant {
+  std::string name;
+  std::unique_ptr<NlpInterface> nlp;  // owns the transcription that `solve` uses
   SolveOptions options;
-  options.ipopt["tol"] = 1e-8;
-  options.ipopt["mumps_mem_percent"] = mumps_mem_percent;
-  if (variant != "exact") options.hessian = HessianMode::limited_memory;
-  if (variant == "fd-jacobian") tr.set_jacobian_mode(JacobianMode::central_differences);
-  std::vector<double> solve_ms, derivative_ms;
-  Row row;
-  row.N = N;
-  row.variant = variant;
-  row.repeats = repeats;
-  for (int r = 0; r < repeats; ++r) {
-    const Solution sol = solve(tr, options);
-    solve_ms.push_back(1e3 * sol.nlp.total_seconds);
-    derivative_ms.push_back(1e3 * sol.nlp.derivative_seconds);
-    row.iterations = sol.iterations();
-    row.cost = sol.cost;
-    row.status = sol.status();
+  std::function<Solution()> solve;
+};
+
+template <class P>
+void attach(Variant& v, std::unique_ptr<Transcription<P>> tr) {
+  Transcription<P>* raw = tr.get();
+  const SolveOptions* options = &v.options;
+  v.solve = [raw, options]() { return solve(*raw, *options); };
+  v.nlp = std::move(tr);
+}
+
+/// Heap-allocated, so that `solve`'s pointers into it stay valid.
+std::unique_ptr<Variant> make_variant(int N, const std::string& name, int mumps_mem_percent) {
+  const auto problem = cart_pole(N);
+  const auto guess = linear_guess(problem, Eigen::Vector4d::Zero(), Eigen::Vector4d(1.0, kPi, 0, 0), 2.0);
+  auto v = std::make_unique<Variant>();
+  v->name = name;
+  v->options.ipopt["tol"] = 1e-8;
+  v->options.ipopt["mumps_mem_percent"] = mumps_mem_percent;
+  if (name == "limited-memory" || name == "fd-jacobian") v->options.hessian = HessianMode::limited_memory;
+  if (name == "exact-nested") {
+    auto tr = std::make_unique<Transcription<CartPoleNested>>(CartPoleNested(problem));
+    tr->set_guess(guess);
+    attach(*v, std::move(tr));
+  } else {
+    auto tr = std::make_unique<Transcription<CartPoleProblem>>(problem);
+    tr->set_guess(guess);
+    if (name == "fd-jacobian") tr->set_jacobian_mode(JacobianMode::central_differences);
+    attach(*v, std::move(tr));
   }
-  row.solve_ms = median(solve_ms);
-  row.derivative_ms = median(derivative_ms);
-  return row;
+  return v;
+}
+
+/// Solves each variant `repeats` times, interleaved (variant after variant in each
+/// round) so that a change of machine load hits all of them alike; medians per row.
+std::vector<Row> run_interleaved(int N, const std::vector<std::string>& names, int repeats,
+                                 int mumps_mem_percent = 10) {
+  std::vector<std::unique_ptr<Variant>> variants;
+  for (const auto& name : names) variants.push_back(make_variant(N, name, mumps_mem_percent));
+  std::vector<Row> rows(names.size());
+  std::vector<std::vector<double>> total(names.size()), derivs(names.size()), ipopt(names.size());
+  for (int r = 0; r < repeats; ++r)
+    for (std::size_t i = 0; i < variants.size(); ++i) {
+      const Solution sol = variants[i]->solve();
+      total[i].push_back(1e3 * sol.nlp.total_seconds);
+      derivs[i].push_back(1e3 * sol.nlp.derivative_seconds);
+      ipopt[i].push_back(1e3 * sol.nlp.solver_seconds());
+      rows[i].iterations = sol.iterations();
+      rows[i].cost = sol.cost;
+      rows[i].status = sol.status();
+    }
+  for (std::size_t i = 0; i < variants.size(); ++i) {
+    rows[i].N = N;
+    rows[i].variant = names[i];
+    rows[i].repeats = repeats;
+    rows[i].solve_ms = median(total[i]);
+    rows[i].derivative_ms = median(derivs[i]);
+    rows[i].ipopt_ms = median(ipopt[i]);
+  }
+  return rows;
+}
+
+/// Median time (us) of one exact Hessian evaluation of transcription tr at a fresh point.
+template <class Tr>
+double hessian_microseconds(Tr& tr, int evaluations) {
+  Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(tr.num_variables(), -1.0, 1.0);
+  y(tr.layout().tf_index()) = 2.0;
+  const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(tr.num_constraints(), -0.5, 0.5);
+  Eigen::VectorXd values(tr.hessian_nonzeros());
+  std::vector<double> us;
+  for (int k = 0; k < evaluations; ++k) {
+    y(0) += 1e-9;  // a new point each time, so no cache hides the work
+    const auto t0 = std::chrono::steady_clock::now();
+    tr.hessian_values(y, 1.0, lambda, values);
+    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+  }
+  return median(us);
 }
 
 /// Median time of one AD Jacobian evaluation (microseconds) at a fresh point.
@@ -154,8 +219,8 @@ double jacobian_microseconds(int N, int evaluations) {
 void print_json(const Row& r) {
   std::printf(
       "{\"problem\": \"cart-pole-swing-up\", \"N\": %d, \"variant\": \"%s\", \"iterations\": %d, "
-      "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
-      r.N, r.variant.c_str(), r.iterations, r.solve_ms, r.derivative_ms, r.cost, r.status.c_str());
+      "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"ipopt_ms\": %.3f, \"cost\": %.9f, \"status\": \"%s\"}\n",
+      r.N, r.variant.c_str(), r.iterations, r.solve_ms, r.derivative_ms, r.ipopt_ms, r.cost, r.status.c_str());
 }
 
 }  // namespace
@@ -241,46 +306,73 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-fd", skip_fd, "leave out the finite-difference variant");
   CLI11_PARSE(app, argc, argv);
 
+  // The exact Hessian by Dual2 against Eigen's nested AutoDiffScalar, interleaved.
+  std::vector<Row> hessian_rows;
+  for (const int N : {50, 100, 200, 400})
+    for (const Row& r : run_interleaved(N, {"exact", "exact-nested"}, repeats)) hessian_rows.push_back(r);
   std::vector<Row> rows;
   for (const int N : {100, 400}) {
-    rows.push_back(run(N, "exact", repeats));
-    rows.push_back(run(N, "limited-memory", repeats));
-    if (!skip_fd) rows.push_back(run(N, "fd-jacobian", fd_repeats));
-  }
-  // mumps_mem_percent: Ipopt's default 1000 against hrom's default 10.
-  std::vector<Row> mumps_rows;
-  for (const int N : {100, 400}) {
-    Row r = run(N, "exact", repeats, 1000);
+    for (const Row& r : run_interleaved(N, {"limited-memory"}, repeats)) rows.push_back(r);
+    if (!skip_fd)
+      for (const Row& r : run_interleaved(N, {"fd-jacobian"}, fd_repeats)) rows.push_back(r);
+    // mumps_mem_percent: Ipopt's default 1000 against hrom's default 10.
+    Row r = run_interleaved(N, {"exact"}, repeats, 1000).front();
     r.variant = "exact/mumps_mem_percent=1000";
-    mumps_rows.push_back(r);
+    rows.push_back(r);
+  }
+  struct EvalRow {
+    int N;
+    double dual2_us, nested_us;
+  };
+  std::vector<EvalRow> evals;
+  for (const int N : {50, 100, 200, 400, 800}) {
+    Transcription<CartPoleProblem> tr(cart_pole(N));
+    Transcription<CartPoleNested> tr_nested{CartPoleNested(cart_pole(N))};
+    evals.push_back({N, hessian_microseconds(tr, 50), hessian_microseconds(tr_nested, 50)});
   }
 
   if (json) {
+    for (const Row& r : hessian_rows) print_json(r);
     for (const Row& r : rows) print_json(r);
-    for (const Row& r : mumps_rows) print_json(r);
+    for (const EvalRow& e : evals)
+      std::printf("{\"problem\": \"cart-pole-hessian-evaluation\", \"N\": %d, \"dual2_us\": %.3f, "
+                  "\"nested_us\": %.3f, \"dual2_us_per_interval\": %.4f, \"nested_us_per_interval\": %.4f}\n",
+                  e.N, e.dual2_us, e.nested_us, e.dual2_us / e.N, e.nested_us / e.N);
     mpc_sized_report(repeats, true);
     return 0;
   }
 
   std::printf("Cart-pole swing-up (Kelly 2017): T = 2 s, |u| <= 20, |x| <= 2, Simpson cost of u^2,\n"
-              "Ipopt tol 1e-8, MUMPS, mumps_mem_percent 10 unless stated; times are medians.\n\n");
-  std::printf("%5s  %-30s %7s %6s %11s %14s %12s  %s\n", "N", "variant", "repeats", "iter",
-              "solve [ms]", "derivs [ms]", "cost", "status");
+              "Ipopt tol 1e-8, MUMPS, mumps_mem_percent 10 unless stated; times are medians.\n"
+              "exact: Hessian by Dual2; exact-nested: by Eigen's nested AutoDiffScalar.\n\n");
+  std::printf("%5s  %-30s %7s %6s %11s %12s %11s %14s  %s\n", "N", "variant", "repeats", "iter",
+              "solve [ms]", "derivs [ms]", "ipopt [ms]", "cost", "status");
   auto print_row = [](const Row& r) {
-    std::printf("%5d  %-30s %7d %6d %11.2f %14.2f %12.6f  %s\n", r.N, r.variant.c_str(),
-                r.repeats, r.iterations, r.solve_ms, r.derivative_ms, r.cost, r.status.c_str());
+    std::printf("%5d  %-30s %7d %6d %11.2f %12.2f %11.2f %14.9f  %s\n", r.N, r.variant.c_str(),
+                r.repeats, r.iterations, r.solve_ms, r.derivative_ms, r.ipopt_ms, r.cost, r.status.c_str());
   };
+  for (const Row& r : hessian_rows) print_row(r);
   for (const Row& r : rows) print_row(r);
-  for (const Row& r : mumps_rows) print_row(r);
+  std::printf("\nexact / exact-nested, same run:\n%6s %12s %14s %12s %16s\n", "N", "solve", "derivatives",
+              "same iter", "|cost difference|");
+  for (std::size_t i = 0; i + 1 < hessian_rows.size(); i += 2) {
+    const Row &n = hessian_rows[i], &o = hessian_rows[i + 1];
+    std::printf("%6d %12.3f %14.3f %12s %16.2e\n", n.N, n.solve_ms / o.solve_ms, n.derivative_ms / o.derivative_ms,
+                n.iterations == o.iterations ? "yes" : "no", std::abs(n.cost - o.cost));
+  }
   if (!skip_fd) {
     double exact = 0.0, fd = 0.0;
+    for (const Row& r : hessian_rows)
+      if (r.N == 400 && r.variant == "exact") exact = r.solve_ms;
     for (const Row& r : rows)
-      if (r.N == 400) {
-        if (r.variant == "exact") exact = r.solve_ms;
-        if (r.variant == "fd-jacobian") fd = r.solve_ms;
-      }
+      if (r.N == 400 && r.variant == "fd-jacobian") fd = r.solve_ms;
     std::printf("\nN = 400: finite-difference solve / exact solve = %.1fx\n", fd / exact);
   }
+  std::printf("\nOne exact Hessian evaluation (median of 50):\n%6s %12s %12s %16s %16s %8s\n", "N", "Dual2 [us]",
+              "nested [us]", "Dual2/interval", "nested/interval", "ratio");
+  for (const EvalRow& e : evals)
+    std::printf("%6d %12.1f %12.1f %16.3f %16.3f %8.3f\n", e.N, e.dual2_us, e.nested_us, e.dual2_us / e.N,
+                e.nested_us / e.N, e.dual2_us / e.nested_us);
   std::printf("\nOne AD Jacobian evaluation (median of 50):\n%6s %12s %14s\n", "N", "time [us]",
               "per interval");
   for (const int N : {50, 100, 200, 400, 800}) {

@@ -20,7 +20,7 @@ function(hrom_add_test name)
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(sub core collocation gait control sim io e2e viz install robustness docs)
+foreach(sub math core collocation gait control sim io e2e viz install robustness docs)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()

@@ -1,9 +1,10 @@
 #pragma once
 /// Derivatives of a small vector function of one point z (size NZ) by forward AD:
 /// value, Jacobian (AD<NZ>, fixed-size when NZ is) and the weighted Hessian
-/// d^2 (w^T F)/dz^2 by forward-over-forward AD. The transcription calls these once
-/// per knot and once per midpoint, and composes interval blocks by the chain rule,
-/// instead of differentiating a whole interval (2nx+2nu+1 directions) at once.
+/// d^2 (w^T F)/dz^2 by second-order forward AD (Dual2, or Eigen's nested
+/// AutoDiffScalar). The transcription calls these once per knot and once per
+/// midpoint, and composes interval blocks by the chain rule, instead of
+/// differentiating a whole interval (2nx+2nu+1 directions) at once.
 ///
 /// `fun` is a generic callable `fun(const Matrix<S,NZ,1>& z, Matrix<S,NO,1>& out)`
 /// for every scalar S; `out` arrives sized (no) and zeroed.
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "hrom/math/autodiff.hpp"
+#include "hrom/math/dual2.hpp"
 
 namespace hrom::collocation {
 
@@ -49,9 +51,10 @@ void point_value(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen::I
 /// nested scalar holds (n+1)^2 doubles, and a vector of them lives on the stack.
 inline constexpr int kMaxFixedSecondOrderDirections = 20;
 
-/// Hessian (nz x nz, symmetric) of w^T fun(z), w of size no, by forward-over-forward AD.
+/// Hessian (nz x nz, symmetric) of w^T fun(z), w of size no, by forward-over-forward AD
+/// with Eigen's nested AutoDiffScalar (SecondOrderAD::nested_forward).
 template <int NO, int NZ, class Fun>
-void point_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+void nested_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
                             const Eigen::Matrix<double, NO, 1>& w,
                             Eigen::Matrix<double, NZ, NZ>& hessian) {
   constexpr int ND =
@@ -81,13 +84,13 @@ void point_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& 
   hessian = 0.5 * (hessian + hessian.transpose()).eval();
 }
 
-/// The same Hessian when fun depends on the entries `inputs` of z only (the others are
+/// nested_weighted_hessian when fun depends on the entries `inputs` of z only (the others are
 /// held constant): second-order AD in inputs.size() directions instead of nz, so the
 /// cost per operation drops by (nz + 1)^2 / (n_inputs + 1)^2. Entries outside the
 /// inputs' rows and columns are zero. Falls back to the full Hessian when there are
 /// more inputs than kMaxFixedSecondOrderDirections.
 template <int NO, int NZ, class Fun>
-void point_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+void nested_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
                                    const Eigen::Matrix<double, NO, 1>& w, const std::vector<int>& inputs,
                                    Eigen::Matrix<double, NZ, NZ>& hessian) {
   constexpr int kMax = kMaxFixedSecondOrderDirections;
@@ -98,7 +101,7 @@ void point_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, N
       hessian.setZero(nz, nz);
       return;
     }
-    point_weighted_hessian<NO, NZ>(fun, z, w, hessian);
+    nested_weighted_hessian<NO, NZ>(fun, z, w, hessian);
     return;
   }
   using D = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMax, 1>;
@@ -131,6 +134,101 @@ void point_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, N
     }
   }
   hessian = 0.5 * (hessian + hessian.transpose()).eval();
+}
+
+/// Largest fixed direction count for Dual2: its Hessian has N (N + 1) / 2 doubles, and
+/// the inputs and intermediates of one evaluation live on the stack.
+inline constexpr int kMaxDual2Directions = 32;
+/// Directions of the Dual2 that point_weighted_hessian_subset uses for a few inputs.
+inline constexpr int kSubsetDirections = 8;
+
+namespace detail {
+/// Adds the packed lower triangle `packed` (n (n + 1) / 2 entries) into `hessian` at
+/// rows and columns index(0 .. n-1), both triangles.
+template <class Mat, class Index>
+void add_packed(const double* packed, int n, const Index& index, Mat& hessian) {
+  int k = 0;
+  for (int a = 0; a < n; ++a)
+    for (int b = 0; b <= a; ++b, ++k) {
+      hessian(index(a), index(b)) += packed[k];
+      if (a != b) hessian(index(b), index(a)) += packed[k];
+    }
+}
+
+/// w^T fun(z)'s Hessian by Dual2<ND>, added into `hessian`: in all nz = ND directions
+/// when `inputs` is null, else in the directions inputs (entries of z, at most ND).
+template <int ND, int NO, int NZ, class Fun>
+void dual2_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+                            const Eigen::Matrix<double, NO, 1>& w, const std::vector<int>* inputs,
+                            Eigen::Matrix<double, NZ, NZ>& hessian) {
+  using D = Dual2<ND>;
+  const Eigen::Index nz = z.size();
+  const int nd = inputs == nullptr ? ND : static_cast<int>(inputs->size());
+  const auto index = [inputs](int a) { return inputs == nullptr ? a : (*inputs)[static_cast<std::size_t>(a)]; };
+  Eigen::Matrix<D, NZ, 1> zz(nz);
+  for (Eigen::Index i = 0; i < nz; ++i) zz(i) = D(z(i));
+  for (int a = 0; a < nd && a < ND; ++a) zz(index(a)).seed(a);
+  const Eigen::Index no = w.size();
+  Eigen::Matrix<D, NO, 1> out(no);
+  for (Eigen::Index k = 0; k < no; ++k) out(k) = D(0.0);
+  fun(zz, out);
+  double acc[D::kPacked] = {};
+  for (Eigen::Index k = 0; k < no; ++k) {
+    const double wk = w(k);
+    const double* hk = out(k).packed_hessian();
+    if (wk == 0.0 || hk == nullptr) continue;
+    for (int p = 0; p < D::kPacked; ++p) acc[p] += wk * hk[p];
+  }
+  add_packed(acc, nd, index, hessian);
+}
+}  // namespace detail
+
+/// How second derivatives are taken: Dual2 (default; fixed sizes up to
+/// kMaxDual2Directions) or Eigen's nested AutoDiffScalar (always available, kept as the
+/// reference the benchmark compares against and for run-time sizes).
+enum class SecondOrderAD {
+  dual2,          ///< hrom::Dual2, one pass per point, packed symmetric Hessian
+  nested_forward  ///< Eigen::AutoDiffScalar of AutoDiffScalar (forward over forward)
+};
+
+/// Hessian (nz x nz, symmetric) of w^T fun(z), w of size no: Dual2 when M is dual2 and
+/// NZ is fixed and at most kMaxDual2Directions, else nested forward AD.
+template <int NO, int NZ, SecondOrderAD M = SecondOrderAD::dual2, class Fun>
+void point_weighted_hessian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+                            const Eigen::Matrix<double, NO, 1>& w,
+                            Eigen::Matrix<double, NZ, NZ>& hessian) {
+  if constexpr (M == SecondOrderAD::dual2 && NZ != Eigen::Dynamic && NZ <= kMaxDual2Directions) {
+    hessian.setZero();
+    detail::dual2_weighted_hessian<NZ, NO, NZ>(fun, z, w, nullptr, hessian);
+  } else {
+    nested_weighted_hessian<NO, NZ>(fun, z, w, hessian);
+  }
+}
+
+/// The same Hessian when fun depends on the entries `inputs` of z only (the others are
+/// held constant): second-order AD in inputs.size() directions instead of nz. Entries
+/// outside the inputs' rows and columns are zero. With Dual2 a few inputs (at most
+/// kSubsetDirections) of a larger point take Dual2<kSubsetDirections>; otherwise, and
+/// for more inputs than that, the full Hessian.
+template <int NO, int NZ, SecondOrderAD M = SecondOrderAD::dual2, class Fun>
+void point_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z,
+                                   const Eigen::Matrix<double, NO, 1>& w, const std::vector<int>& inputs,
+                                   Eigen::Matrix<double, NZ, NZ>& hessian) {
+  if constexpr (M == SecondOrderAD::dual2) {
+    const Eigen::Index nz = z.size();
+    if (inputs.empty()) {
+      hessian.setZero(nz, nz);
+    } else if (NZ != Eigen::Dynamic && NZ <= kSubsetDirections) {
+      point_weighted_hessian<NO, NZ, M>(fun, z, w, hessian);  // as cheap as the subset
+    } else if (static_cast<int>(inputs.size()) <= kSubsetDirections) {
+      hessian.setZero(nz, nz);
+      detail::dual2_weighted_hessian<kSubsetDirections, NO, NZ>(fun, z, w, &inputs, hessian);
+    } else {
+      point_weighted_hessian<NO, NZ, M>(fun, z, w, hessian);
+    }
+  } else {
+    nested_weighted_hessian_subset<NO, NZ>(fun, z, w, inputs, hessian);
+  }
 }
 
 }  // namespace hrom::collocation

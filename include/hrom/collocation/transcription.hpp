@@ -2,8 +2,8 @@
 /// \file
 /// Hermite–Simpson transcription (compressed form, docs/model.md §12) of a Problem into
 /// an NLP: defects, path and boundary constraints, cost, the sparse constraint
-/// Jacobian by forward AD and the exact Hessian of the Lagrangian by
-/// forward-over-forward AD, composed per interval by the chain rule.
+/// Jacobian by forward AD and the exact Hessian of the Lagrangian by second-order
+/// forward AD (Dual2), composed per interval by the chain rule.
 ///
 /// Per interval j, with v = (x_j, u_j, x_{j+1}, u_{j+1}, t_f), Delta_j = tau_{j+1} - tau_j,
 /// h = Delta_j t_f and the augmented point function F(z) = [f(x,u,t); L(x,u,t)]:
@@ -56,6 +56,15 @@ template <class L, class = void>
 struct has_residual : std::false_type {};
 template <class L>
 struct has_residual<L, std::void_t<decltype(L::kResiduals)>> : std::true_type {};
+/// The problem's second-order AD: `P::kSecondOrderAD` when P declares it, else Dual2.
+template <class P, class = void>
+struct second_order_of {
+  static constexpr SecondOrderAD value = SecondOrderAD::dual2;  ///< the default
+};
+template <class P>
+struct second_order_of<P, std::void_t<decltype(P::kSecondOrderAD)>> {
+  static constexpr SecondOrderAD value = P::kSecondOrderAD;  ///< the problem's choice
+};
 }  // namespace detail
 
 template <class P>
@@ -75,6 +84,9 @@ class Transcription final : public NlpInterface {
   static constexpr int NF = NX != Eigen::Dynamic ? NX + 1 : Eigen::Dynamic;  ///< (f, L)
   static constexpr int NV = kFixedSize ? 2 * (NX + NU) + 1 : Eigen::Dynamic;  ///< interval slice
   static constexpr int NB = NX != Eigen::Dynamic ? 2 * NX + 1 : Eigen::Dynamic;  ///< (x0,xN,tf)
+  /// How the exact Hessian differentiates to second order: Dual2 unless the problem type
+  /// says otherwise with `static constexpr SecondOrderAD kSecondOrderAD`.
+  static constexpr SecondOrderAD kSecondOrder = detail::second_order_of<P>::value;
   /// Vectors and matrices of the point, (f, L), interval-slice and boundary sizes
   /// (fixed-size when the problem's sizes are).
   ///@{
@@ -321,6 +333,7 @@ class Transcription final : public NlpInterface {
       for (auto& w : W) w(nx_) = sigma;
     const auto F = augmented_function();
     MatZZ Hc(nz_, nz_);
+    MatZV HcZ(nz_, nv_);
     MatVV Hloc(nv_, nv_);
     VecF mu(nx_ + 1), nu_w(nx_ + 1);
     VecV g_ab(nv_), g_c(nv_), g_d(nv_), r(nv_);
@@ -334,8 +347,10 @@ class Transcription final : public NlpInterface {
       nu_w(nx_) = 0.0;
       W[j] += -h / 6.0 * mu - h * h / 12.0 * nu_w;
       W[j + 1] += -h / 6.0 * mu + h * h / 12.0 * nu_w;
-      point_weighted_hessian<NF, NZ>(F, zm_[j], mu, Hc);
-      Hloc.noalias() = (-2.0 * h / 3.0) * (Zc_[j].transpose() * Hc * Zc_[j]);
+      point_weighted_hessian<NF, NZ, kSecondOrder>(F, zm_[j], mu, Hc);
+      // Coefficient-based products: at these sizes Eigen's blocked GEMM costs more.
+      HcZ.noalias() = Hc.lazyProduct(Zc_[j]);
+      Hloc.noalias() = (-2.0 * h / 3.0) * Zc_[j].transpose().lazyProduct(HcZ);
       // t_f enters through h as well: rank-two terms in the t_f row/column.
       g_ab = knot_pullback(j, 0, Jk_[j].transpose() * mu) +
              knot_pullback(j, 1, Jk_[j + 1].transpose() * mu);
@@ -350,10 +365,10 @@ class Transcription final : public NlpInterface {
     MatZZ Hk(nz_, nz_), Hg(nz_, nz_);
     Eigen::Matrix<double, Eigen::Dynamic, 1> lg(L.ng);
     for (int j = 0; j <= L.N; ++j) {
-      point_weighted_hessian<NF, NZ>(F, zk_[j], W[j], Hk);
+      point_weighted_hessian<NF, NZ, kSecondOrder>(F, zk_[j], W[j], Hk);
       if (L.ng > 0) {
         lg = lambda.segment(L.path_row(j), L.ng);
-        point_weighted_hessian<Eigen::Dynamic, NZ>(path_function(), zk_[j], lg, Hg);
+        point_weighted_hessian<Eigen::Dynamic, NZ, kSecondOrder>(path_function(), zk_[j], lg, Hg);
         Hk += Hg;
       }
       add_knot_hessian(j, Hk, values);
@@ -469,9 +484,9 @@ class Transcription final : public NlpInterface {
   void add_boundary_hessian(const ConstVecRef& y, const Eigen::VectorXd& wb, VecRef values) const {
     MatBB Hb(nb_, nb_);
     if (problem_.boundary_inputs.empty())
-      point_weighted_hessian<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb, Hb);
+      point_weighted_hessian<Eigen::Dynamic, NB, kSecondOrder>(boundary_function(), boundary_point(y), wb, Hb);
     else
-      point_weighted_hessian_subset<Eigen::Dynamic, NB>(boundary_function(), boundary_point(y), wb,
+      point_weighted_hessian_subset<Eigen::Dynamic, NB, kSecondOrder>(boundary_function(), boundary_point(y), wb,
                                                         problem_.boundary_inputs, Hb);
     const std::size_t ni = boundary_inputs_.size();
     for (std::size_t a = 0; a < ni; ++a)
@@ -524,9 +539,9 @@ class Transcription final : public NlpInterface {
       return;
     }
     if (problem_.running_cost_inputs.empty())
-      point_weighted_hessian<1, NZ>(Lfun, z, w, H);
+      point_weighted_hessian<1, NZ, kSecondOrder>(Lfun, z, w, H);
     else
-      point_weighted_hessian_subset<1, NZ>(Lfun, z, w, problem_.running_cost_inputs, H);
+      point_weighted_hessian_subset<1, NZ, kSecondOrder>(Lfun, z, w, problem_.running_cost_inputs, H);
   }
   /// L(x, u, t) alone at a point z = (x, u, t), for the Gauss-Newton Hessian.
   auto running_function() const {

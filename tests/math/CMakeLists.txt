@@ -1,0 +1,1 @@
+hrom_add_test(test_math test_dual2.cpp)
