@@ -182,16 +182,20 @@ std::vector<Row> run_interleaved(int N, const std::vector<std::string>& names, i
   return rows;
 }
 
-/// Median time (us) of one exact Hessian evaluation of transcription tr at a fresh point.
+/// Median time (us) of one exact Hessian evaluation of transcription tr at a fresh point,
+/// alone or right after the Jacobian at that point.
 template <class Tr>
-double hessian_microseconds(Tr& tr, int evaluations) {
+double hessian_microseconds(Tr& tr, int evaluations, bool after_jacobian) {
   Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(tr.num_variables(), -1.0, 1.0);
   y(tr.layout().tf_index()) = 2.0;
   const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(tr.num_constraints(), -0.5, 0.5);
-  Eigen::VectorXd values(tr.hessian_nonzeros());
+  Eigen::VectorXd values(tr.hessian_nonzeros()), jac(tr.jacobian_nonzeros());
   std::vector<double> us;
   for (int k = 0; k < evaluations; ++k) {
     y(0) += 1e-9;  // a new point each time, so no cache hides the work
+    // In a solve Ipopt asks for the Jacobian, then the Hessian at the same point: the
+    // knots' first derivatives are then already there.
+    if (after_jacobian) tr.jacobian_values(y, jac);
     const auto t0 = std::chrono::steady_clock::now();
     tr.hessian_values(y, 1.0, lambda, values);
     us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -322,13 +326,15 @@ int main(int argc, char** argv) {
   }
   struct EvalRow {
     int N;
-    double dual2_us, nested_us;
+    double dual2_us, nested_us;                // a fresh point
+    double dual2_after_jac_us, nested_after_jac_us;  // after the Jacobian there, as in a solve
   };
   std::vector<EvalRow> evals;
   for (const int N : {50, 100, 200, 400, 800}) {
     Transcription<CartPoleProblem> tr(cart_pole(N));
     Transcription<CartPoleNested> tr_nested{CartPoleNested(cart_pole(N))};
-    evals.push_back({N, hessian_microseconds(tr, 50), hessian_microseconds(tr_nested, 50)});
+    evals.push_back({N, hessian_microseconds(tr, 50, false), hessian_microseconds(tr_nested, 50, false),
+                     hessian_microseconds(tr, 50, true), hessian_microseconds(tr_nested, 50, true)});
   }
 
   if (json) {
@@ -336,8 +342,10 @@ int main(int argc, char** argv) {
     for (const Row& r : rows) print_json(r);
     for (const EvalRow& e : evals)
       std::printf("{\"problem\": \"cart-pole-hessian-evaluation\", \"N\": %d, \"dual2_us\": %.3f, "
-                  "\"nested_us\": %.3f, \"dual2_us_per_interval\": %.4f, \"nested_us_per_interval\": %.4f}\n",
-                  e.N, e.dual2_us, e.nested_us, e.dual2_us / e.N, e.nested_us / e.N);
+                  "\"nested_us\": %.3f, \"dual2_us_per_interval\": %.4f, \"nested_us_per_interval\": %.4f, "
+                  "\"dual2_after_jacobian_us_per_interval\": %.4f, \"nested_after_jacobian_us_per_interval\": %.4f}\n",
+                  e.N, e.dual2_us, e.nested_us, e.dual2_us / e.N, e.nested_us / e.N, e.dual2_after_jac_us / e.N,
+                  e.nested_after_jac_us / e.N);
     mpc_sized_report(repeats, true);
     return 0;
   }
@@ -368,11 +376,14 @@ int main(int argc, char** argv) {
       if (r.N == 400 && r.variant == "fd-jacobian") fd = r.solve_ms;
     std::printf("\nN = 400: finite-difference solve / exact solve = %.1fx\n", fd / exact);
   }
-  std::printf("\nOne exact Hessian evaluation (median of 50):\n%6s %12s %12s %16s %16s %8s\n", "N", "Dual2 [us]",
-              "nested [us]", "Dual2/interval", "nested/interval", "ratio");
+  std::printf("\nOne exact Hessian evaluation (median of 50), per interval [us]: at a fresh point, and right\n"
+              "after the Jacobian at that point (as Ipopt asks for them in a solve):\n"
+              "%6s %12s %12s %8s %14s %14s %8s\n", "N", "Dual2", "nested", "ratio", "Dual2 a.J.", "nested a.J.",
+              "ratio");
   for (const EvalRow& e : evals)
-    std::printf("%6d %12.1f %12.1f %16.3f %16.3f %8.3f\n", e.N, e.dual2_us, e.nested_us, e.dual2_us / e.N,
-                e.nested_us / e.N, e.dual2_us / e.nested_us);
+    std::printf("%6d %12.3f %12.3f %8.3f %14.3f %14.3f %8.3f\n", e.N, e.dual2_us / e.N, e.nested_us / e.N,
+                e.dual2_us / e.nested_us, e.dual2_after_jac_us / e.N, e.nested_after_jac_us / e.N,
+                e.dual2_after_jac_us / e.nested_after_jac_us);
   std::printf("\nOne AD Jacobian evaluation (median of 50):\n%6s %12s %14s\n", "N", "time [us]",
               "per interval");
   for (const int N : {50, 100, 200, 400, 800}) {
