@@ -47,6 +47,9 @@ target_compile_definitions(hrom PUBLIC
   HROM_VERSION="${PROJECT_VERSION}"
   HROM_SOURCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
   HROM_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hrom/config")
+# default_config_path(): programs inside this build tree read the source tree's config
+# before an installed one (io/config.cpp, config_search_order()).
+target_compile_definitions(hrom PRIVATE HROM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_subdirectory(src)
 
 if(HROM_BUILD_APPS)

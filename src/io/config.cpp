@@ -296,9 +296,52 @@ void validate_config(const Config& config, const std::string& source_name) {
   validate(config, [&](const std::string&) { return Origin{0, source_name}; });
 }
 
+std::vector<std::string> config_search_order(const std::string& exe_path, const std::string& build_dir,
+                                             const std::string& source_config_dir,
+                                             const std::string& install_config_dir) {
+  std::vector<std::string> dirs;
+  if (!exe_path.empty()) {
+    const std::string bin = exe_path.substr(0, exe_path.find_last_of('/'));
+    dirs.push_back(bin + "/../share/hrom/config");
+  }
+  // hrom's own tests and apps must read the files of the tree they were built from, not
+  // whatever an earlier `make install` left in the prefix; every other program prefers
+  // the installed copy, which is what outlives the build.
+  const bool in_build_tree = !exe_path.empty() && !build_dir.empty() &&
+                             exe_path.compare(0, build_dir.size() + 1, build_dir + "/") == 0;
+  if (in_build_tree && !source_config_dir.empty()) dirs.push_back(source_config_dir);
+  if (!install_config_dir.empty()) dirs.push_back(install_config_dir);
+  if (!in_build_tree && !source_config_dir.empty()) dirs.push_back(source_config_dir);
+  return dirs;
+}
+
+std::vector<std::string> default_config_dirs() {
+  std::string exe_path;
+  {
+    char exe[4096];
+    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (n > 0) exe_path.assign(exe, static_cast<std::size_t>(n));
+  }
+  std::string build_dir;
+#ifdef HROM_BUILD_DIR
+  // /proc/self/exe has its symbolic links resolved; the configured folder may not.
+  if (char* real = ::realpath(HROM_BUILD_DIR, nullptr)) {
+    build_dir = real;
+    std::free(real);
+  }
+#endif
+  std::string source_dir, install_dir;
+#ifdef HROM_SOURCE_CONFIG_DIR
+  source_dir = HROM_SOURCE_CONFIG_DIR;
+#endif
+#ifdef HROM_INSTALL_CONFIG_DIR
+  install_dir = HROM_INSTALL_CONFIG_DIR;
+#endif
+  return config_search_order(exe_path, build_dir, source_dir, install_dir);
+}
+
 std::string default_config_path() {
   const std::string file = "/husky_carbon.yaml";
-  std::vector<std::string> tried;
   if (const char* env = std::getenv("HROM_CONFIG_DIR"); env && *env) {
     // Set on purpose: a folder without the file is a mistake to report, not to step over.
     if (is_regular_file(env + file)) return env + file;
@@ -306,25 +349,11 @@ std::string default_config_path() {
                               file + " is not a readable regular file); unset it or point it at the folder that "
                               "holds the file");
   }
-  // An installed program finds the config installed beside it (<prefix>/bin/.. /share/hrom/config),
-  // whatever prefix `cmake --install --prefix` chose, before it looks at the source tree.
-  {
-    char exe[4096];
-    const ssize_t n = ::readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) {
-      std::string dir(exe, static_cast<std::size_t>(n));
-      dir = dir.substr(0, dir.find_last_of('/'));
-      tried.push_back(dir + "/../share/hrom/config" + file);
-    }
+  std::vector<std::string> tried;
+  for (const auto& dir : default_config_dirs()) {
+    tried.push_back(dir + file);
+    if (is_regular_file(tried.back())) return tried.back();
   }
-#ifdef HROM_SOURCE_CONFIG_DIR
-  tried.push_back(HROM_SOURCE_CONFIG_DIR + file);
-#endif
-#ifdef HROM_INSTALL_CONFIG_DIR
-  tried.push_back(HROM_INSTALL_CONFIG_DIR + file);
-#endif
-  for (const auto& p : tried)
-    if (is_regular_file(p)) return p;
   throw ConfigError("", "no default config file: tried " + join(tried) +
                             " (set HROM_CONFIG_DIR to the folder that holds husky_carbon.yaml)");
 }

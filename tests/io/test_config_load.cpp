@@ -274,6 +274,24 @@ TEST_CASE("default_config_path prefers $HROM_CONFIG_DIR, then the source tree") 
   CHECK_FALSE(read_text(default_config_path()).empty());
 }
 
+TEST_CASE("the config search puts the installed prefix before the source tree but not for the build tree's programs") {
+  const std::string src = "/src/hrom/config", inst = "/opt/hrom/share/hrom/config", build = "/src/hrom/build";
+  // A program of the user's own, elsewhere: its own prefix, then the installed files.
+  CHECK(config_search_order("/home/u/app/bin/my_app", build, src, inst) ==
+        std::vector<std::string>{"/home/u/app/bin/../share/hrom/config", inst, src});
+  // hrom's own tests and apps read the tree they were built from.
+  CHECK(config_search_order(build + "/apps/hrom-walk", build, src, inst) ==
+        std::vector<std::string>{build + "/apps/../share/hrom/config", src, inst});
+  // A sibling folder whose name starts like the build folder's is not inside it.
+  CHECK(config_search_order("/src/hrom/build-asan/app", build, src, inst).at(1) == inst);
+  // Folders not known are left out.
+  CHECK(config_search_order("", "", "", inst) == std::vector<std::string>{inst});
+  // This test program lives in the build tree.
+  const auto dirs = default_config_dirs();
+  REQUIRE(dirs.size() >= 2);
+  CHECK(dirs[1] == kConfigDir);
+}
+
 TEST_CASE("numbers are read and written the same under a decimal-comma locale") {
   const hrom_test::CommaLocaleScope comma;
   const Config c = load_config_from_string("ground: {stiffness: 6000.5}", {"pd.kp=[1.5, 2, 0.25]"});

@@ -85,10 +85,26 @@ std::string config_value_text(const Config& config, const std::string& key);
 double max_stable_dt(const Model& model);
 
 /// The shipped default config file: $HROM_CONFIG_DIR's husky_carbon.yaml when that
-/// variable is set (ConfigError when the folder lacks it), else the first of
-/// share/hrom/config/ beside the program, the source tree's config/ and the installed
-/// share/hrom/config/ that has it.
+/// variable is set (ConfigError when the folder lacks it), else the husky_carbon.yaml of
+/// the first folder of default_config_dirs() that has one (ConfigError naming every
+/// file tried when none has).
 std::string default_config_path();
+
+/// The folders default_config_path() searches when $HROM_CONFIG_DIR is not set, in
+/// order: config_search_order() for the running program (/proc/self/exe) and the
+/// folders this library was configured with.
+std::vector<std::string> default_config_dirs();
+
+/// The search order for a program at `exe_path` (absolute, links resolved; empty when
+/// unknown) and a library built in `build_dir` from the config files in
+/// `source_config_dir`, to be installed in `install_config_dir` (any may be empty):
+///   1. `<exe's folder>/../share/hrom/config` (an installed program's own prefix);
+///   2. for a program inside `build_dir` (hrom's tests and apps): `source_config_dir`;
+///   3. `install_config_dir` (the configured install prefix's share/hrom/config);
+///   4. for any other program: `source_config_dir`, last.
+std::vector<std::string> config_search_order(const std::string& exe_path, const std::string& build_dir,
+                                             const std::string& source_config_dir,
+                                             const std::string& install_config_dir);
 
 /// Every key the config understands, with its unit and meaning, for help and docs.
 struct ConfigKeyInfo {

@@ -370,15 +370,14 @@ struct NumTraits<hrom::Dual2<N>> : NumTraits<double> {
   static Real quiet_NaN() { return Real(NumTraits<double>::quiet_NaN()); }
   ///@}
 };
-/// double and Dual2 combine into Dual2.
-///@{
+/// Dual2 (left) and double (right) combine into Dual2.
 template <int N, typename BinaryOp>
 struct ScalarBinaryOpTraits<hrom::Dual2<N>, double, BinaryOp> {
   using ReturnType = hrom::Dual2<N>;  ///< result type
 };
+/// double (left) and Dual2 (right) combine into Dual2.
 template <int N, typename BinaryOp>
 struct ScalarBinaryOpTraits<double, hrom::Dual2<N>, BinaryOp> {
   using ReturnType = hrom::Dual2<N>;  ///< result type
 };
-///@}
 }  // namespace Eigen
