@@ -23,30 +23,53 @@ find_package(yaml-cpp REQUIRED)
 # without which IpSmartPtr.hpp stops with #error.
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 
-# Warnings for our own targets only (not for third-party headers, which are SYSTEM).
+# Warnings for our own targets only (not for third-party headers, which are SYSTEM): the
+# interface library for apps and tests, the flags themselves for the installed libraries,
+# whose exported link lists then name nothing of the build tree.
+set(HROM_WARNING_FLAGS -Wall -Wextra -Wpedantic $<$<BOOL:${HROM_WERROR}>:-Werror>)
 add_library(hrom_warnings INTERFACE)
-target_compile_options(hrom_warnings INTERFACE -Wall -Wextra -Wpedantic
-                       $<$<BOOL:${HROM_WERROR}>:-Werror>)
+target_compile_options(hrom_warnings INTERFACE ${HROM_WARNING_FLAGS})
 if(HROM_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-add_library(hrom)
-add_library(hrom::hrom ALIAS hrom)
-target_include_directories(hrom PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(hrom PUBLIC Eigen3::Eigen PkgConfig::IPOPT PRIVATE yaml-cpp $<BUILD_INTERFACE:hrom_warnings>)
+# Three libraries, one per layer (docs/development.md, "Layers"); a consumer links what it
+# uses and gets the rest of a layer's dependencies through it:
+#   hrom::core         model, dynamics, terrain, thrust, integrators, AD scalars (Eigen)
+#   hrom::collocation  the Hermite-Simpson transcription and its Ipopt solver (+ Ipopt, threads)
+#   hrom::hrom         gait, controllers, simulator, config and output (+ both, yaml-cpp inside)
+# hrom's headers (one include folder for all three) are compiled as C++17 by consumers too.
+function(hrom_library target export_name)
+  add_library(${target} STATIC)
+  add_library(hrom::${export_name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${export_name})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_compile_features(${target} PUBLIC cxx_std_17)
+  target_compile_options(${target} PRIVATE ${HROM_WARNING_FLAGS})
+  target_link_libraries(${target} PUBLIC Eigen3::Eigen)
+endfunction()
+
+hrom_library(hrom_core core)
+
+hrom_library(hrom_collocation collocation)
 # std::thread (the collocation's derivative threads, collocation/parallel.hpp).
 find_package(Threads REQUIRED)
-target_link_libraries(hrom PUBLIC Threads::Threads)
+target_link_libraries(hrom_collocation PUBLIC PkgConfig::IPOPT Threads::Threads)
 # dlopen: whether the HSL library an Ipopt linear_solver option needs is there (ipopt_adapter.cpp).
-target_link_libraries(hrom PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(hrom_collocation PRIVATE ${CMAKE_DL_LIBS})
+
+hrom_library(hrom hrom)
+target_link_libraries(hrom PUBLIC hrom_core hrom_collocation PRIVATE yaml-cpp)
+# The config folders name this machine's source tree and the configure-time prefix: they
+# serve the build tree (tests, apps) and are left out of the installed target, whose
+# consumers get HROM_VERSION only (libhrom.a has the folders compiled in).
 target_compile_definitions(hrom PUBLIC
   HROM_VERSION="${PROJECT_VERSION}"
-  HROM_SOURCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config"
-  HROM_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hrom/config")
+  $<BUILD_INTERFACE:HROM_SOURCE_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/config">
+  $<BUILD_INTERFACE:HROM_INSTALL_CONFIG_DIR="${CMAKE_INSTALL_FULL_DATADIR}/hrom/config">)
 # default_config_path(): programs inside this build tree read the source tree's config
 # before an installed one (io/config.cpp, config_search_order()).
 target_compile_definitions(hrom PRIVATE HROM_BUILD_DIR="${PROJECT_BINARY_DIR}")
@@ -64,45 +87,33 @@ endif()
 # ==== install and export ====================================================
 # `cmake --install build --prefix P` puts:
 #   P/include/hrom/...                      the headers
-#   P/lib/libhrom.a                         the library, exported as hrom::hrom
+#   P/lib/libhrom_core.a, libhrom_collocation.a, libhrom.a
+#                                           the libraries, exported as hrom::core,
+#                                           hrom::collocation and hrom::hrom
 #   P/bin/hrom-walk                         the CLI (its install rule is in apps/)
 #   P/share/hrom/config/*.yaml              the parameter files
 #   P/lib/cmake/hrom/hromConfig.cmake       find_package(hrom) support, with
-#   P/lib/cmake/hrom/hromConfigVersion.cmake  (SameMajorVersion) and hromTargets.cmake
-# A separate project then does find_package(hrom) and links hrom::hrom (see
-# docs/development.md, "Installing and linking", and tests/install/).
+#   P/lib/cmake/hrom/hromConfigVersion.cmake  (SameMajorVersion) and one targets file
+#                                           per library
+# A separate project then does find_package(hrom [COMPONENTS ...]) and links what it uses
+# (see docs/development.md, "Installing and linking", and tests/install/).
 include(CMakePackageConfigHelpers)
 set(HROM_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/hrom" CACHE STRING
     "Where hromConfig.cmake is installed, relative to the prefix")
 set(HROM_INSTALL_CONFIG_SUBDIR "${CMAKE_INSTALL_DATADIR}/hrom/config")
 set(HROM_EIGEN_MIN_VERSION 3.4)
-set_target_properties(hrom PROPERTIES EXPORT_NAME hrom)
-# Consumers compile hrom's headers as C++17 too (CMAKE_CXX_STANDARD does not travel).
-target_compile_features(hrom PUBLIC cxx_std_17)
-# The config-folder definitions name this machine's source tree and the configure-time
-# prefix: they stay for the build tree (tests, apps) and are left out of the installed
-# target, whose consumers get HROM_VERSION only (libhrom.a has the folders compiled in).
-get_target_property(_hrom_idefs hrom INTERFACE_COMPILE_DEFINITIONS)
-set(_hrom_idefs_exported)
-if(NOT _hrom_idefs)
-  set(_hrom_idefs)
-endif()
-foreach(_d IN LISTS _hrom_idefs)
-  if(_d MATCHES "^HROM_(SOURCE|INSTALL)_CONFIG_DIR=")
-    list(APPEND _hrom_idefs_exported "$<BUILD_INTERFACE:${_d}>")
-  else()
-    list(APPEND _hrom_idefs_exported "${_d}")
-  endif()
-endforeach()
-set_property(TARGET hrom PROPERTY INTERFACE_COMPILE_DEFINITIONS "${_hrom_idefs_exported}")
-install(TARGETS hrom EXPORT hromTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# One export set per library, so that a consumer of hrom::core or hrom::collocation alone
+# needs neither yaml-cpp nor (for core) Ipopt installed (cmake/hromConfig.cmake.in).
+install(TARGETS hrom_core EXPORT hromCoreTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hrom_collocation EXPORT hromCollocationTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS hrom EXPORT hromTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/hrom DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
         FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
 file(GLOB HROM_CONFIG_FILES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/config/*.yaml")
 install(FILES ${HROM_CONFIG_FILES} DESTINATION ${HROM_INSTALL_CONFIG_SUBDIR})
-install(EXPORT hromTargets NAMESPACE hrom:: DESTINATION ${HROM_INSTALL_CMAKEDIR})
+foreach(_export hromCoreTargets hromCollocationTargets hromTargets)
+  install(EXPORT ${_export} NAMESPACE hrom:: DESTINATION ${HROM_INSTALL_CMAKEDIR})
+endforeach()
 configure_package_config_file(cmake/hromConfig.cmake.in "${CMAKE_CURRENT_BINARY_DIR}/hromConfig.cmake"
   INSTALL_DESTINATION ${HROM_INSTALL_CMAKEDIR}
   PATH_VARS HROM_INSTALL_CONFIG_SUBDIR CMAKE_INSTALL_BINDIR)

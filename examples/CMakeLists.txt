@@ -10,8 +10,13 @@ project(hrom_examples LANGUAGES CXX)
 
 find_package(hrom 0.1 REQUIRED)
 
-# hrom::hrom brings the headers, C++17, Eigen, Ipopt and the threads library along.
-foreach(example simulate_walk dynamics_jacobian custom_ocp)
+# Each library brings the headers, C++17 and its own dependencies along: hrom::hrom
+# everything (Eigen, Ipopt, threads, yaml-cpp), hrom::collocation the transcription and
+# its solver (Eigen, Ipopt, threads). A program of the collocation alone can ask for just
+# that: find_package(hrom 0.1 REQUIRED COMPONENTS collocation).
+foreach(example simulate_walk dynamics_jacobian)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE hrom::hrom)
 endforeach()
+add_executable(custom_ocp custom_ocp.cpp)
+target_link_libraries(custom_ocp PRIVATE hrom::collocation)

@@ -1,5 +1,6 @@
-# Each folder of src/ adds its own translation units to the one library target.
-target_sources(hrom PRIVATE
+# Each folder of src/ adds its own translation units to its layer's library: core/ to
+# hrom_core, collocation/ to hrom_collocation, the others to hrom.
+target_sources(hrom_core PRIVATE
   core/instantiate.cpp
   core/thrusters.cpp)
 foreach(sub io collocation gait control sim)

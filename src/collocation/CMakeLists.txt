@@ -1,4 +1,4 @@
-target_sources(hrom PRIVATE
+target_sources(hrom_collocation PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/heap.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_adapter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_registry.cpp
