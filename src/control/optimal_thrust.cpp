@@ -249,6 +249,7 @@ MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOp
       pd_(cfg.model, cfg.pd),
       tracker_(cfg.model, scaled_feedback(cfg.pd, mpc.feedback_scale), ocp.force_budget) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance, mpc_ipopt_options(mpc));
+  ocp_->set_interval_error_limit(0.0);  // solves against a deadline, and nothing reads the measure
   ocp_->set_threads(mpc.threads);
 }
 

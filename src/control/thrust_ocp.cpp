@@ -173,6 +173,7 @@ collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
   collocation::SolveOptions o = solve_options_;
   o.warm_start = {};
   o.max_wall_seconds = wall_time_limit_;
+  o.max_interval_error = interval_error_limit_;
   return collocation::solve(*transcription_, o);
 }
 
@@ -181,6 +182,7 @@ collocation::Solution ThrustOcp::solve_from(const Eigen::VectorXd& y) {
   collocation::SolveOptions o = solve_options_;
   o.warm_start = {};
   o.max_wall_seconds = wall_time_limit_;
+  o.max_interval_error = interval_error_limit_;
   return collocation::solve(*transcription_, o);
 }
 
@@ -188,6 +190,7 @@ collocation::Solution ThrustOcp::solve(const collocation::WarmStart& warm) {
   collocation::SolveOptions o = solve_options_;
   o.warm_start = warm;
   o.max_wall_seconds = wall_time_limit_;
+  o.max_interval_error = interval_error_limit_;
   transcription_->set_start(warm.x);
   return collocation::solve(*transcription_, o);
 }

@@ -157,3 +157,83 @@ TEST_CASE("a control-rate cost alone reaches its discrete optimum 12 N^2 / (N^2 
     CHECK(sol.control(0.5)(0) == Approx(1.5).epsilon(2.0 / (N * N)));
   }
 }
+
+namespace {
+/// The brachistochrone from rest at the origin to (1, 0.5) m (y downward): x = (x, y, v),
+/// u = the path's angle from the vertical, unbounded; minimum time.
+struct Brachistochrone {
+  double g = 9.81;
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 3, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S& /*t*/,
+                  Eigen::Matrix<S, 3, 1>& xdot) const {
+    using std::cos;
+    using std::sin;
+    xdot(0) = x(2) * sin(u(0));
+    xdot(1) = x(2) * cos(u(0));
+    xdot(2) = g * cos(u(0));
+  }
+};
+struct FinalTimeCost {
+  template <class X, class S>
+  S operator()(const X& /*x_N*/, const S& t_f) const {
+    return t_f;
+  }
+};
+}  // namespace
+
+// The cycloid x = r (p - sin p), y = r (1 - cos p) through (1, 0.5) has p = 3.5083688 and
+// r = 0.2586000 m, so T = p sqrt(r / g) = 0.5696196 s. A first guess whose angle turns
+// once more than the cycloid's leads Ipopt to a converged point of a turning control:
+// it meets the defects at the collocation points and misses the dynamics between them,
+// which only the interval error shows.
+TEST_CASE("brachistochrone: the cycloid's time, and a spurious optimum flagged by its interval error",
+          "[collocation]") {
+  const int N = 20;
+  auto problem = make_problem<3, 1>(Brachistochrone{}, N).with_terminal_cost(FinalTimeCost{});
+  problem.set_final_time_bounds(0.05, 10.0);
+  problem.set_initial_state(Eigen::Vector3d::Zero());
+  problem.fix_final_state(0, 1.0);
+  problem.fix_final_state(1, 0.5);
+  const auto guess = [&](double turns) {
+    Guess g;
+    g.final_time = 1.0;
+    g.states.resize(3, N + 1);
+    g.controls.resize(1, N + 1);
+    for (int j = 0; j <= N; ++j) {
+      const double s = static_cast<double>(j) / N;
+      g.states.col(j) << s, 0.5 * s, std::sqrt(9.81 * s);
+      g.controls(0, j) = (0.5 + 2.0 * turns) * 3.14159265358979323846 * s;
+    }
+    return g;
+  };
+  const double cycloid_time = 0.5696196;
+
+  const Solution good = solve(problem, guess(0));
+  INFO("good: " << good.status() << ", t_f " << good.final_time << ", worst interval error "
+                << good.max_interval_error);
+  REQUIRE(good.status() == "Solve_Succeeded");
+  CHECK(good.final_time == Approx(cycloid_time).epsilon(1e-5));
+  CHECK(good.accurate());
+  CHECK(good.max_interval_error < 1e-5);
+  CHECK(good.worst_interval >= 0);
+  CHECK(good.accuracy_warning().empty());
+
+  const Solution spurious = solve(problem, guess(1));
+  INFO("spurious: " << spurious.status() << ", t_f " << spurious.final_time << ", worst interval error "
+                    << spurious.max_interval_error);
+  REQUIRE(spurious.success());
+  CHECK(spurious.final_time > cycloid_time + 0.02);
+  CHECK_FALSE(spurious.accurate());
+  CHECK(spurious.max_interval_error > 1e4 * good.max_interval_error);
+  CHECK_THAT(spurious.accuracy_warning(),
+             Catch::Contains("worst interval error") && Catch::Contains("of 20") &&
+                 Catch::Contains("is above the limit 0.001 ") &&
+                 Catch::Contains("SolveOptions::max_interval_error"));
+
+  // A limit of 0 measures nothing and flags nothing.
+  SolveOptions unchecked;
+  unchecked.max_interval_error = 0.0;
+  const Solution plain = solve(problem, guess(1), unchecked);
+  CHECK(plain.accurate());
+  CHECK(plain.worst_interval == -1);
+}

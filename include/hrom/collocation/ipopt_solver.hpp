@@ -48,6 +48,10 @@ struct SolveOptions {
   /// max_cpu_time counts CPU time over all threads); a solve that reaches it ends
   /// User_Requested_Stop with NlpResult::deadline_reached set. 0: none.
   double max_wall_seconds = 0.0;
+  /// The collocation's solve() reports a solution as not accurate (Solution::accurate(),
+  /// Solution::accuracy_warning()) when its worst interval error (state units, see
+  /// interval_errors()) is above this; the NLP solve ignores it. 0 or less: no check.
+  double max_interval_error = 1e-3;
 };
 
 /// What an NLP solve returns: the point, its multipliers and bookkeeping.

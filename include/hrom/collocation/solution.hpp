@@ -25,6 +25,21 @@ struct Solution {
   double cost = 0.0;
   Eigen::MatrixXd defect_multipliers;  ///< nx x N (costates up to scaling)
   NlpResult nlp;                       ///< raw point, multipliers, status, iterations, timing
+  /// The largest entry of interval_errors() (state units) and where it is: interval
+  /// (-1 before solve() filled them) and state index. A converged solve can still be
+  /// far off the dynamics between knots, on a coarse grid or at a spurious local
+  /// optimum whose controls turn over within an interval.
+  double max_interval_error = 0.0;
+  int worst_interval = -1;     ///< interval of max_interval_error
+  int worst_state = -1;        ///< state of max_interval_error
+  double interval_error_limit = 0.0;  ///< SolveOptions::max_interval_error of the solve
+
+  /// False when the worst interval error is above the solve's limit (a limit of 0 or
+  /// less checks nothing).
+  bool accurate() const { return interval_error_limit <= 0.0 || !(max_interval_error > interval_error_limit); }
+  /// "" when accurate(), else a sentence naming the worst interval, its error and the
+  /// limit, for the user to print.
+  std::string accuracy_warning() const;  // src/collocation/solution.cpp
 
   /// Whether Ipopt converged (Solve_Succeeded or Solved_To_Acceptable_Level).
   bool success() const { return nlp.success(); }

@@ -34,10 +34,22 @@ Solution unpack_solution(Transcription<P>& transcription, NlpResult result) {
 
 /// Solve an existing transcription from its start point (or options.warm_start).
 /// Keep the transcription alive to re-solve (MPC): its patterns are built once.
+/// The solution's worst interval error (Solution::max_interval_error, accurate()) is
+/// measured when options.max_interval_error > 0: eight evaluations of the dynamics per
+/// interval.
 template <class P>
 Solution solve(Transcription<P>& transcription, const SolveOptions& options = {}) {
   NlpResult result = solve_nlp(transcription, options);
-  return unpack_solution(transcription, std::move(result));
+  Solution s = unpack_solution(transcription, std::move(result));
+  s.interval_error_limit = options.max_interval_error;
+  if (options.max_interval_error > 0.0 && s.num_intervals() > 0) {
+    const Eigen::MatrixXd err = interval_errors(transcription.problem(), s);
+    Eigen::Index state = 0, interval = 0;
+    s.max_interval_error = err.maxCoeff(&state, &interval);
+    s.worst_state = static_cast<int>(state);
+    s.worst_interval = static_cast<int>(interval);
+  }
+  return s;
 }
 
 /// One-shot: transcribe problem, start from guess, solve.

@@ -159,6 +159,9 @@ class ThrustOcp {
   /// Wall-clock limit of each next solve [s] (collocation::SolveOptions::max_wall_seconds;
   /// 0: none). Kept by configure().
   void set_wall_time_limit(double seconds) { wall_time_limit_ = seconds; }
+  /// collocation::SolveOptions::max_interval_error of each next solve (default 1e-3; 0
+  /// measures nothing, which the MPC uses: its solves have a deadline). Kept by configure().
+  void set_interval_error_limit(double limit) { interval_error_limit_ = limit; }
   /// Threads for the per-point derivatives (collocation::Transcription::set_threads).
   void set_threads(int n) { transcription_->set_threads(n); }
   /// Solve from a guess (states 13 x (N+1), wrenches 4 x (N+1), t_f).
@@ -189,6 +192,7 @@ class ThrustOcp {
   std::unique_ptr<ThrustTranscription> transcription_;
   collocation::SolveOptions solve_options_;
   double wall_time_limit_ = 0.0;
+  double interval_error_limit_ = collocation::SolveOptions{}.max_interval_error;
 };
 
 }  // namespace hrom
