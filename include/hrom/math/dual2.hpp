@@ -229,10 +229,19 @@ class Dual2 {
   friend std::ostream& operator<<(std::ostream& os, const Dual2& a) { return os << a.v_; }
 
  private:
+  // Called only when o.active_, so o's storage is written; at -O1 (the sanitizer build)
+  // GCC inlines the copy of a constant without following the flag and warns.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
   void copy_derivatives(const Dual2& o) {
     for (int i = 0; i < N; ++i) g_[i] = o.g_[i];
     for (int k = 0; k < kPacked; ++k) h_[k] = o.h_[k];
   }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
   void activate() {
     if (active_) return;
     for (double& x : g_) x = 0.0;
