@@ -3,6 +3,7 @@
 /// final time, exact sparse derivatives, solved by Ipopt.
 #include "hrom/collocation/guess.hpp"
 #include "hrom/collocation/heap.hpp"
+#include "hrom/collocation/inputs.hpp"
 #include "hrom/collocation/ipopt_registry.hpp"
 #include "hrom/collocation/ipopt_solver.hpp"
 #include "hrom/collocation/layout.hpp"
