@@ -25,3 +25,17 @@ set_tests_properties(docs_excerpts_checker_bad PROPERTIES
   PASS_REGULAR_EXPRESSION "README_bad.md:6: .*examples/demo.cpp .*: const double x_m = 1.5;")
 set_tests_properties(docs_readme_excerpts docs_excerpts_checker_good docs_excerpts_checker_bad
                      PROPERTIES TIMEOUT 60 LABELS "docs")
+
+# docs_layers: no include from a lower layer to a higher one, against the "Layer order:"
+# line of docs/development.md (tests/docs/check_layers.sh); the includes not yet removed are
+# listed in layer_exceptions.txt, which can only shrink. The checker on a fixture tree with
+# one upward include and one stale exception must report both.
+add_test(NAME docs_layers
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_SOURCE_DIR}/layer_exceptions.txt)
+add_test(NAME docs_layers_checker_bad
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.sh ${CMAKE_CURRENT_SOURCE_DIR}/fixture/layers
+          ${CMAKE_CURRENT_SOURCE_DIR}/fixture/layers/exceptions.txt)
+set_tests_properties(docs_layers_checker_bad PROPERTIES
+  PASS_REGULAR_EXPRESSION "include/hrom/core/a.hpp -> sim: layer 'core' includes 'sim'.*'include/hrom/core/gone.hpp -> sim' is listed")
+set_tests_properties(docs_layers docs_layers_checker_bad PROPERTIES TIMEOUT 60 LABELS "docs")
