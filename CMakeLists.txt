@@ -34,7 +34,7 @@ if(HROM_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-# Three libraries, one per layer (docs/development.md, "Layers"); a consumer links what it
+# Three libraries, one per layer (docs/development.md, "Layout"); a consumer links what it
 # uses and gets the rest of a layer's dependencies through it:
 #   hrom::core         model, dynamics, terrain, thrust, integrators, AD scalars (Eigen)
 #   hrom::collocation  the Hermite-Simpson transcription and its Ipopt solver (+ Ipopt, threads)
