@@ -17,6 +17,12 @@ dir=$work/sweep
 fast=(terrain.width=0.05,0.10 thrusters.max_force=5,19.6)
 "${sweep[@]}" --out "$dir" --quiet -- "${fast[@]}" -- --controller pd --duration 0.2 || fail "the first sweep"
 (cd "$dir" && sha256sum grid.tsv results.tsv sweep.csv) >"$work/before.sha256"
+# runs_gone: no hrom-walk of this sweep folder is running, within 5 s. A run sent SIGTERM
+# can still be exiting, holding the sweep's lock, just after the sweep itself has ended;
+# 5 s is far less than the 30 s such a run would go on for if it were left running.
+runs_gone() {
+  timeout 5 bash -c 'while ps -eo args= | grep -F -- "$1/.sweep-work/" | grep -qv grep; do sleep 0.05; done' _ "$dir"
+}
 unchanged() {  # unchanged WHAT [ps]: the old files are as they were, nothing temporary is
   # left (in $TMPDIR, in $dir, in $dir/.sweep-work but the unfinished sweep's results);
   # with ps, no hrom-walk run of the sweep is left either.
@@ -32,7 +38,7 @@ unchanged() {  # unchanged WHAT [ps]: the old files are as they were, nothing te
   done
   [ ${#left[@]} -eq 0 ] || fail "$1: left behind: ${left[*]}"
   if [ "${2:-}" = ps ]; then
-    ! ps -eo args= | grep -F -- "$dir/.sweep-work/" | grep -qv grep || fail "$1: hrom-walk runs are left"
+    runs_gone || fail "$1: hrom-walk runs are left"
   fi
 }
 # expect CODE WHAT PATTERN... -- COMMAND: it exits CODE, its stderr holds each PATTERN (fixed
@@ -189,6 +195,7 @@ unchanged "grid B interrupted" ps
 "${sweep[@]}" --out "$dir" --jobs 1 -- "${grid_b[@]}" "${long[@]}" 2>/dev/null & pid=$!
 timeout 30 bash -c 'until [ -s "$1" ]; do sleep 0.05; done' _ "$results" || { kill -TERM "$pid"; fail "grid B again: no result"; }
 kill -TERM "$pid"; wait "$pid" || true
+runs_gone || fail "grid B interrupted again: hrom-walk runs are left"
 "${sweep[@]}" --out "$dir" -- terrain.width=0.05 thrusters.max_force=10,19.6 -- --controller pd --duration 0.2 2>"$work/other_grid.txt" ||
   fail "a third grid: $(cat "$work/other_grid.txt")"
 grep -q "discarding the unfinished runs of another grid" "$work/other_grid.txt" || fail "no note on the discarded runs: $(cat "$work/other_grid.txt")"
