@@ -22,6 +22,7 @@
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/control/thrust_ocp.hpp"
 #include "hrom/io/config.hpp"
+#include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
 
 namespace {
@@ -69,7 +70,7 @@ struct MpcWalk {
 
 MpcWalk mpc_walk(const hrom::Config& cfg) {
   MpcWalk w;
-  hrom::MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
+  hrom::MpcThrust mpc = hrom::make_mpc_thrust(cfg);
   const long before = page_faults();
   w.result = hrom::run_walk(cfg, mpc);
   w.page_faults = page_faults() - before;
@@ -232,8 +233,8 @@ int main(int argc, char** argv) {
     });
   }
 
-  auto ocp = hrom::ThrustOcp::receding(cfg, hrom::receding_problem_options(cfg.ocp, cfg.mpc), cfg.mpc.horizon,
-                                       cfg.mpc.intervals);
+  auto ocp = hrom::ThrustOcp::receding(hrom::planned_walk(cfg), hrom::receding_problem_options(cfg.ocp, cfg.mpc),
+                                       cfg.mpc.horizon, cfg.mpc.intervals);
   // The controller's options, without its time limit (the FD solves take seconds).
   auto options = hrom::mpc_ipopt_options(cfg.mpc);
   options.erase("max_cpu_time");

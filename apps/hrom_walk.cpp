@@ -20,6 +20,7 @@
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/io/config.hpp"
 #include "hrom/io/config_reference.hpp"
+#include "hrom/io/controllers.hpp"
 #include "hrom/io/output.hpp"
 #include "hrom/io/walk_output.hpp"
 #include "hrom/sim/walk.hpp"
@@ -111,12 +112,12 @@ ControllerChoice make_controller(const std::string& name, const hrom::Config& cf
   if (name == "none") c.controller = std::make_unique<hrom::NoThrust>();
   if (name == "pd") c.controller = std::make_unique<hrom::PdThrust>(cfg.model, cfg.pd);
   if (name == "optimal") {
-    auto opt = std::make_unique<hrom::OptimalThrust>(cfg, cfg.ocp);
+    auto opt = std::make_unique<hrom::OptimalThrust>(hrom::make_optimal_thrust(cfg));
     c.optimal = opt.get();
     c.controller = std::move(opt);
   }
   if (name == "mpc") {
-    auto mpc = std::make_unique<hrom::MpcThrust>(cfg, cfg.ocp, cfg.mpc);
+    auto mpc = std::make_unique<hrom::MpcThrust>(hrom::make_mpc_thrust(cfg));
     c.mpc = mpc.get();
     c.controller = std::move(mpc);
   }
@@ -242,7 +243,8 @@ int main(int argc, char** argv) {
     return controller_name == "optimal" ? kExitOptimizer : kExitFailure;
   }
   hrom::ThrustController& controller = *choice.controller;
-  const hrom::Config& walk_cfg = choice.optimal ? choice.optimal->walk_config() : cfg;
+  // An optimal plan with a free t_f is walked on the gait stretched to it.
+  const hrom::Config walk_cfg = choice.optimal ? hrom::stretch_walk(cfg, choice.optimal->final_time()) : cfg;
   if (choice.mpc) choice.mpc->keep_plans = !plan_path.empty();
 
   try {

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "hrom/core/rotations.hpp"
-#include "hrom/sim/walk.hpp"
 
 namespace hrom {
 namespace {
@@ -31,32 +30,6 @@ SolveRecord record_of(const collocation::Solution& s, double t) {
   return r;
 }
 
-/// The PD walk of cfg as a guess on the knots of `ocp` (states, wrenches, t_f = T).
-collocation::Guess pd_rollout_guess(const Config& cfg, const ThrustOcp& ocp) {
-  Config c = cfg;
-  c.sim.output_rate = 1000.0;
-  PdThrust pd(cfg.model, cfg.pd);
-  const Mat4<double> A = cfg.model.thrusters.allocation_matrix();
-  std::vector<double> ts;
-  std::vector<Eigen::Matrix<double, 13, 1>> xs;
-  std::vector<Vec4<double>> us;
-  (void)run_walk(c, pd, [&](const WalkSample& s) {
-    if (!ts.empty() && s.t <= ts.back()) return;
-    ts.push_back(s.t);
-    xs.push_back(ocp_state(s.x));
-    us.push_back(A * s.thrust_N);
-  });
-  const Eigen::Index K = static_cast<Eigen::Index>(ts.size());
-  Eigen::VectorXd times(K);
-  Eigen::MatrixXd states(13, K), controls(4, K);
-  for (Eigen::Index k = 0; k < K; ++k) {
-    times(k) = ts[k];
-    states.col(k) = xs[k];
-    controls.col(k) = us[k];
-  }
-  return collocation::resample_guess(ocp.problem(), times, states, controls, cfg.sim.duration);
-}
-
 void add_deviation(double dev, double& max_dev, double& sum2, long& n) {
   max_dev = std::max(max_dev, dev);
   sum2 += dev * dev;
@@ -64,16 +37,6 @@ void add_deviation(double dev, double& max_dev, double& sum2, long& n) {
 }
 
 }  // namespace
-
-Config stretch_walk(const Config& cfg, double t_f) {
-  const double sigma = cfg.sim.duration / t_f;
-  Config c = cfg;
-  c.sim.duration = t_f;
-  c.gait.swing_time /= sigma;
-  c.gait.pause_time /= sigma;
-  c.gait.velocity *= sigma;
-  return c;
-}
 
 PlanTracker::PlanTracker(const Model& model, const PdThrustOptions& feedback, double force_budget)
     : thrusters_(model.thrusters), feedback_(feedback), lead_s_(model.thrusters.time_constant) {
@@ -132,21 +95,22 @@ void solve_time_stats(const std::vector<SolveRecord>& solves, OptimizerReport& r
 
 namespace {
 /// The EDF bound the tracker allocates within: min_time plans use each EDF's whole range.
-double tracking_budget(const Config& cfg, const ThrustOcpOptions& o) {
-  return o.objective == OcpObjective::min_time ? cfg.model.thrusters.max_force : o.force_budget;
+double tracking_budget(const Model& model, const ThrustOcpOptions& o) {
+  return o.objective == OcpObjective::min_time ? model.thrusters.max_force : o.force_budget;
 }
 }  // namespace
 
-OptimalThrust::OptimalThrust(const Config& cfg, const ThrustOcpOptions& options)
+OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback,
+                             const ThrustOcpOptions& options, const BodyTrajectory& first_guess)
     : options_(options),
-      ocp_(ThrustOcp::whole_walk(cfg, options)),
-      tracker_(cfg.model, cfg.pd, tracking_budget(cfg, options)) {
-  plan_ = ocp_->solve(pd_rollout_guess(cfg, *ocp_));
+      ocp_(ThrustOcp::whole_walk(walk, options)),
+      tracker_(walk.model, feedback, tracking_budget(walk.model, options)) {
+  plan_ = ocp_->solve(collocation::resample_guess(ocp_->problem(), first_guess.times, first_guess.states,
+                                                  first_guess.wrenches, walk.duration));
   solves_.push_back(record_of(plan_, 0.0));
   if (!plan_.success())
     throw std::runtime_error("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
                              " after " + std::to_string(plan_.iterations()) + " iterations");
-  walk_cfg_ = stretch_walk(cfg, plan_.final_time);
 }
 
 std::string active_constraints(const ThrustOcp& ocp, const collocation::Solution& plan) {
@@ -242,12 +206,12 @@ PdThrustOptions scaled_feedback(PdThrustOptions pd, double scale) {
 }
 }  // namespace
 
-MpcThrust::MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc)
-    : cfg_(cfg),
-      options_(mpc),
-      ocp_(ThrustOcp::receding(cfg, receding_problem_options(ocp, mpc), mpc.horizon, mpc.intervals)),
-      pd_(cfg.model, cfg.pd),
-      tracker_(cfg.model, scaled_feedback(cfg.pd, mpc.feedback_scale), ocp.force_budget) {
+MpcThrust::MpcThrust(const PlannedWalk& walk, const PdThrustOptions& pd, const ThrustOcpOptions& ocp,
+                     const MpcOptions& mpc)
+    : options_(mpc),
+      ocp_(ThrustOcp::receding(walk, receding_problem_options(ocp, mpc), mpc.horizon, mpc.intervals)),
+      pd_(walk.model, pd),
+      tracker_(walk.model, scaled_feedback(pd, mpc.feedback_scale), ocp.force_budget) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance, mpc_ipopt_options(mpc));
   ocp_->set_interval_error_limit(0.0);  // solves against a deadline, and nothing reads the measure
   ocp_->set_threads(mpc.threads);

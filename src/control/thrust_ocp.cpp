@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <stdexcept>
 
-#include "hrom/sim/walk.hpp"
+#include "hrom/gait/trot_gait.hpp"
 
 namespace hrom {
 
@@ -34,22 +34,22 @@ Eigen::Matrix<double, 13, 1> ocp_state(const State& x, double sigma) {
   return b;
 }
 
-ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int intervals, double tf_lo,
+ThrustOcp::ThrustOcp(const PlannedWalk& walk, const ThrustOcpOptions& options, int intervals, double tf_lo,
                      double tf_hi, bool free_time_scale)
-    : cfg_(cfg), gait_duration_(cfg.sim.duration), A_inv_(wrench_to_forces(cfg.model.thrusters)) {
+    : walk_(walk), gait_duration_(walk.duration), A_inv_(wrench_to_forces(walk.model.thrusters)) {
   if (intervals < 1) throw std::invalid_argument("ThrustOcp: need at least one interval");
-  const TrotGait gait = make_gait(cfg);
+  const TrotGait gait = make_gait(walk.model, walk.gait, walk.x0, walk.duration);
   // The table covers the walk; horizons past its end see the gait go on (it repeats its
   // last cycle), so the model has no jump where the walk ends.
-  table_ = std::make_unique<JointTrajectoryTable>(gait, cfg.sim.duration);
+  table_ = std::make_unique<JointTrajectoryTable>(gait, walk.duration);
 
   ThrustOcpModel f;
-  f.model = cfg.model;
+  f.model = walk.model;
   f.smoothing = options.smoothing;
   f.legs = table_.get();
   constexpr int nx = ThrustOcpModel::nx, nu = ThrustOcpModel::nu;
   auto base = collocation::make_problem<nx, nu>(f, intervals);
-  const double T = cfg.sim.duration;
+  const double T = walk.duration;
   Eigen::VectorXd lo = Eigen::VectorXd::Constant(nx, -collocation::kInfinity);
   Eigen::VectorXd hi = Eigen::VectorXd::Constant(nx, collocation::kInfinity);
   if (free_time_scale) {
@@ -74,19 +74,19 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   if (!(w_track > 0.0)) throw std::invalid_argument("ThrustOcp: the tracking weight must be > 0");
   const ThrustRunningCost running = ThrustRunningCost::from_weights(
       w_track * options.Q_attitude, w_track * options.Q_rate, w_track * options.R_wrench);
-  ThrustSpeedCost speed{options.speed_weight, cfg.gait.velocity, 0.0, 0.0};
+  ThrustSpeedCost speed{options.speed_weight, walk.gait.velocity, 0.0, 0.0};
   if (options.objective == OcpObjective::time_weighted) speed.time_weight = options.time_weight;
-  if (min_time) speed = ThrustSpeedCost{0.0, cfg.gait.velocity, 0.0, 1.0};
+  if (min_time) speed = ThrustSpeedCost{0.0, walk.gait.velocity, 0.0, 1.0};
   EdfForces edf{A_inv_};
   // L depends on the attitude, the body rates and the wrench only.
   const std::vector<int> cost_inputs = {3, 4, 5, 9, 10, 11, 13, 14, 15, 16};
   auto problem = base.with_running_cost(running, collocation::CostQuadrature::knot_sum, cost_inputs)
                      .with_terminal_cost(speed)
                      .with_path_constraint(edf, 4, {13, 14, 15, 16});  // the wrench only
-  const double margin = std::min(options.force_margin, 0.25 * cfg.model.thrusters.max_force);
+  const double margin = std::min(options.force_margin, 0.25 * walk.model.thrusters.max_force);
   // min_time may use each EDF's whole range; the other objectives keep the thrust budget.
   const double upper =
-      (min_time ? cfg.model.thrusters.max_force : std::min(cfg.model.thrusters.max_force, options.force_budget)) -
+      (min_time ? walk.model.thrusters.max_force : std::min(walk.model.thrusters.max_force, options.force_budget)) -
       margin;
   problem.path_bounds = {Eigen::VectorXd::Constant(4, margin), Eigen::VectorXd::Constant(4, upper)};
   // All zero is no rate cost at all (and no Hessian pattern for it).
@@ -100,19 +100,19 @@ ThrustOcp::ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int int
   set_threads(options.threads);
 }
 
-std::unique_ptr<ThrustOcp> ThrustOcp::whole_walk(const Config& cfg, const ThrustOcpOptions& options) {
-  const double T = cfg.sim.duration;
+std::unique_ptr<ThrustOcp> ThrustOcp::whole_walk(const PlannedWalk& walk, const ThrustOcpOptions& options) {
+  const double T = walk.duration;
   const bool fixed = options.objective == OcpObjective::tracking;
   const double lo = fixed ? T : options.tf_min_ratio * T, hi = fixed ? T : options.tf_max_ratio * T;
-  std::unique_ptr<ThrustOcp> ocp(new ThrustOcp(cfg, options, options.intervals, lo, hi, true));
-  ocp->set_start_state(0.0, ocp_state(initial_state(cfg)));
+  std::unique_ptr<ThrustOcp> ocp(new ThrustOcp(walk, options, options.intervals, lo, hi, true));
+  ocp->set_start_state(0.0, ocp_state(walk.x0));
   return ocp;
 }
 
-std::unique_ptr<ThrustOcp> ThrustOcp::receding(const Config& cfg, const ThrustOcpOptions& options, double horizon,
+std::unique_ptr<ThrustOcp> ThrustOcp::receding(const PlannedWalk& walk, const ThrustOcpOptions& options, double horizon,
                                                int intervals) {
-  std::unique_ptr<ThrustOcp> ocp(new ThrustOcp(cfg, options, intervals, horizon, horizon, false));
-  ocp->set_start_state(0.0, ocp_state(initial_state(cfg)));
+  std::unique_ptr<ThrustOcp> ocp(new ThrustOcp(walk, options, intervals, horizon, horizon, false));
+  ocp->set_start_state(0.0, ocp_state(walk.x0));
   return ocp;
 }
 

@@ -3,9 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <iterator>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "hrom/core/option_error.hpp"
 #include "hrom/math/autodiff.hpp"
 
 namespace hrom {
@@ -146,6 +148,36 @@ JointReference TrotGait::joints(int leg, double t) const {
     for (int c = 0; c < 3; ++c) J_dot(r, c) = J_ad(r, c).derivatives()(0);
   j.q_ddot = lu.solve(f.a_B - J_dot * j.q_dot);
   return j;
+}
+
+TrotGait make_gait(const Model& model, const GaitOptions& options, const State& x0, double duration) {
+  std::array<Vec3<double>, 4> feet0_B;
+  for (int i = 0; i < 4; ++i) feet0_B[i] = model.hip_B[i] + leg_forward_kinematics(Vec3<double>(leg(x0, i)));
+  TrotGait gait(options, model, feet0_B, duration);
+  const long n = std::lround(duration / 1e-3);
+  for (long k = 0; k <= n; ++k) {
+    const double t = k * 1e-3;
+    for (int i = 0; i < 4; ++i) {
+      const IkResult r = gait.reach(i, t);
+      if (!r.reachable()) {
+        std::ostringstream os;
+        os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t
+           << " s needs (phi, gamma, l) = (" << r.q(0) << ", " << r.q(1) << ", " << r.q(2)
+           << "): " << to_string(r.status) << " (legs.* limits)";
+        throw OptionError("gait", os.str());
+      }
+    }
+  }
+  return gait;
+}
+
+GaitOptions stretch_gait(const GaitOptions& options, double sigma) {
+  if (!(sigma > 0.0)) throw std::invalid_argument("stretch_gait: sigma must be > 0, got " + std::to_string(sigma));
+  GaitOptions g = options;
+  g.swing_time /= sigma;
+  g.pause_time /= sigma;
+  g.velocity *= sigma;
+  return g;
 }
 
 }  // namespace hrom

@@ -6,6 +6,7 @@ target_sources(hrom PRIVATE
   config_value.cpp
   config_rules.cpp
   config_reference.cpp
+  controllers.cpp
   key_suggestion.cpp
   format.cpp
   output.cpp

@@ -1,4 +1,4 @@
-/// Rules between keys and the ground's stable step (see config_rules.hpp).
+/// Rules between keys (config_rules.hpp).
 #include "config_rules.hpp"
 
 #include <algorithm>
@@ -10,18 +10,6 @@
 #include "hrom/io/output.hpp"
 
 namespace hrom {
-
-namespace {
-constexpr double kDtSafety = 0.2;  // share of the contact's time scale one RK4 step may take
-}
-
-double max_stable_dt(const Model& model) {
-  const double m = model.mass, k = model.ground.stiffness, d = model.ground.damping;
-  const double inf = std::numeric_limits<double>::infinity();
-  const double spring = k > 0.0 ? std::sqrt(m / (4.0 * k)) : inf;  // 1/omega of the 4-foot stance
-  const double damper = d > 0.0 ? m / (4.0 * d) : inf;              // its damping time
-  return kDtSafety * std::min(spring, damper);
-}
 
 namespace io_detail {
 namespace {
@@ -40,9 +28,9 @@ std::optional<RuleViolation> step_rule(const Config& c) {
                                   " = 0.2 min(sqrt(m/(4k)), m/(4d)) with body.mass m = " + num(m) +
                                   " kg, ground.stiffness k = " + num(k) + " N/m, ground.damping d = " + num(d) +
                                   " N s/m, so that RK4 resolves the feet's contact dynamics"});
-  const double s = dt / kDtSafety;  // the contact time scale the step needs
-  const bool spring_too_fast = k > 0.0 && kDtSafety * std::sqrt(m / (4.0 * k)) < dt;
-  const bool damper_too_fast = d > 0.0 && kDtSafety * m / (4.0 * d) < dt;
+  const double s = dt / kStableStepShare;  // the contact time scale the step needs
+  const bool spring_too_fast = k > 0.0 && kStableStepShare * std::sqrt(m / (4.0 * k)) < dt;
+  const bool damper_too_fast = d > 0.0 && kStableStepShare * m / (4.0 * d) < dt;
   if (spring_too_fast)
     v.keys.push_back({"ground.stiffness", "<= " + limit(m / (4.0 * s * s)) + " for sim.dt = " + num(dt) +
                                               " s and body.mass = " + num(m) +

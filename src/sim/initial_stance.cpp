@@ -21,7 +21,7 @@ State configured_state(const InitialState& init) {
   return x;
 }
 
-/// Throws ConfigError (key init.legs) when a foot of `x` has no surface under it.
+/// Throws OptionError (key init.legs) when a foot of `x` has no surface under it.
 void check_feet_on_surface(const Model& model, const State& x) {
   const Mat3<double> R = rotation_zyx<double>(euler(x));
   for (int i = 0; i < 4; ++i) {
@@ -33,7 +33,7 @@ void check_feet_on_surface(const Model& model, const State& x) {
        << " terrain (terrain.width " << model.terrain.width
        << " m) has no surface; init.stance = terrain stands the feet on it, init.stance = free starts "
           "there anyway";
-    throw ConfigError("init.legs", os.str());
+    throw OptionError("init.legs", os.str());
   }
 }
 
@@ -73,7 +73,7 @@ State terrain_state(const Model& model, const InitialState& init, double stance_
       os << "key 'init.stance': standing on the terrain, leg " << kLegNames[i]
          << " would need (phi, gamma, l) = (" << ik.q(0) << ", " << ik.q(1) << ", " << ik.q(2)
          << "): " << to_string(ik.status) << " (legs.* limits; init.euler, init.position)";
-      throw ConfigError("init.stance", os.str());
+      throw OptionError("init.stance", os.str());
     }
     leg(x, i) = ik.q + Vec3<double>::Zero();  // + 0: -0 from atan2 prints as 0
   }
@@ -82,12 +82,12 @@ State terrain_state(const Model& model, const InitialState& init, double stance_
 
 }  // namespace
 
-State initial_state(const Config& cfg) {
-  const InitialState& init = cfg.init;
-  const bool no_surface = cfg.model.terrain.type == TerrainType::none;
-  if (init.stance == InitialStance::terrain && !no_surface) return terrain_state(cfg.model, init, cfg.gait.stance_width);
+State initial_state(const WalkSetup& setup) {
+  const InitialState& init = setup.init;
+  const bool no_surface = setup.model.terrain.type == TerrainType::none;
+  if (init.stance == InitialStance::terrain && !no_surface) return terrain_state(setup.model, init, setup.gait.stance_width);
   const State x = configured_state(init);
-  if (init.stance == InitialStance::configured) check_feet_on_surface(cfg.model, x);
+  if (init.stance == InitialStance::configured) check_feet_on_surface(setup.model, x);
   return x;
 }
 

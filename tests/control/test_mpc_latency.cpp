@@ -9,6 +9,7 @@
 
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/io/config.hpp"
+#include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
 
 using namespace hrom;
@@ -30,7 +31,7 @@ LatencyRun run(std::vector<std::string> overrides) {
   overrides.push_back("sim.duration=0.2");
   overrides.push_back("sim.output_rate=1000");
   const Config cfg = load_config(default_config_path(), overrides);
-  MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
+  MpcThrust mpc = make_mpc_thrust(cfg);
   mpc.keep_plans = true;
   LatencyRun r;
   r.walk = run_walk(cfg, mpc, [&](const WalkSample& s) {

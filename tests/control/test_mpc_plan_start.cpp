@@ -7,6 +7,7 @@
 
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/io/config.hpp"
+#include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
 
 using namespace hrom;
@@ -16,7 +17,7 @@ namespace {
 /// The largest jump of the planned wrench at a re-solve: |u_new(t_k) - u_old(t_k)|.
 double largest_jump(const std::string& plan_start) {
   const Config cfg = load_config(default_config_path(), {"sim.duration=0.1", "mpc.plan_start=" + plan_start});
-  MpcThrust mpc(cfg, cfg.ocp, cfg.mpc);
+  MpcThrust mpc = make_mpc_thrust(cfg);
   mpc.keep_plans = true;
   const WalkResult r = run_walk(cfg, mpc);
   REQUIRE_FALSE(r.fell);

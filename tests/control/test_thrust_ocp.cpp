@@ -12,6 +12,7 @@
 #include "hrom/core/kinematics.hpp"
 #include "hrom/core/rotations.hpp"
 #include "hrom/io/config.hpp"
+#include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
 #include "support/derivative_check.hpp"
 
@@ -172,7 +173,7 @@ TEST_CASE("thrust OCP model: weighted Hessian equals differences of the AD Jacob
 TEST_CASE("receding-horizon thrust OCP solves within the force margins and warm-starts", "[control][ocp]") {
   const Config cfg = load_config(default_config_path());
   const int N = 25;
-  auto ocp = ThrustOcp::receding(cfg, cfg.ocp, 0.5, N);
+  auto ocp = ThrustOcp::receding(planned_walk(cfg), cfg.ocp, 0.5, N);
   const Eigen::Matrix<double, 13, 1> x0 = ocp_state(initial_state(cfg));
   ocp->set_start_state(0.0, x0);
   collocation::Guess guess;
@@ -227,7 +228,7 @@ TEST_CASE("free t_f on the HROM: the optimal cost is stationary in t_f, as re-so
   // dJ_track*/dt_f = -w_t: re-solving with t_f fixed on either side measures it.
   const double w_t = 10.0;
   const Config cfg = short_walk(OcpObjective::time_weighted, w_t);
-  const OptimalThrust opt(cfg, cfg.ocp);
+  const OptimalThrust opt = make_optimal_thrust(cfg);
   const collocation::Solution& plan = opt.plan();
   REQUIRE(plan.status() == "Solve_Succeeded");
   const double t_star = plan.final_time, T = cfg.sim.duration;
@@ -235,11 +236,11 @@ TEST_CASE("free t_f on the HROM: the optimal cost is stationary in t_f, as re-so
   REQUIRE(t_star > 1.01 * cfg.ocp.tf_min_ratio * T);
   REQUIRE(t_star < 0.99 * cfg.ocp.tf_max_ratio * T);
   // The EDF bounds may bind at some knots; t_f's do not: the price on time sets it.
-  const std::string active = active_constraints(*ThrustOcp::whole_walk(cfg, cfg.ocp), plan);
+  const std::string active = active_constraints(*ThrustOcp::whole_walk(planned_walk(cfg), cfg.ocp), plan);
   INFO("active: " << active);
   CHECK(active.find("t_f_") == std::string::npos);
 
-  auto ocp = ThrustOcp::whole_walk(cfg, cfg.ocp);
+  auto ocp = ThrustOcp::whole_walk(planned_walk(cfg), cfg.ocp);
   ocp->configure(OcpHessian::exact, 200, 1e-9);
   const double delta = 0.01 * t_star;
   double J[2];
@@ -263,11 +264,11 @@ TEST_CASE("free t_f from the fixed-t_f optimum moves the way the price on time s
   const double T = 2.25;
   for (double w_t : {0.0, 200.0}) {
     const Config cfg = short_walk(OcpObjective::time_weighted, w_t);
-    auto ocp = ThrustOcp::whole_walk(cfg, cfg.ocp);
+    auto ocp = ThrustOcp::whole_walk(planned_walk(cfg), cfg.ocp);
     ocp->set_final_time_range(T, T);
     ocp->configure(OcpHessian::exact, 200, 1e-8);
     const Config tracking = short_walk(OcpObjective::tracking, 0.0);
-    const OptimalThrust fixed_start(tracking, tracking.ocp);
+    const OptimalThrust fixed_start = make_optimal_thrust(tracking);
     const collocation::Solution fixed = ocp->solve_from(fixed_start.plan().nlp.x);
     REQUIRE(fixed.success());
     ocp->set_final_time_range(cfg.ocp.tf_min_ratio * T, cfg.ocp.tf_max_ratio * T);

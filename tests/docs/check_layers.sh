@@ -52,11 +52,14 @@ while IFS= read -r f; do
   done
 done < <(find "$root/include/hrom" "$root/src" -mindepth 1 -type f \( -name '*.hpp' -o -name '*.cpp' \) \
          -path '*/*/*' | grep -E "^$root/(include/hrom|src)/[a-z_]+/" | sort)
-for key in "${!allowed[@]}"; do
+# (An empty array is "unbound" to bash 5.1 under set -u: hence the ${...+...} guard.)
+for key in ${allowed[@]+"${!allowed[@]}"}; do
   if [ -z "${used[$key]+x}" ]; then
     echo "check_layers: '$key' is listed in $exceptions but no longer occurs: remove it from the list" >&2
     status=1
   fi
 done
-[ $status -eq 0 ] && echo "check_layers: ${#rank[@]} layers, ${#allowed[@]} listed exceptions, no other upward include"
+n_allowed=0
+[ -n "${allowed[*]+x}" ] && n_allowed=${#allowed[@]}
+[ $status -eq 0 ] && echo "check_layers: ${#rank[@]} layers, $n_allowed listed exceptions, no other upward include"
 exit $status

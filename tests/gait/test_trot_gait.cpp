@@ -117,3 +117,30 @@ TEST_CASE("a gait the legs cannot reach is a config error naming the leg", "[gai
     CHECK(std::string(e.what()).find("length_min") != std::string::npos);
   }
 }
+
+TEST_CASE("the gait layer's make_gait takes its module's options and throws OptionError", "[gait][errors]") {
+  Config cfg;
+  const State x0 = initial_state(cfg);
+  // The same gait as the config-level call, from the parts alone.
+  const TrotGait a = make_gait(cfg.model, cfg.gait, x0, cfg.sim.duration), b = make_gait(cfg);
+  for (int i = 0; i < 4; ++i)
+    for (double t : {0.0, 0.4, 1.7, 3.5}) CHECK((a.foot(i, t).p_B - b.foot(i, t).p_B).norm() == 0.0);
+  GaitOptions high = cfg.gait;
+  high.step_height = 0.35;
+  try {
+    (void)make_gait(cfg.model, high, x0, cfg.sim.duration);
+    FAIL("no error");
+  } catch (const OptionError& e) {
+    CHECK(e.key() == "gait");
+  }
+}
+
+TEST_CASE("stretch_gait scales the times down and the speed up by sigma", "[gait]") {
+  const GaitOptions g;
+  const GaitOptions s = stretch_gait(g, 1.25);
+  CHECK(s.swing_time == Approx(g.swing_time / 1.25).epsilon(1e-15));
+  CHECK(s.pause_time == Approx(g.pause_time / 1.25).epsilon(1e-15));
+  CHECK(s.velocity == Approx(g.velocity * 1.25).epsilon(1e-15));
+  CHECK(s.step_height == g.step_height);
+  CHECK_THROWS_WITH(stretch_gait(g, 0.0), Catch::Contains("sigma must be > 0"));
+}

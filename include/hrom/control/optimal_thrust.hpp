@@ -97,10 +97,12 @@ void solve_time_stats(const std::vector<SolveRecord>& solves, OptimizerReport& r
 /// constructor, tracked with PD on the deviation (PlanTracker).
 class OptimalThrust final : public ThrustController {
  public:
-  /// Solves the whole walk of cfg for options.objective (initial guess: the PD walk's
-  /// rollout). Throws std::runtime_error when Ipopt does not converge (the message names
-  /// the status).
-  OptimalThrust(const Config& cfg, const ThrustOcpOptions& options);
+  /// Solves the whole `walk` for options.objective from `first_guess` (resampled onto
+  /// the knots, over walk.duration: e.g. the PD walk's rollout, sim/walk.hpp
+  /// pd_rollout()); the plan is tracked with `feedback`'s gains. Throws
+  /// std::runtime_error when Ipopt does not converge (the message names the status).
+  OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback, const ThrustOcpOptions& options,
+                const BodyTrajectory& first_guess);
   std::string name() const override { return "optimal"; }
   ThrustCommand compute(const State& x, double t) override;
 
@@ -108,9 +110,9 @@ class OptimalThrust final : public ThrustController {
   const collocation::Solution& plan() const { return plan_; }
   /// EDF forces of the plan's knots (4 x (N+1)).
   Eigen::MatrixXd plan_forces() const { return ocp_->edf_forces(plan_.controls); }
-  /// The walk config to simulate the plan with: the gait stretched to t_f (sim.duration
-  /// = t_f; swing and pause times over sigma, velocity times sigma).
-  const Config& walk_config() const { return walk_cfg_; }
+  /// The plan's walk duration t_f [s]: simulate the plan with the walk stretched to it
+  /// (sim/walk.hpp, stretch_walk()).
+  double final_time() const { return plan_.final_time; }
   /// The plan's Ipopt solve(s), in order.
   const std::vector<SolveRecord>& solves() const { return solves_; }
   /// The plan's solves and its tracking so far (the summary's optimizer keys).
@@ -120,7 +122,6 @@ class OptimalThrust final : public ThrustController {
   ThrustOcpOptions options_;
   std::unique_ptr<ThrustOcp> ocp_;
   collocation::Solution plan_;
-  Config walk_cfg_;
   PlanTracker tracker_;
   std::vector<SolveRecord> solves_;
   double max_dev_ = 0.0, sum_dev2_ = 0.0;
@@ -141,9 +142,10 @@ std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptio
 /// it MUMPS's per-solve workspace costs about a quarter of each solve in page faults.
 class MpcThrust final : public ThrustController {
  public:
-  /// The problem of `ocp` with `mpc`'s weights over `mpc.horizon`, for the walk of `cfg`;
-  /// the first solve runs at the first compute().
-  MpcThrust(const Config& cfg, const ThrustOcpOptions& ocp, const MpcOptions& mpc);
+  /// The problem of `ocp` with `mpc`'s weights over `mpc.horizon`, for `walk`; PD with
+  /// `pd`'s gains serves the cold starts and failed solves, and its gains times
+  /// mpc.feedback_scale track the plans. The first solve runs at the first compute().
+  MpcThrust(const PlannedWalk& walk, const PdThrustOptions& pd, const ThrustOcpOptions& ocp, const MpcOptions& mpc);
   std::string name() const override { return "mpc"; }
   ThrustCommand compute(const State& x, double t) override;
 
@@ -185,7 +187,6 @@ class MpcThrust final : public ThrustController {
     collocation::Solution plan;  ///< with Outcome::new_plan
   };
 
-  Config cfg_;
   MpcOptions options_;
   std::unique_ptr<ThrustOcp> ocp_;
   PdThrust pd_;
@@ -204,9 +205,5 @@ class MpcThrust final : public ThrustController {
   double max_dev_ = 0.0, sum_dev2_ = 0.0;
   long n_dev_ = 0;
 };
-
-/// The config with its gait stretched so the walk lasts t_f [s] instead of
-/// sim.duration: the same steps, sigma = sim.duration / t_f times as fast.
-Config stretch_walk(const Config& cfg, double t_f);
 
 }  // namespace hrom

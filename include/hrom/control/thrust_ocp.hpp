@@ -14,8 +14,8 @@
 
 #include "hrom/collocation/collocation.hpp"
 #include "hrom/control/ocp_options.hpp"
+#include "hrom/control/planned_walk.hpp"
 #include "hrom/control/thrust_ocp_model.hpp"
-#include "hrom/io/config.hpp"
 
 namespace hrom {
 
@@ -116,20 +116,19 @@ using ThrustProblem =
 /// Its Hermite-Simpson transcription.
 using ThrustTranscription = collocation::Transcription<ThrustProblem>;
 
-/// Body state (13) of the optimizer from a 36-state: p, Phi, v, w, sigma.
-Eigen::Matrix<double, 13, 1> ocp_state(const State& x, double sigma = 1.0);
-
 /// One thrust problem, transcribed once and re-solvable (its own joint table, model and
 /// sparsity patterns). Not copyable: the transcription points into the table.
 class ThrustOcp {
  public:
-  /// The whole walk of `cfg` (gait time 0 .. sim.duration) from its initial state, with
-  /// the cost, bounds and t_f range of options.objective (t_f = sim.duration under
-  /// tracking, else free in [tf_min_ratio, tf_max_ratio] sim.duration).
-  static std::unique_ptr<ThrustOcp> whole_walk(const Config& cfg, const ThrustOcpOptions& options);
+  /// The whole `walk` (gait time 0 .. walk.duration) from walk.x0, with the cost, bounds
+  /// and t_f range of options.objective (t_f = walk.duration under tracking, else free in
+  /// [tf_min_ratio, tf_max_ratio] walk.duration). Throws OptionError (key `gait`) when
+  /// the legs cannot follow the gait (make_gait()).
+  static std::unique_ptr<ThrustOcp> whole_walk(const PlannedWalk& walk, const ThrustOcpOptions& options);
   /// A receding horizon: `intervals` intervals over `horizon` s with sigma = 1 and t_f
   /// fixed; its start time and state are set by set_start_state before each solve.
-  static std::unique_ptr<ThrustOcp> receding(const Config& cfg, const ThrustOcpOptions& options,
+  /// Until then it starts at t = 0 from walk.x0.
+  static std::unique_ptr<ThrustOcp> receding(const PlannedWalk& walk, const ThrustOcpOptions& options,
                                              double horizon, int intervals);
 
   /// Out of line: the destructor needs the transcription's vtable, which instantiates every
@@ -176,16 +175,16 @@ class ThrustOcp {
   ThrustTranscription& transcription() { return *transcription_; }
   /// The problem as last set (start state, t_f range).
   const ThrustProblem& problem() const { return transcription_->problem(); }
-  /// The config the problem was built from.
-  const Config& config() const { return cfg_; }
+  /// The walk the problem was built for.
+  const PlannedWalk& walk() const { return walk_; }
   /// EDF forces (4 x K) of wrenches (4 x K).
   Eigen::MatrixXd edf_forces(const Eigen::MatrixXd& wrenches) const { return A_inv_ * wrenches; }
 
  private:
-  ThrustOcp(const Config& cfg, const ThrustOcpOptions& options, int intervals, double tf_lo, double tf_hi,
+  ThrustOcp(const PlannedWalk& walk, const ThrustOcpOptions& options, int intervals, double tf_lo, double tf_hi,
             bool free_time_scale);
 
-  Config cfg_;
+  PlannedWalk walk_;
   double gait_duration_ = 0.0;
   Mat4<double> A_inv_;
   std::unique_ptr<JointTrajectoryTable> table_;

@@ -23,6 +23,7 @@
 
 #include "hrom/core/kinematics.hpp"
 #include "hrom/core/model.hpp"
+#include "hrom/core/state.hpp"
 #include "hrom/gait/bezier.hpp"
 #include "hrom/gait/gait_options.hpp"
 
@@ -100,6 +101,16 @@ class TrotGait {
   std::array<std::vector<GaitSegment>, 4> segments_;
   double periodic_end_ = 0.0;  ///< where every leg's segments still hold: the earliest last t_end [s]
 };
+
+/// The trot of `options` for a walk of `duration` s that starts at state x0 (36; its
+/// legs place the feet at t = 0), with every foot reference checked for reach over the
+/// whole walk (every millisecond): throws OptionError (key `gait`) naming the leg, time
+/// and reason when the legs cannot follow it.
+TrotGait make_gait(const Model& model, const GaitOptions& options, const State& x0, double duration);
+
+/// The same steps sigma times as fast: swing and pause times over sigma, the velocity
+/// times sigma (a walk of duration T then lasts T / sigma). sigma > 0.
+GaitOptions stretch_gait(const GaitOptions& options, double sigma);
 
 /// Is leg i in diagonal pair A (FR, HL), which swings first?
 inline bool in_first_pair(int leg) { return leg == FR || leg == HL; }

@@ -10,43 +10,23 @@
 #include "hrom/control/control_options.hpp"
 #include "hrom/control/ocp_options.hpp"
 #include "hrom/core/model.hpp"
-#include "hrom/gait/gait_options.hpp"
+#include "hrom/core/option_error.hpp"
 #include "hrom/sim/sim_options.hpp"
 
 namespace hrom {
 
-/// Everything a walk needs, as typed values.
-struct Config {
-  /// The robot and its surroundings: `body.*`, `legs.*`, `ground.*`, `terrain.*`, `thrusters.*`.
-  Model model;
-  /// The state the walk starts from (`init.*`).
-  InitialState init;
-  /// The trot (`gait.*`).
-  GaitOptions gait;
-  /// The legs' joint tracking gains (`joints.*`).
-  JointTrackingOptions joints;
+/// Everything a walk needs, as typed values: the simulator's WalkSetup (model, init,
+/// gait, joints, sim, fall) and the thrust controllers' options.
+struct Config : WalkSetup {
   /// The PD thrust controller (`pd.*`).
   PdThrustOptions pd;
-  /// Step, duration and rates of the simulation (`sim.*`).
-  SimOptions sim;
-  /// When the walk counts as fallen (`fall.*`).
-  FallLimits fall;
   ThrustOcpOptions ocp;  ///< the optimal controllers' problem (`ocp.*`)
   MpcOptions mpc;        ///< the receding horizon (`mpc.*`)
 };
 
-/// A configuration error: `key` (dotted) and a message saying what is wrong.
-class ConfigError : public std::runtime_error {
- public:
-  /// An error about `key` (dotted, "" when it concerns no single key) with the full message.
-  ConfigError(std::string key, const std::string& message)
-      : std::runtime_error(message), key_(std::move(key)) {}
-  /// The dotted key the error is about, e.g. "terrain.width" ("" for none).
-  const std::string& key() const { return key_; }
-
- private:
-  std::string key_;
-};
+/// A configuration error: the option error of core/option_error.hpp, which the modules
+/// throw for their own options, so that one catch serves a loaded and a coded config.
+using ConfigError = OptionError;
 
 /// Load the YAML file `path`, apply `overrides` ("key=value", applied in order),
 /// and validate. Throws ConfigError on any problem (unreadable file, unknown key,
@@ -76,13 +56,6 @@ std::string config_to_yaml(const Config& config);
 /// "beam"), for help texts and logs. Throws ConfigError for an unknown key (with the
 /// nearest valid key suggested).
 std::string config_value_text(const Config& config, const std::string& key);
-
-/// Largest RK4 step [s] the compliant ground allows for `model`:
-///   dt_max = 0.2 * min(sqrt(m / (4 k)), m / (4 d))
-/// with m the body mass, k and d the ground stiffness and damping; the body standing
-/// on four feet is a mass on four springs and dampers, whose period 2 pi sqrt(m/(4k))
-/// and damping time m/(4d) an explicit step must resolve. +inf when k = d = 0.
-double max_stable_dt(const Model& model);
 
 /// The shipped default config file: $HROM_CONFIG_DIR's husky_carbon.yaml when that
 /// variable is set (ConfigError when the folder lacks it), else the husky_carbon.yaml of

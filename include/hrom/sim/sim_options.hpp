@@ -1,8 +1,12 @@
 #pragma once
 /// \file
-/// Options of the closed-loop walk (the config's `sim`, `init` and `fall` sections).
+/// Options of the closed-loop walk (the config's `sim`, `init` and `fall` sections), and
+/// WalkSetup: everything the simulator takes besides the thrust controller.
 #include <array>
 
+#include "hrom/control/control_options.hpp"
+#include "hrom/core/model.hpp"
+#include "hrom/gait/gait_options.hpp"
 #include "hrom/math/types.hpp"
 
 namespace hrom {
@@ -14,6 +18,15 @@ struct SimOptions {
   double control_rate = 1000.0; ///< thrust controller rate [Hz]; its command is held in between
   double output_rate = 200.0;   ///< CSV rows per second [Hz]
 };
+
+/// Largest RK4 step [s] the compliant ground allows for `model`:
+///   dt_max = 0.2 * min(sqrt(m / (4 k)), m / (4 d))
+/// with m the body mass, k and d the ground stiffness and damping; the body standing
+/// on four feet is a mass on four springs and dampers, whose period 2 pi sqrt(m/(4k))
+/// and damping time m/(4d) an explicit step must resolve. +inf when k = d = 0.
+double max_stable_dt(const Model& model);
+/// The share 0.2 of the contact's time scale that max_stable_dt() lets one step take.
+constexpr double kStableStepShare = 0.2;
 
 /// Where the walk's initial stance comes from (`init.stance`):
 /// - terrain: standing on the surface (sim/walk.hpp, initial_state()): each foot under
@@ -63,6 +76,25 @@ struct FallLimits {
   double max_rise = 0.1;     ///< CoM rise above its initial height [m]
   double max_roll = 0.7854;  ///< |roll| [rad] (45 degrees)
   double max_pitch = 0.7854; ///< |pitch| [rad] (45 degrees)
+};
+
+/// What the closed-loop walk simulates, one member per module: the robot and its
+/// surroundings, the start, the trot, the joint tracking, the simulation's step and
+/// rates, and when it counts as fallen. A loaded Config is one (it adds the thrust
+/// controllers' options); a program may also fill one in code.
+struct WalkSetup {
+  /// The robot and its surroundings: `body.*`, `legs.*`, `ground.*`, `terrain.*`, `thrusters.*`.
+  Model model;
+  /// The state the walk starts from (`init.*`).
+  InitialState init;
+  /// The trot (`gait.*`).
+  GaitOptions gait;
+  /// The legs' joint tracking gains (`joints.*`).
+  JointTrackingOptions joints;
+  /// Step, duration and rates of the simulation (`sim.*`).
+  SimOptions sim;
+  /// When the walk counts as fallen (`fall.*`).
+  FallLimits fall;
 };
 
 }  // namespace hrom

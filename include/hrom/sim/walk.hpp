@@ -5,12 +5,17 @@
 /// logging, fall detection and metrics.
 #include <array>
 #include <functional>
+#include <memory>
 #include <string>
+#include <type_traits>
 
+#include "hrom/control/control_options.hpp"
+#include "hrom/control/planned_walk.hpp"
 #include "hrom/control/thrust_controller.hpp"
 #include "hrom/core/dynamics.hpp"
+#include "hrom/core/option_error.hpp"
 #include "hrom/gait/trot_gait.hpp"
-#include "hrom/io/config.hpp"
+#include "hrom/sim/sim_options.hpp"
 
 namespace hrom {
 
@@ -41,7 +46,7 @@ enum class FallReason { none, height, roll, pitch, unsupported, rise, not_finite
 /// "unsupported", "rise", "not_finite", "euler_singularity".
 const char* to_string(FallReason r);
 
-/// What run_walk() measured over the whole walk (the summary line's metrics).
+/// What a Walk measured over the whole walk (the summary line's metrics).
 struct WalkResult {
   double duration_s = 0.0;       ///< simulated time reached [s]
   double distance_m = 0.0;       ///< forward CoM progress along x [m]
@@ -85,19 +90,81 @@ struct WalkResult {
 
 /// The state the walk starts from (36; joint rates zero), as `init.stance` says
 /// (InitialStance): standing on the terrain by default, else init.* as configured.
-/// Throws ConfigError naming the key when the terrain stance is out of the legs' reach
+/// Throws OptionError naming the key when the terrain stance is out of the legs' reach
 /// (init.stance) or a configured foot has no surface under it (init.legs).
-State initial_state(const Config& cfg);
+State initial_state(const WalkSetup& setup);
 
-/// The trot for this config, with every foot reference checked for reach over the
-/// whole walk: throws ConfigError (key `gait`) naming the leg, time and reason when
-/// the legs cannot follow it.
-TrotGait make_gait(const Config& cfg);
+/// The trot of setup.gait from initial_state(setup) over setup.sim.duration, every foot
+/// reference checked for reach (gait/trot_gait.hpp make_gait(); OptionError, key `gait`).
+TrotGait make_gait(const WalkSetup& setup);
 
-/// Run the walk with `controller` for cfg.sim.duration; `on_sample` receives a row at
-/// cfg.sim.output_rate (and the last instant, also at a fall). Deterministic: the same
-/// config gives the same samples bit for bit.
-WalkResult run_walk(const Config& cfg, ThrustController& controller,
-                    const std::function<void(const WalkSample&)>& on_sample = {});
+/// Where a walk's logged rows go: called at sim.output_rate and at the last instant.
+using WalkSink = std::function<void(const WalkSample&)>;
+
+/// One closed-loop walk, stepped by the caller or run to its end: RK4 steps of
+/// setup.sim.dt; at each control period (sim.control_rate) the support and fall checks,
+/// the gait's joint references, the controller's command and the metrics; a row to the
+/// sink at each output period. Deterministic: the same setup gives the same rows bit for
+/// bit, stepped or run. Holds a reference to the controller, which must outlive it.
+class Walk {
+ public:
+  /// The walk of `setup` from initial_state(setup) with the trot make_gait(setup) (either
+  /// may throw OptionError, naming the key), thrust from `controller`, rows to `on_sample`
+  /// (may be empty).
+  Walk(const WalkSetup& setup, ThrustController& controller, WalkSink on_sample = {});
+  ~Walk();
+  Walk(const Walk&) = delete;
+  Walk& operator=(const Walk&) = delete;
+
+  /// One RK4 step (with the control and output work due at its start). Returns false
+  /// once the walk is over, at sim.duration or at a fall: then the last row has gone to
+  /// the sink and result() is complete. Does nothing after that.
+  bool step();
+  /// Steps to the end; returns result().
+  WalkResult run();
+
+  /// Whether the walk is over.
+  bool done() const;
+  /// Simulated time [s] (steps() dt).
+  double time() const;
+  /// The state (36) at time().
+  const State& state() const;
+  /// RK4 steps taken.
+  long steps() const;
+  /// The trot the legs follow.
+  const TrotGait& gait() const;
+  /// The metrics: complete once done(); before, the running extremes and counts only.
+  /// Its wall time runs from the construction to the end.
+  const WalkResult& result() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Walk(setup, controller, on_sample).run(): the walk with `controller` for
+/// setup.sim.duration, a row to `on_sample` at setup.sim.output_rate (and the last
+/// instant, also at a fall).
+WalkResult run_walk(const WalkSetup& setup, ThrustController& controller, const WalkSink& on_sample = {});
+
+/// The walk as the thrust planners see it: setup's model and gait, initial_state(setup)
+/// and setup.sim.duration.
+PlannedWalk planned_walk(const WalkSetup& setup);
+
+/// The walk of `setup` under PD thrust with `pd`'s gains, sampled every millisecond as
+/// the optimizer's body states and the EDF wrench acting: the optimal plan's first guess.
+BodyTrajectory pd_rollout(const WalkSetup& setup, const PdThrustOptions& pd);
+
+/// `setup` (a WalkSetup, or anything built on one such as a Config) with its gait
+/// stretched so that the walk lasts t_f [s] instead of sim.duration: the same steps,
+/// sigma = sim.duration / t_f times as fast (stretch_gait()). An optimal plan with a free
+/// t_f is simulated on it.
+template <class Setup>
+Setup stretch_walk(Setup setup, double t_f) {
+  static_assert(std::is_base_of<WalkSetup, Setup>::value, "stretch_walk needs a WalkSetup");
+  setup.gait = stretch_gait(setup.gait, setup.sim.duration / t_f);
+  setup.sim.duration = t_f;
+  return setup;
+}
 
 }  // namespace hrom
