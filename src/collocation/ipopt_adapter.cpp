@@ -286,27 +286,54 @@ std::optional<std::string> ipopt_option_refused_in_use(const IpoptOptions& optio
   return tried.begin()->first;  // only their combination fails: name the first
 }
 
-std::string status_name(Ipopt::ApplicationReturnStatus status) {
+namespace {
+SolveStatus to_status(Ipopt::ApplicationReturnStatus status) {
   switch (status) {
-    case Ipopt::Solve_Succeeded: return "Solve_Succeeded";
-    case Ipopt::Solved_To_Acceptable_Level: return "Solved_To_Acceptable_Level";
-    case Ipopt::Infeasible_Problem_Detected: return "Infeasible_Problem_Detected";
-    case Ipopt::Search_Direction_Becomes_Too_Small: return "Search_Direction_Becomes_Too_Small";
-    case Ipopt::Diverging_Iterates: return "Diverging_Iterates";
-    case Ipopt::User_Requested_Stop: return "User_Requested_Stop";
-    case Ipopt::Feasible_Point_Found: return "Feasible_Point_Found";
-    case Ipopt::Maximum_Iterations_Exceeded: return "Maximum_Iterations_Exceeded";
-    case Ipopt::Restoration_Failed: return "Restoration_Failed";
-    case Ipopt::Error_In_Step_Computation: return "Error_In_Step_Computation";
-    case Ipopt::Maximum_CpuTime_Exceeded: return "Maximum_CpuTime_Exceeded";
-    case Ipopt::Not_Enough_Degrees_Of_Freedom: return "Not_Enough_Degrees_Of_Freedom";
-    case Ipopt::Invalid_Problem_Definition: return "Invalid_Problem_Definition";
-    case Ipopt::Invalid_Option: return "Invalid_Option";
-    case Ipopt::Invalid_Number_Detected: return "Invalid_Number_Detected";
-    case Ipopt::Unrecoverable_Exception: return "Unrecoverable_Exception";
-    case Ipopt::NonIpopt_Exception_Thrown: return "NonIpopt_Exception_Thrown";
-    case Ipopt::Insufficient_Memory: return "Insufficient_Memory";
-    case Ipopt::Internal_Error: return "Internal_Error";
+    case Ipopt::Solve_Succeeded: return SolveStatus::succeeded;
+    case Ipopt::Solved_To_Acceptable_Level: return SolveStatus::acceptable;
+    case Ipopt::Infeasible_Problem_Detected: return SolveStatus::infeasible;
+    case Ipopt::Search_Direction_Becomes_Too_Small: return SolveStatus::search_direction_too_small;
+    case Ipopt::Diverging_Iterates: return SolveStatus::diverging;
+    case Ipopt::User_Requested_Stop: return SolveStatus::user_stop;
+    case Ipopt::Feasible_Point_Found: return SolveStatus::feasible_point_found;
+    case Ipopt::Maximum_Iterations_Exceeded: return SolveStatus::max_iterations;
+    case Ipopt::Restoration_Failed: return SolveStatus::restoration_failed;
+    case Ipopt::Error_In_Step_Computation: return SolveStatus::step_computation_error;
+    case Ipopt::Maximum_CpuTime_Exceeded: return SolveStatus::max_cpu_time;
+    case Ipopt::Not_Enough_Degrees_Of_Freedom: return SolveStatus::too_few_degrees_of_freedom;
+    case Ipopt::Invalid_Problem_Definition: return SolveStatus::invalid_problem;
+    case Ipopt::Invalid_Option: return SolveStatus::invalid_option;
+    case Ipopt::Invalid_Number_Detected: return SolveStatus::invalid_number;
+    case Ipopt::Unrecoverable_Exception: return SolveStatus::unrecoverable_exception;
+    case Ipopt::NonIpopt_Exception_Thrown: return SolveStatus::non_ipopt_exception;
+    case Ipopt::Insufficient_Memory: return SolveStatus::insufficient_memory;
+    case Ipopt::Internal_Error: return SolveStatus::internal_error;
+  }
+  return SolveStatus::internal_error;  // a status newer than Ipopt 3.11's list
+}
+}  // namespace
+
+std::string status_name(SolveStatus status) {
+  switch (status) {
+    case SolveStatus::succeeded: return "Solve_Succeeded";
+    case SolveStatus::acceptable: return "Solved_To_Acceptable_Level";
+    case SolveStatus::infeasible: return "Infeasible_Problem_Detected";
+    case SolveStatus::search_direction_too_small: return "Search_Direction_Becomes_Too_Small";
+    case SolveStatus::diverging: return "Diverging_Iterates";
+    case SolveStatus::user_stop: return "User_Requested_Stop";
+    case SolveStatus::feasible_point_found: return "Feasible_Point_Found";
+    case SolveStatus::max_iterations: return "Maximum_Iterations_Exceeded";
+    case SolveStatus::restoration_failed: return "Restoration_Failed";
+    case SolveStatus::step_computation_error: return "Error_In_Step_Computation";
+    case SolveStatus::max_cpu_time: return "Maximum_CpuTime_Exceeded";
+    case SolveStatus::too_few_degrees_of_freedom: return "Not_Enough_Degrees_Of_Freedom";
+    case SolveStatus::invalid_problem: return "Invalid_Problem_Definition";
+    case SolveStatus::invalid_option: return "Invalid_Option";
+    case SolveStatus::invalid_number: return "Invalid_Number_Detected";
+    case SolveStatus::unrecoverable_exception: return "Unrecoverable_Exception";
+    case SolveStatus::non_ipopt_exception: return "NonIpopt_Exception_Thrown";
+    case SolveStatus::insufficient_memory: return "Insufficient_Memory";
+    case SolveStatus::internal_error: return "Internal_Error";
   }
   return "Unknown_Status_" + std::to_string(static_cast<int>(status));
 }
@@ -365,8 +392,8 @@ NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options) {
     Ipopt::SmartPtr<Ipopt::TNLP> tnlp = new TnlpAdapter(nlp, warm, result, deadline);
     status = app->OptimizeTNLP(tnlp);
   }
-  result.status = status;
-  result.status_name = status_name(status);
+  result.status = to_status(status);
+  result.status_name = status_name(result.status);
   result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   if (result.x.size() == 0) {
     // Ipopt stopped before finalize_solution: keep the sizes consistent.

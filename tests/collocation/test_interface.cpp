@@ -1,6 +1,8 @@
 /// Interface tests: input validation, warm start, guesses, Hessian options,
 /// interpolation and the error estimate, concurrent solves.
 #include <catch2/catch.hpp>
+#include <set>
+#include <string>
 #include <thread>
 
 #include "collocation/problems.hpp"
@@ -222,9 +224,17 @@ TEST_CASE("solves from several threads are serialized and all succeed", "[colloc
 }
 
 TEST_CASE("status names follow Ipopt's enum", "[collocation]") {
-  CHECK(status_name(Ipopt::Solve_Succeeded) == "Solve_Succeeded");
-  CHECK(status_name(Ipopt::Solved_To_Acceptable_Level) == "Solved_To_Acceptable_Level");
-  CHECK(status_name(Ipopt::Maximum_Iterations_Exceeded) == "Maximum_Iterations_Exceeded");
+  CHECK(status_name(SolveStatus::succeeded) == "Solve_Succeeded");
+  CHECK(status_name(SolveStatus::acceptable) == "Solved_To_Acceptable_Level");
+  CHECK(status_name(SolveStatus::max_iterations) == "Maximum_Iterations_Exceeded");
+  // Every status has a name of its own.
+  std::set<std::string> names;
+  for (int s = 0; s <= static_cast<int>(SolveStatus::internal_error); ++s) {
+    const std::string name = status_name(static_cast<SolveStatus>(s));
+    CHECK(name.find("Unknown") == std::string::npos);
+    names.insert(name);
+  }
+  CHECK(names.size() == static_cast<std::size_t>(SolveStatus::internal_error) + 1);
   const auto problem = cart_pole_problem(20);
   SolveOptions options;
   options.ipopt["max_iter"] = 2;
@@ -232,7 +242,7 @@ TEST_CASE("status names follow Ipopt's enum", "[collocation]") {
       problem,
       linear_guess(problem, Eigen::Vector4d::Zero(), Eigen::Vector4d(1, 3.14159265358979323846, 0, 0), 2.0),
       options);
-  CHECK(sol.nlp.status == Ipopt::Maximum_Iterations_Exceeded);
+  CHECK(sol.nlp.status == SolveStatus::max_iterations);
   CHECK(sol.status() == "Maximum_Iterations_Exceeded");
   CHECK(sol.iterations() == 2);
 }

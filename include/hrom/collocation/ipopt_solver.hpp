@@ -7,7 +7,6 @@
 /// thread-safe, so every solve in the process holds one mutex (the "MUMPS lock")
 /// for its whole duration; concurrent callers are serialized, never run in parallel.
 #include <Eigen/Core>
-#include <IpReturnCodes.hpp>
 #include <map>
 #include <string>
 #include <variant>
@@ -16,6 +15,34 @@
 #include "hrom/collocation/nlp.hpp"
 
 namespace hrom::collocation {
+
+/// How a solve ended: Ipopt's return statuses (ApplicationReturnStatus), in hrom's
+/// names so that hrom's headers do not need Ipopt's; status_name() gives Ipopt's name.
+enum class SolveStatus {
+  succeeded,                   ///< Solve_Succeeded
+  acceptable,                  ///< Solved_To_Acceptable_Level
+  infeasible,                  ///< Infeasible_Problem_Detected
+  search_direction_too_small,  ///< Search_Direction_Becomes_Too_Small
+  diverging,                   ///< Diverging_Iterates
+  user_stop,                   ///< User_Requested_Stop (also SolveOptions::max_wall_seconds)
+  feasible_point_found,        ///< Feasible_Point_Found
+  max_iterations,              ///< Maximum_Iterations_Exceeded
+  restoration_failed,          ///< Restoration_Failed
+  step_computation_error,      ///< Error_In_Step_Computation
+  max_cpu_time,                ///< Maximum_CpuTime_Exceeded
+  too_few_degrees_of_freedom,  ///< Not_Enough_Degrees_Of_Freedom
+  invalid_problem,             ///< Invalid_Problem_Definition
+  invalid_option,              ///< Invalid_Option
+  invalid_number,              ///< Invalid_Number_Detected
+  unrecoverable_exception,     ///< Unrecoverable_Exception
+  non_ipopt_exception,         ///< NonIpopt_Exception_Thrown
+  insufficient_memory,         ///< Insufficient_Memory
+  internal_error               ///< Internal_Error
+};
+
+/// Ipopt's name of a status ("Solve_Succeeded", "Maximum_Iterations_Exceeded", ...): what
+/// Solution::status(), the summary and the solves CSV write.
+std::string status_name(SolveStatus status);
 
 /// Which Hessian of the Lagrangian Ipopt gets.
 enum class HessianMode {
@@ -62,8 +89,8 @@ struct NlpResult {
   Eigen::VectorXd lambda;   ///< m, constraint multipliers
   /// f(y) at the returned point.
   double objective = 0.0;
-  /// Ipopt's return status.
-  Ipopt::ApplicationReturnStatus status = Ipopt::Internal_Error;
+  /// How Ipopt's solve ended.
+  SolveStatus status = SolveStatus::internal_error;
   std::string status_name;  ///< e.g. "Solve_Succeeded"
   /// Ipopt iterations.
   int iterations = 0;
@@ -76,12 +103,9 @@ struct NlpResult {
   double solver_seconds() const { return total_seconds - function_seconds - derivative_seconds; }
   /// Solve_Succeeded or Solved_To_Acceptable_Level.
   bool success() const {
-    return status == Ipopt::Solve_Succeeded || status == Ipopt::Solved_To_Acceptable_Level;
+    return status == SolveStatus::succeeded || status == SolveStatus::acceptable;
   }
 };
-
-/// Ipopt's name of a return status ("Solve_Succeeded", "Maximum_Iterations_Exceeded", ...).
-std::string status_name(Ipopt::ApplicationReturnStatus status);
 
 /// Solve nlp with Ipopt (thread-safe by the MUMPS lock; see above).
 /// Throws std::invalid_argument when a warm start has the wrong sizes.
