@@ -14,6 +14,8 @@ endif()
 # hrom-bench-core: cost of the dynamics, RK4, AD vs FD Jacobians, the walk's real-time factor.
 add_executable(hrom-bench-core bench_core.cpp)
 target_link_libraries(hrom-bench-core PRIVATE hrom::hrom hrom_warnings)
+# Its fast-path row times the simulator's private FastDynamics (src/sim/).
+target_include_directories(hrom-bench-core PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # hrom-bench-collocation: Kelly's cart-pole swing-up; exact vs limited-memory vs FD derivatives.
 add_executable(hrom-bench-collocation bench_collocation.cpp)

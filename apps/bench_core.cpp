@@ -14,7 +14,7 @@
 
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/core/dynamics.hpp"
-#include "hrom/core/fast_dynamics.hpp"
+#include "sim/fast_dynamics.hpp"  // the simulator's private fast path (src/)
 #include "hrom/integrators/rk4.hpp"
 #include "hrom/io/config.hpp"
 #include "hrom/math/autodiff.hpp"

@@ -46,8 +46,10 @@ KeySpec gravity_key() {
 }
 
 KeySpec terrain_type_key() {
+  std::vector<std::string> names;  // every type of kTerrainTypes
+  for (const auto& type_name : kTerrainTypes) names.emplace_back(type_name.second);
   KeySpec s{"terrain.type", "", "walking surface: flat (infinite plane), beam (narrow path along x), none (free flight)",
-            Kind::choice, any(), {"flat", "beam", "none"}, {}, {}};
+            Kind::choice, any(), names, {}, {}};
   s.set = [](Config& c, const Value& v) { c.model.terrain.type = terrain_type_from_string(v.text); };
   s.get = [](const Config& c) { return Value{{}, to_string(c.model.terrain.type)}; };
   return s;

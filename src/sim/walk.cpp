@@ -8,7 +8,7 @@
 
 #include "hrom/control/joint_tracking.hpp"
 #include "hrom/control/pd_thrust.hpp"
-#include "hrom/core/fast_dynamics.hpp"
+#include "fast_dynamics.hpp"
 #include "hrom/integrators/rk4.hpp"
 
 namespace hrom {
@@ -158,8 +158,6 @@ struct Walk::Impl {
         check_support(model.terrain.type != TerrainType::none),
         fast(model),
         thrust_load(fast.thrust(cmd.forces_N)),
-        kp(setup.joints.kp),
-        kd(setup.joints.kd),
         fan_lag(model.thrusters.has_lag()) {
     fan_rates.reserve(static_cast<std::size_t>(4 * (n_steps / control_every + 1)));
     res.thrust_min_N = std::numeric_limits<double>::infinity();
@@ -174,11 +172,12 @@ struct Walk::Impl {
       r_qdd.segment<3>(3 * i) = refs.ref[i].q_ddot;
     }
   }
-  /// joint_accelerations(setup.joints, s, refs.at(t)): the same operations in the same
-  /// order (so the same numbers), without the 12-vector temporaries.
+  /// joint_accelerations(setup.joints, s, refs.at(t)), with the references' Taylor
+  /// polynomial (JointReferenceWindow::at) as an expression: the same numbers, no
+  /// 12-vector temporaries.
   LegInputVec<double> joint_inputs(double t, const State& s) const {
     const double ds = t - refs.t0, hs2 = 0.5 * ds * ds;
-    return r_qdd + kp * ((r_q + ds * r_qd + hs2 * r_qdd) - legs(s)) + kd * ((r_qd + ds * r_qdd) - legs_dot(s));
+    return joint_accelerations(setup.joints, s, r_q + ds * r_qd + hs2 * r_qdd, r_qd + ds * r_qdd, r_qdd);
   }
 
   /// Stance feet with no surface under them, once per stance phase; checked at every
@@ -365,7 +364,6 @@ struct Walk::Impl {
   FastDynamics fast;
   FastDynamics::ThrustLoad thrust_load;
   JointVec<double> r_q, r_qd, r_qdd;
-  double kp, kd;
   bool fan_lag;
   LaggedState x_fans;
   ThrustVec<double> T_fans = ThrustVec<double>::Zero();  // the fans' forces, lag or not [N]

@@ -3,6 +3,4 @@ hrom_add_test(test_core
   test_ground.cpp
   test_thrusters.cpp
   test_dynamics.cpp
-  test_fast_math.cpp
-  test_fast_dynamics.cpp
   test_state_trig.cpp)

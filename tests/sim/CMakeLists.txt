@@ -1,2 +1,6 @@
-# The closed-loop walk: its initial stance on the terrain, its fall detection and its fans.
-hrom_add_test(test_sim test_initial_stance.cpp test_walk_falls.cpp test_fans.cpp test_stepped_walk.cpp)
+# The closed-loop walk: its initial stance on the terrain, its fall detection, its fans,
+# stepping, and its private fast path against the reference dynamics.
+hrom_add_test(test_sim test_initial_stance.cpp test_walk_falls.cpp test_fans.cpp test_stepped_walk.cpp
+  test_fast_math.cpp test_fast_dynamics.cpp)
+# The fast path's headers are private to the simulator (src/sim/, not installed).
+target_include_directories(test_sim PRIVATE ${PROJECT_SOURCE_DIR}/src)

@@ -37,10 +37,13 @@ struct JointReferenceWindow {
   }
 };
 
-/// u_L (12) for state x and references (q, q_dot, q_ddot).
-inline LegInputVec<double> joint_accelerations(const JointTrackingOptions& o, const State& x,
-                                               const JointVec<double>& q_ref, const JointVec<double>& q_dot_ref,
-                                               const JointVec<double>& q_ddot_ref) {
+/// u_L (12) for state x and references (q, q_dot, q_ddot), each a 12-vector or an Eigen
+/// expression of one (the simulator passes the reference window's Taylor polynomial
+/// unevaluated, so that the whole law is one loop without temporaries).
+template <class Q, class Qd, class Qdd>
+LegInputVec<double> joint_accelerations(const JointTrackingOptions& o, const State& x,
+                                        const Eigen::MatrixBase<Q>& q_ref, const Eigen::MatrixBase<Qd>& q_dot_ref,
+                                        const Eigen::MatrixBase<Qdd>& q_ddot_ref) {
   return q_ddot_ref + o.kp * (q_ref - legs(x)) + o.kd * (q_dot_ref - legs_dot(x));
 }
 

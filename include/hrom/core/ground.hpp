@@ -11,7 +11,6 @@
 /// law along its outward normal +-y, with depth width/2 - |y|, and friction along x and z.
 #include <cmath>
 
-#include "hrom/core/fast_math.hpp"
 #include "hrom/core/terrain.hpp"
 #include "hrom/math/types.hpp"
 
@@ -84,8 +83,8 @@ FootContact<S> ground_force(const GroundTpl<S>& g, const Terrain& terrain, const
     return c;
   }
   // A side: outward normal n = s e_y, depth width/2 - s y, its rate -s y_dot.
-  const double s = value(p_W(1)) >= 0.0 ? 1.0 : -1.0;
-  const S depth = S(0.5 * terrain.width) - s * p_W(1);
+  double s = 1.0;
+  const S depth = terrain.side_depth(p_W(1), s);
   S u_n = g.stiffness * depth - g.damping * (s * v_W(1));
   if (value(u_n) < 0.0) u_n = S(0.0);
   c.force_W(0) = friction_force(g, v_W(0), u_n);
@@ -93,40 +92,5 @@ FootContact<S> ground_force(const GroundTpl<S>& g, const Terrain& terrain, const
   c.force_W(2) = friction_force(g, v_W(2), u_n);
   return c;
 }
-
-/// The ground's constants as the double fast path (fast_dynamics.hpp) uses them:
-/// reciprocals instead of divisions, mu_c - mu_s once.
-struct GroundFast {
-  /// k [N/m], d [N s/m], mu_c, mu_c - mu_s, mu_v [N s/m], 1/v_s [s/m] and 1/eps [s/m].
-  ///@{
-  double stiffness, damping, mu_coulomb, mu_drop, mu_viscous, inv_stribeck_velocity, inv_smoothing;
-  ///@}
-  /// The constants of `g`, rearranged.
-  explicit GroundFast(const Ground& g)
-      : stiffness(g.stiffness), damping(g.damping), mu_coulomb(g.mu_coulomb),
-        mu_drop(g.mu_coulomb - g.mu_static), mu_viscous(g.mu_viscous),
-        inv_stribeck_velocity(1.0 / g.stribeck_velocity), inv_smoothing(1.0 / g.smoothing) {}
-
-  /// friction_force(g, v, u_z) [N] for sliding velocity v [m/s] and normal force u_z [N]:
-  /// the same formula with fast::exp / fast::tanh and the reciprocals, so it equals
-  /// friction_force to round-off (1e-14 relative; test_fast_dynamics.cpp).
-  double friction(double v, double u_z) const {
-    const double r = v * inv_stribeck_velocity;
-    const double s = mu_coulomb - mu_drop * fast::exp(-(r * r));
-    return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
-  }
-  /// friction(v(j), u_z(j)) [N] for two feet or axes j = 0, 1 at once (they share one
-  /// register in fast::exp / fast::tanh): exactly the two scalar calls.
-  Eigen::Array2d friction(const Eigen::Array2d& v, const Eigen::Array2d& u_z) const {
-    const Eigen::Array2d r = v * inv_stribeck_velocity;
-    const Eigen::Array2d s = mu_coulomb - mu_drop * fast::exp(-(r * r));
-    return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
-  }
-  /// Normal force [N] for a foot at depth z < 0 [m] below the surface, sinking at z_dot.
-  double normal(double z, double z_dot) const {
-    const double u_z = -stiffness * z - damping * z_dot;
-    return u_z < 0.0 ? 0.0 : u_z;  // the surface pushes, never pulls
-  }
-};
 
 }  // namespace hrom

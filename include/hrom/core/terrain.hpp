@@ -15,6 +15,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "hrom/math/autodiff.hpp"
 
@@ -24,21 +25,30 @@ namespace hrom {
 /// none: no surface (free flight).
 enum class TerrainType { flat, beam, none };
 
+/// Every terrain type with the name `terrain.type` gives it, in the enum's order. The
+/// names, the config's choices and the tests that check every type (e.g. the simulator's
+/// fast path against the reference dynamics) all read this list: a type added here is
+/// nameable, loadable and tested at once.
+inline constexpr std::pair<TerrainType, const char*> kTerrainTypes[] = {
+    {TerrainType::flat, "flat"}, {TerrainType::beam, "beam"}, {TerrainType::none, "none"}};
+
 /// The type's name as `terrain.type` writes it: "flat", "beam", "none".
 inline const char* to_string(TerrainType t) {
-  switch (t) {
-    case TerrainType::flat: return "flat";
-    case TerrainType::beam: return "beam";
-    case TerrainType::none: return "none";
-  }
+  for (const auto& [type, name] : kTerrainTypes)
+    if (type == t) return name;
   return "?";
 }
-/// The type named "flat", "beam" or "none"; throws std::invalid_argument for any other.
+/// The names of every type, joined by ", " ("flat, beam, none").
+inline std::string terrain_type_names() {
+  std::string out;
+  for (const auto& [type, name] : kTerrainTypes) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+/// The type named `s` (one of terrain_type_names()); throws std::invalid_argument for any other.
 inline TerrainType terrain_type_from_string(const std::string& s) {
-  if (s == "flat") return TerrainType::flat;
-  if (s == "beam") return TerrainType::beam;
-  if (s == "none") return TerrainType::none;
-  throw std::invalid_argument("terrain.type: '" + s + "' is not one of flat, beam, none");
+  for (const auto& [type, name] : kTerrainTypes)
+    if (s == name) return type;
+  throw std::invalid_argument("terrain.type: '" + s + "' is not one of " + terrain_type_names());
 }
 
 /// Which face of the terrain pushes a foot: none, the top (up, along world z) or a
@@ -68,6 +78,14 @@ struct Terrain {
   }
   /// Height of the surface under (x, y) [m]; only meaningful where has_surface().
   template <class S> S surface_height(const S& /*x*/, const S& /*y*/) const { return S(height); }
+
+  /// For a foot at y [m] pushed by a beam's side (ContactFace::side): the side's outward
+  /// normal sign s (+1 for y >= 0, along world y) and, returned, the foot's depth
+  /// width / 2 - s y [m] inside that side.
+  template <class S> S side_depth(const S& y, double& s) const {
+    s = value(y) >= 0.0 ? 1.0 : -1.0;
+    return S(0.5 * width) - s * y;
+  }
 
   /// The face that pushes a foot at (x, y, z) [m, world], ContactFace::none when the
   /// foot is not inside the terrain. Decided on plain values (a branch, no derivatives).

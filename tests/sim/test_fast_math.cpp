@@ -1,11 +1,11 @@
-// fast::exp, fast::expm1, fast::tanh (core/fast_math.hpp) against long double references,
+// fast::exp, fast::expm1, fast::tanh (src/sim/fast_math.hpp) against long double references,
 // to the bound the header states (relative error below 1e-15), and their two-lane
 // forms against the scalar ones (bit for bit).
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
 
-#include "hrom/core/fast_math.hpp"
+#include "sim/fast_math.hpp"  // private to the simulator (src/)
 
 using namespace hrom;
 

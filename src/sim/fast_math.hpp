@@ -16,7 +16,7 @@
 ///   exp(x)  for |x| <= 1/64: degree 7 (truncation |x|^8 / 8! < 1e-19 relative)
 ///   tanh(x) for |x| <= 1/8:  odd terms to x^15 (truncation < 3e-18 relative)
 /// The decision is per argument, also in the two-lane forms, so these equal the scalar
-/// functions bit for bit. Measured against long double references (tests/core/test_fast_math.cpp): relative
+/// functions bit for bit. Measured against long double references (tests/sim/test_fast_math.cpp): relative
 /// error below 1e-15 (about 4.5 ulp) for exp on [-708, 709], expm1 on [-708, 709] and
 /// tanh on all of R; the test states and checks that bound.
 /// Arguments are clamped to [-708, 709] (exp(-708) = 3e-308 stands for anything

@@ -1,12 +1,16 @@
 #pragma once
 /// \file
 /// The HROM's x_dot = f(x, u_L, T) for double only, arranged for the simulator's inner
-/// loop (hrom-walk makes four of these per RK4 step, 140 000 per default walk). The
-/// generic dynamics<S>() in dynamics.hpp stays the reference and the only path for
-/// AD scalars; this one computes the same equations with the same terms and differs
-/// from it by round-off only: test_fast_dynamics.cpp checks it against the reference's
-/// own spread under one-ulp changes of x (about 1e-12 relative, from the stiff friction)
-/// and 1e-11 relative. Why it is faster:
+/// loop (hrom-walk makes four of these per RK4 step, 140 000 per default walk). Private
+/// to the simulator (src/sim, not installed). The generic dynamics<S>() in
+/// core/dynamics.hpp stays the reference and the only path for AD scalars; this one
+/// computes the same equations with the same terms and differs from it by round-off
+/// only: tests/sim/test_fast_dynamics.cpp checks it against the reference's own spread
+/// under one-ulp changes of x (about 1e-12 relative, from the stiff friction) and 1e-11
+/// relative, for every type of kTerrainTypes. Which face pushes a foot, a beam side's
+/// depth and the EDFs' wrench come from the reference's own helpers
+/// (Terrain::contact_face, Terrain::side_depth, thrust_wrench), so a terrain or thruster
+/// change has one place to go. Why it is faster:
 /// - the model's constants are copied once into plain scalars (reciprocals of the
 ///   mass, v_s and eps; the beam's half width; the EDFs' wrench rows), and the EDFs'
 ///   wrench can be given once for all stages of a step (ThrustLoad);
@@ -19,12 +23,50 @@
 /// - the legs go two at a time, one diagonal pair per Eigen::Array2d (SSE2 register);
 ///   a pair with both feet in the air, half the pairs in a swing, stops after the
 ///   feet's heights.
+#include "fast_math.hpp"
 #include "hrom/core/ground.hpp"
 #include "hrom/core/model.hpp"
 #include "hrom/core/state.hpp"
 #include "hrom/core/state_trig.hpp"
+#include "hrom/core/thrusters.hpp"
 
 namespace hrom {
+
+/// The ground's constants as the double fast path (fast_dynamics.hpp) uses them:
+/// reciprocals instead of divisions, mu_c - mu_s once.
+struct GroundFast {
+  /// k [N/m], d [N s/m], mu_c, mu_c - mu_s, mu_v [N s/m], 1/v_s [s/m] and 1/eps [s/m].
+  ///@{
+  double stiffness, damping, mu_coulomb, mu_drop, mu_viscous, inv_stribeck_velocity, inv_smoothing;
+  ///@}
+  /// The constants of `g`, rearranged.
+  explicit GroundFast(const Ground& g)
+      : stiffness(g.stiffness), damping(g.damping), mu_coulomb(g.mu_coulomb),
+        mu_drop(g.mu_coulomb - g.mu_static), mu_viscous(g.mu_viscous),
+        inv_stribeck_velocity(1.0 / g.stribeck_velocity), inv_smoothing(1.0 / g.smoothing) {}
+
+  /// friction_force(g, v, u_z) [N] for sliding velocity v [m/s] and normal force u_z [N]:
+  /// the same formula with fast::exp / fast::tanh and the reciprocals, so it equals
+  /// friction_force to round-off (1e-14 relative; test_fast_dynamics.cpp).
+  double friction(double v, double u_z) const {
+    const double r = v * inv_stribeck_velocity;
+    const double s = mu_coulomb - mu_drop * fast::exp(-(r * r));
+    return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
+  }
+  /// friction(v(j), u_z(j)) [N] for two feet or axes j = 0, 1 at once (they share one
+  /// register in fast::exp / fast::tanh): exactly the two scalar calls.
+  Eigen::Array2d friction(const Eigen::Array2d& v, const Eigen::Array2d& u_z) const {
+    const Eigen::Array2d r = v * inv_stribeck_velocity;
+    const Eigen::Array2d s = mu_coulomb - mu_drop * fast::exp(-(r * r));
+    return -s * u_z * fast::tanh(v * inv_smoothing) - mu_viscous * v;
+  }
+  /// Normal force [N] for a foot at depth z < 0 [m] below the surface, sinking at z_dot.
+  double normal(double z, double z_dot) const {
+    const double u_z = -stiffness * z - damping * z_dot;
+    return u_z < 0.0 ? 0.0 : u_z;  // the surface pushes, never pulls
+  }
+};
+
 
 /// x_dot = f(x, u_L, T) of the HROM for double, fast: the simulator's path (see the file
 /// comment for how it differs from dynamics<double>()).
@@ -32,20 +74,11 @@ class FastDynamics {
  public:
   /// Copies what it needs of `model`; a later change to the model is not seen.
   explicit FastDynamics(const Model& model)
-      : ground_(model.ground), inv_mass_(1.0 / model.mass), gravity_(model.gravity_W),
-        inertia_(model.inertia_B()), inertia_inv_(model.inertia_inv_B()), height_(model.terrain.height) {
+      : ground_(model.ground), terrain_(model.terrain), thrusters_(model.thrusters), inv_mass_(1.0 / model.mass),
+        gravity_(model.gravity_W), inertia_(model.inertia_B()), inertia_inv_(model.inertia_inv_B()),
+        height_(model.terrain.height) {
     for (int pr = 0; pr < 2; ++pr)
       for (int a = 0; a < 3; ++a) hip_[pr][a] = Eigen::Array2d(model.hip_B[kPairs[pr][0]](a), model.hip_B[kPairs[pr][1]](a));
-    // Beam: |y| <= width / 2 as in Terrain::has_surface; flat: always; none: never.
-    surface_ = model.terrain.type != TerrainType::none;
-    beam_ = model.terrain.type == TerrainType::beam;
-    half_width_ = 0.5 * model.terrain.width;
-    depth_ = model.terrain.depth;
-    for (int i = 0; i < 4; ++i) {
-      thrust_mx_[i] = model.thrusters.position_B[i](1);
-      thrust_my_[i] = model.thrusters.position_B[i](0);
-      thrust_mz_[i] = model.thrusters.spin(i) * model.thrusters.torque_coefficient;
-    }
   }
 
   /// The EDFs' wrench at the CoM in body axes for forces T (4) [N], as thrust_wrench()
@@ -56,16 +89,10 @@ class FastDynamics {
     double f_z, m_x, m_y, m_z;
     ///@}
   };
-  /// The wrench of EDF forces T (4) [N].
+  /// The wrench of EDF forces T (4) [N]: thrust_wrench()'s.
   ThrustLoad thrust(const ThrustVec<double>& T) const {
-    ThrustLoad w{0.0, 0.0, 0.0, 0.0};
-    for (int i = 0; i < 4; ++i) {
-      w.f_z += T(i);
-      w.m_x += thrust_mx_[i] * T(i);
-      w.m_y -= thrust_my_[i] * T(i);
-      w.m_z += thrust_mz_[i] * T(i);
-    }
-    return w;
+    const Vec6<double> w = thrust_wrench(thrusters_, T);
+    return ThrustLoad{w(2), w(3), w(4), w(5)};
   }
 
   /// x_dot (36) for state x (36), joint accelerations u_L (12) and EDF forces T (4) [N],
@@ -84,7 +111,7 @@ class FastDynamics {
     const double R00 = cy * cp, R01 = cy * sp * sr - sy * cr, R02 = cy * sp * cr + sy * sr;
     const double R10 = sy * cp, R11 = sy * sp * sr + cy * cr, R12 = sy * sp * cr - cy * sr;
     const double R20 = -sp, R21 = cp * sr, R22 = cp * cr;
-    const double py = x(1), pz = x(2);  // the terrain does not depend on the foot's x
+    const double px = x(0), py = x(1), pz = x(2);
     const double vx = x(18), vy = x(19), vz = x(20);
     const double wx = x(21), wy = x(22), wz = x(23);
 
@@ -102,31 +129,22 @@ class FastDynamics {
       const A2 sc_ = sphi * cgam, cc_ = cphi * cgam;
       // r_B = hip + p_H, p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
       const A2 rx = hip_[pr][0] + -l * sc_, ry = hip_[pr][1] + l * sgam, rz = hip_[pr][2] + -l * cc_;
-      // R r_B; the foot p_W = p + R r_B. Its y and z decide the contact.
+      // R r_B; the foot p_W = p + R r_B.
+      const A2 qx = R00 * rx + R01 * ry + R02 * rz;
       const A2 qy = R10 * rx + R11 * ry + R12 * rz;
       const A2 qz = R20 * rx + R21 * ry + R22 * rz;
       const A2 foot_y = py + qy;
       const A2 z = (pz + qz) - height_;
-      // Contact as bits (lane j in bit j), without a branch per foot: below the surface
-      // height, and on the beam for a beam (Terrain::has_surface), never for `none`.
-      int contact = int(z(0) < 0.0) | int(z(1) < 0.0) << 1;
-      if (beam_) contact &= int(std::abs(foot_y(0)) <= half_width_) | int(std::abs(foot_y(1)) <= half_width_) << 1;
-      if (!surface_) contact = 0;
-      if (contact == 0) continue;  // both feet in the air: no force, no velocity needed
-      // Inside a beam: below its sides there is nothing; nearer a side than the top, the
-      // side pushes (Terrain::contact_face), in `side` and apart from the top's lanes.
-      int side = 0;
-      if (beam_)
-        for (int j = 0; j < 2; ++j) {
-          if (!(contact >> j & 1)) continue;
-          if (-z(j) > depth_) contact &= ~(1 << j);
-          else if (-z(j) > half_width_ - std::abs(foot_y(j))) side |= 1 << j;
-        }
-      if (contact == 0) continue;
-      const int top = contact & ~side;
+      // The face that pushes each foot (lane j in bit j), by the terrain's own rule.
+      int top = 0, side = 0;
+      for (int j = 0; j < 2; ++j) {
+        const ContactFace face = terrain_.contact_face(px + qx(j), foot_y(j), pz + qz(j));
+        top |= int(face == ContactFace::top) << j;
+        side |= int(face == ContactFace::side) << j;
+      }
+      if ((top | side) == 0) continue;  // both feet in the air: no force, no velocity needed
       const bool touch[2] = {(top & 1) != 0, (top & 2) != 0};
       const bool both = top == 3;
-      const A2 qx = R00 * rx + R01 * ry + R02 * rz;
       // The feet's velocities v + R (w x r_B + J q_dot); J q_dot from the products above.
       const A2 pd(x(StateLayout::qd_L + 3 * i0), x(StateLayout::qd_L + 3 * i1));
       const A2 gd(x(StateLayout::qd_L + 3 * i0 + 1), x(StateLayout::qd_L + 3 * i1 + 1));
@@ -150,8 +168,9 @@ class FastDynamics {
       for (int j = 0; j < 2; ++j) {
         if (!(side >> j & 1)) continue;
         // ground_force's side face: normal s e_y by the depth width/2 - s y, friction on x and z.
-        const double sgn = foot_y(j) >= 0.0 ? 1.0 : -1.0;
-        const double u_n = ground_.normal(-(half_width_ - sgn * foot_y(j)), sgn * fvy(j));
+        double sgn = 1.0;
+        const double depth = terrain_.side_depth(foot_y(j), sgn);  // sets sgn first
+        const double u_n = ground_.normal(-depth, sgn * fvy(j));
         gx(j) = ground_.friction(fvx(j), u_n);
         gy(j) = sgn * u_n;
         u_z(j) = ground_.friction(fvz(j), u_n);
@@ -190,15 +209,15 @@ class FastDynamics {
 
  private:
   GroundFast ground_;
+  Terrain terrain_;
+  Thrusters thrusters_;
   double inv_mass_;
   Vec3<double> gravity_;
   Mat3<double> inertia_, inertia_inv_;
-  double height_, half_width_, depth_;
-  bool surface_, beam_;
+  double height_;
   /// The diagonal pairs: FR with HL, HR with FL.
   static constexpr int kPairs[2][2] = {{FR, HL}, {HR, FL}};
   Eigen::Array2d hip_[2][3];  ///< hip positions [pair][axis], one leg of the pair per entry
-  double thrust_mx_[4], thrust_my_[4], thrust_mz_[4];
 };
 
 }  // namespace hrom

@@ -1,12 +1,14 @@
-// The double fast path (core/fast_dynamics.hpp, GroundFast in core/ground.hpp) against
+// The simulator's double fast path (src/sim/fast_dynamics.hpp, with GroundFast) against
 // the generic reference dynamics<double>() / ground_force(): the same numbers to
 // round-off on random states with feet on and off the ground and the beam.
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "hrom/core/dynamics.hpp"
-#include "hrom/core/fast_dynamics.hpp"
+#include "sim/fast_dynamics.hpp"  // the simulator's private fast path (src/)
 
 using namespace hrom;
 
@@ -40,14 +42,16 @@ double max_rel_diff(const State& a, const State& b) {
 TEST_CASE("FastDynamics equals dynamics<double> to round-off", "[fast_dynamics]") {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
-  // beam_shallow: sides only 6 mm deep, so that some feet are below them.
-  enum Case { beam, beam_shallow, flat, none };
-  for (Case kase : {beam, beam_shallow, flat, none}) {
-    const TerrainType type = kase == flat ? TerrainType::flat : kase == none ? TerrainType::none : TerrainType::beam;
+  // Every terrain type (a type added to kTerrainTypes is checked here at once), and the
+  // beam once more with its sides only 8 mm deep, so that some feet are below them.
+  std::vector<std::pair<TerrainType, bool>> cases;  // (type, shallow)
+  for (const auto& type_name : kTerrainTypes) cases.emplace_back(type_name.first, false);
+  cases.emplace_back(TerrainType::beam, true);
+  for (const auto& [type, shallow] : cases) {
     Model m;
     m.terrain.type = type;
     m.terrain.height = 0.002;
-    if (kase == beam_shallow) m.terrain.depth = 0.008;
+    if (shallow) m.terrain.depth = 0.008;
     Mat3<double> I;  // a full inertia, so no term hides behind a zero
     I << 0.03, 0.002, -0.001, 0.002, 0.07, 0.003, -0.001, 0.003, 0.08;
     m.set_inertia(I);
@@ -77,7 +81,7 @@ TEST_CASE("FastDynamics equals dynamics<double> to round-off", "[fast_dynamics]"
       spread = std::max(spread, max_rel_diff(ref_ulp, ref));
       REQUIRE(got_load == got);  // the ThrustLoad overload is the same arithmetic
     }
-    INFO("case " << int(kase) << ", terrain " << to_string(type) << ": " << feet_in_contact << " of " << feet_total
+    INFO("terrain " << to_string(type) << (shallow ? " (shallow)" : "") << ": " << feet_in_contact << " of " << feet_total
                     << " feet in contact, " << feet_on_side << " on a side, max relative difference " << worst
                     << ", the reference's one-ulp spread " << spread);
     CHECK(worst <= 4.0 * spread + 1e-15);
@@ -85,7 +89,7 @@ TEST_CASE("FastDynamics equals dynamics<double> to round-off", "[fast_dynamics]"
     if (type == TerrainType::beam) CHECK(feet_on_side > feet_total / 400);  // the sides are covered too
     else CHECK(feet_on_side == 0);
     if (type == TerrainType::none) CHECK(feet_in_contact == 0);
-    else if (kase == beam_shallow) CHECK(feet_in_contact > feet_total / 20);  // many feet are below the sides
+    else if (shallow) CHECK(feet_in_contact > feet_total / 20);  // many feet are below the sides
     else {
       CHECK(feet_in_contact > feet_total / 10);     // both cases well covered
       CHECK(feet_in_contact < 4 * feet_total / 5);
