@@ -360,9 +360,8 @@ NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options) {
   set_option(opts, "sb", std::string("yes"));
   set_option(opts, "tol", 1e-8);
   set_option(opts, "mumps_mem_percent", 10);
-  set_option(opts, "hessian_approximation", std::string(options.hessian == HessianMode::exact
-                                                            ? "exact"
-                                                            : "limited-memory"));
+  set_option(opts, "hessian_approximation",
+             std::string(options.hessian == HessianMode::limited_memory ? "limited-memory" : "exact"));
   if (warm_starting) {
     set_option(opts, "warm_start_init_point", std::string("yes"));
     set_option(opts, "warm_start_bound_push", 1e-9);

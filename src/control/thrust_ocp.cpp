@@ -157,11 +157,14 @@ void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double toleran
     const ThrustProblem& p = problem();
     hessian = p.tf_lower < p.tf_upper ? OcpHessian::exact : OcpHessian::gauss_newton;
   }
+  const int threads = solve_options_.threads;  // set_threads() keeps its count
   solve_options_ = collocation::SolveOptions{};
-  solve_options_.hessian =
-      hessian == OcpHessian::limited_memory ? collocation::HessianMode::limited_memory : collocation::HessianMode::exact;
-  transcription_->set_hessian_model(hessian == OcpHessian::gauss_newton ? collocation::LagrangianHessian::gauss_newton
-                                                                        : collocation::LagrangianHessian::exact);
+  solve_options_.threads = threads;
+  solve_options_.hessian = hessian == OcpHessian::limited_memory ? collocation::HessianMode::limited_memory
+                           : hessian == OcpHessian::gauss_newton ? collocation::HessianMode::gauss_newton
+                                                                 : collocation::HessianMode::exact;
+  // Also now, for whoever evaluates the transcription before the next solve.
+  transcription_->set_hessian_model(solve_options_.hessian);
   solve_options_.ipopt["max_iter"] = max_iterations;
   solve_options_.ipopt["tol"] = tolerance;
   solve_options_.ipopt["acceptable_tol"] = 10.0 * tolerance;

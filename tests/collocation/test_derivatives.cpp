@@ -124,7 +124,7 @@ TEST_CASE("declared boundary inputs: the same Hessian on a smaller pattern", "[c
   Eigen::VectorXd yy = y;
   yy(tr.layout().tf_index()) = 1.6;
   const Eigen::VectorXd lambda = Eigen::VectorXd::LinSpaced(m, 0.9, -0.6);
-  for (LagrangianHessian h : {LagrangianHessian::exact, LagrangianHessian::gauss_newton}) {
+  for (HessianMode h : {HessianMode::exact, HessianMode::gauss_newton}) {
     tr.set_hessian_model(h);
     all.set_hessian_model(h);
     const Eigen::MatrixXd Hd = dense_hessian(tr, yy, 0.8, lambda), Ha = dense_hessian(all, yy, 0.8, lambda);
@@ -366,7 +366,7 @@ TEST_CASE("a control-rate cost: the Gauss-Newton Hessian holds it exactly, on it
   p.set_final_time_bounds(0.5, 3.0);
   p.control_rate_weight = rate_weight();
   Transcription exact(p), gn(p);
-  gn.set_hessian_model(LagrangianHessian::gauss_newton);
+  gn.set_hessian_model(HessianMode::gauss_newton);
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> uni(-1.0, 1.0);
   Eigen::VectorXd y(exact.num_variables()), lambda(exact.num_constraints());

@@ -81,8 +81,8 @@ TEST_CASE("Gauss-Newton Hessian equals the exact one for knot-sum costs at lambd
   p.set_final_time_bounds(0.5, 3.0);
   p.t0 = 0.25;
   Transcription exact(p), gn(p);
-  gn.set_hessian_model(LagrangianHessian::gauss_newton);
-  CHECK(gn.hessian_model() == LagrangianHessian::gauss_newton);
+  gn.set_hessian_model(HessianMode::gauss_newton);
+  CHECK(gn.hessian_model() == HessianMode::gauss_newton);
   CHECK(gn.hessian_nonzeros() < exact.hessian_nonzeros());
   const Eigen::VectorXd lambda = Eigen::VectorXd::Zero(exact.num_constraints());
   for (unsigned seed : {1u, 2u, 3u}) {
@@ -101,7 +101,7 @@ TEST_CASE("Gauss-Newton Hessian of a sum-of-squares running cost", "[collocation
     auto p = make_problem<3, 2>(Wobbly{}, N).with_running_cost(LinearResidualCost{}, CostQuadrature::knot_sum);
     p.set_final_time(1.3);
     Transcription exact(p), gn(p);
-    gn.set_hessian_model(LagrangianHessian::gauss_newton);
+    gn.set_hessian_model(HessianMode::gauss_newton);
     const Eigen::VectorXd lambda = Eigen::VectorXd::Zero(exact.num_constraints());
     const Eigen::VectorXd y = random_point(exact.num_variables(), exact.layout().tf_index(), 7u);
     const Eigen::MatrixXd He = dense_hessian(exact, y, 1.0, lambda);
@@ -113,7 +113,7 @@ TEST_CASE("Gauss-Newton Hessian of a sum-of-squares running cost", "[collocation
     auto p = make_problem<3, 2>(Wobbly{}, N).with_running_cost(NonlinearResidualCost{}, CostQuadrature::knot_sum);
     p.set_final_time(1.3);
     Transcription gn(p);
-    gn.set_hessian_model(LagrangianHessian::gauss_newton);
+    gn.set_hessian_model(HessianMode::gauss_newton);
     const Layout& L = gn.layout();
     const Eigen::VectorXd lambda = Eigen::VectorXd::Zero(gn.num_constraints());
     const Eigen::VectorXd y = random_point(gn.num_variables(), L.tf_index(), 8u);

@@ -331,3 +331,36 @@ TEST_CASE("the documented pendulum example solves and warm-starts", "[collocatio
   REQUIRE(next.success());
   CHECK(next.iterations() <= 3);
 }
+
+TEST_CASE("one SolveOptions picks the Hessian model and the threads of a solve", "[collocation][options]") {
+  const auto problem = cart_pole_problem(20);
+  const Guess guess =
+      linear_guess(problem, Eigen::Vector4d::Zero(), Eigen::Vector4d(1, 3.14159265358979323846, 0, 0), 2.0);
+  SolveOptions exact;
+  const Solution e = solve(problem, guess, exact);
+  REQUIRE(e.success());
+  // Gauss-Newton through the one-shot call: the same optimum, reached on its own path.
+  SolveOptions gn;
+  gn.hessian = HessianMode::gauss_newton;
+  const Solution g = solve(problem, guess, gn);
+  REQUIRE(g.success());
+  CHECK(g.cost == Approx(e.cost).epsilon(1e-6));
+  // On a kept transcription the options set its model and threads for the solve.
+  Transcription tr(problem);
+  tr.set_guess(guess);
+  const Solution g2 = solve(tr, gn);
+  CHECK(tr.hessian_model() == HessianMode::gauss_newton);
+  CHECK(g2.iterations() == g.iterations());
+  SolveOptions two = exact;
+  two.threads = 2;
+  tr.set_guess(guess);
+  const Solution e2 = solve(tr, two);
+  CHECK(tr.hessian_model() == HessianMode::exact);
+  CHECK(tr.threads() == 2);
+  // Threads change nothing but the wall time: the same iterates, bit for bit.
+  CHECK(e2.iterations() == e.iterations());
+  CHECK((e2.states - e.states).cwiseAbs().maxCoeff() == 0.0);
+  CHECK((e2.controls - e.controls).cwiseAbs().maxCoeff() == 0.0);
+  two.threads = 0;
+  CHECK_THROWS_WITH(solve(tr, two), Catch::Contains("set_threads needs n >= 1, got 0"));
+}

@@ -44,12 +44,6 @@ enum class SolveStatus {
 /// Solution::status(), the summary and the solves CSV write.
 std::string status_name(SolveStatus status);
 
-/// Which Hessian of the Lagrangian Ipopt gets.
-enum class HessianMode {
-  exact,          ///< the transcription's exact Hessian of the Lagrangian (default)
-  limited_memory  ///< Ipopt's L-BFGS approximation (hessian_approximation = limited-memory)
-};
-
 /// Primal-dual point to start from (sizes n, n, n, m): typically a previous
 /// Solution's. Enables Ipopt's warm_start_init_point.
 struct WarmStart {
@@ -62,8 +56,12 @@ struct WarmStart {
 
 /// How solve() and solve_nlp() run Ipopt.
 struct SolveOptions {
-  /// The transcription's exact Hessian (default) or Ipopt's L-BFGS.
+  /// The Hessian of the Lagrangian: exact (default), Gauss-Newton or Ipopt's L-BFGS.
   HessianMode hessian = HessianMode::exact;
+  /// Threads for a transcription's per-point derivatives (Transcription::set_threads,
+  /// >= 1; the values are the same bits for any count). collocation::solve() sets both
+  /// on the transcription it solves.
+  int threads = 1;
   /// Ipopt options, applied after hrom's defaults (so they override them). The
   /// defaults: print_level 0, sb yes, tol 1e-8, mumps_mem_percent 10 (measured in
   /// bench_collocation; see docs/collocation.md) and, when warm starting,

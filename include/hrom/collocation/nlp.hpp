@@ -9,6 +9,23 @@
 
 namespace hrom::collocation {
 
+/// Which Hessian of the Lagrangian the optimizer works with: one choice for the whole
+/// solve (SolveOptions::hessian), which collocation::solve() also hands to the
+/// transcription (Transcription::set_hessian_model).
+enum class HessianMode {
+  exact,  ///< the exact Hessian of sigma f + lambda^T c (default)
+  /// Gauss-Newton: the cost's curvature only (sigma times the Hessian of the running and
+  /// terminal costs through the collocation points); the constraints' curvature is
+  /// dropped. Much cheaper (no second derivatives of the dynamics) and positive
+  /// semidefinite when the costs are convex; convergence becomes linear, which for
+  /// tracking costs near a warm start (receding horizon) is usually a few iterations.
+  /// Ipopt gets it as an exact Hessian; an NLP that is not a transcription gives its own.
+  gauss_newton,
+  /// Ipopt's L-BFGS approximation (hessian_approximation = limited-memory): the NLP's
+  /// Hessian is not evaluated.
+  limited_memory
+};
+
 /// A read-only view of a vector of doubles (Ipopt's arrays are mapped, not copied).
 using ConstVecRef = Eigen::Ref<const Eigen::VectorXd>;
 /// A writable view of a vector of doubles, sized by the caller.

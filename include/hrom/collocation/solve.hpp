@@ -32,13 +32,17 @@ Solution unpack_solution(Transcription<P>& transcription, NlpResult result) {
   return s;
 }
 
-/// Solve an existing transcription from its start point (or options.warm_start).
-/// Keep the transcription alive to re-solve (MPC): its patterns are built once.
+/// Solve an existing transcription from its start point (or options.warm_start), with
+/// options.hessian as its Hessian model and options.threads for its derivatives (both
+/// set on the transcription). Keep the transcription alive to re-solve (MPC): its
+/// patterns are built once.
 /// The solution's worst interval error (Solution::max_interval_error, accurate()) is
 /// measured when options.max_interval_error > 0: eight evaluations of the dynamics per
 /// interval.
 template <class P>
 Solution solve(Transcription<P>& transcription, const SolveOptions& options = {}) {
+  transcription.set_hessian_model(options.hessian);
+  transcription.set_threads(options.threads);
   NlpResult result = solve_nlp(transcription, options);
   Solution s = unpack_solution(transcription, std::move(result));
   s.interval_error_limit = options.max_interval_error;

@@ -38,17 +38,6 @@ enum class JacobianMode {
                       ///< (fmincon's default; a baseline, O(n) evaluations of c)
 };
 
-/// What hessian_values() returns.
-enum class LagrangianHessian {
-  exact,        ///< the exact Hessian of sigma f + lambda^T c (default)
-  /// Gauss-Newton: the cost's curvature only (sigma times the Hessian of the running and
-  /// terminal costs through the collocation points); the constraints' curvature is
-  /// dropped. Much cheaper (no second derivatives of the dynamics) and positive
-  /// semidefinite when the costs are convex; convergence becomes linear, which for
-  /// tracking costs near a warm start (receding horizon) is usually a few iterations.
-  gauss_newton
-};
-
 namespace detail {
 /// Whether a running cost is a sum of squares L = |r(x, u, t)|^2 that exposes r: it has
 /// `static constexpr int kResiduals` and `residual(x, u, t, r)` with r of that size.
@@ -160,12 +149,15 @@ class Transcription final : public NlpInterface {
   JacobianMode jacobian_mode() const { return jacobian_mode_; }
   /// The Hessian's pattern follows the model: Gauss-Newton with knot-sum costs couples
   /// only the variables of one knot, so the pattern shrinks to the knot blocks.
-  void set_hessian_model(LagrangianHessian h) {
+  /// collocation::solve() sets it from SolveOptions::hessian; limited_memory leaves the
+  /// exact Hessian here (Ipopt then does not ask for it).
+  void set_hessian_model(HessianMode h) {
+    if (h == hessian_model_) return;
     hessian_model_ = h;
     build_hessian_structure();
   }
   /// Which Hessian hessian_values() returns now (exact by default).
-  LagrangianHessian hessian_model() const { return hessian_model_; }
+  HessianMode hessian_model() const { return hessian_model_; }
   /// Change the problem in place for a re-solve (a receding horizon: new initial state,
   /// t0, cost parameters). `edit(P&)` must keep every size (nx, nu, N, path and boundary
   /// counts and the declared path and boundary inputs); the problem is validated again
@@ -318,7 +310,7 @@ class Transcription final : public NlpInterface {
 
   void hessian_values(const ConstVecRef& y, double sigma, const ConstVecRef& lambda,
                       VecRef values) override {
-    if (hessian_model_ == LagrangianHessian::gauss_newton) {
+    if (hessian_model_ == HessianMode::gauss_newton) {
       gauss_newton_hessian(y, sigma, values);
       return;
     }
@@ -382,7 +374,7 @@ class Transcription final : public NlpInterface {
     add_control_rate_hessian(y, sigma, values);
   }
 
-  /// sigma times the Hessian of the cost alone (LagrangianHessian::gauss_newton): at
+  /// sigma times the Hessian of the cost alone (HessianMode::gauss_newton): at
   /// each knot (and, for Simpson's rule, each midpoint through dz_c/dv, whose own
   /// curvature is dropped) the running cost's Hessian, and the terminal cost's.
   void gauss_newton_hessian(const ConstVecRef& y, double sigma, VecRef values) {
@@ -735,7 +727,7 @@ class Transcription final : public NlpInterface {
       const int r = std::max(a, b), c = std::min(a, b);
       return (static_cast<std::uint64_t>(r) << 32) | static_cast<std::uint32_t>(c);
     };
-    const bool knot_blocks_only = hessian_model_ == LagrangianHessian::gauss_newton &&
+    const bool knot_blocks_only = hessian_model_ == HessianMode::gauss_newton &&
                                   problem_.quadrature == CostQuadrature::knot_sum;
     if (knot_blocks_only) {
       for (int j = 0; j <= L.N; ++j)
@@ -828,7 +820,7 @@ class Transcription final : public NlpInterface {
   bool has_rate_ = false;  // a control-rate cost (ProblemData::control_rate_weight)
   JacobianMode jacobian_mode_ = JacobianMode::automatic;
   std::unique_ptr<ParallelFor> pool_;  ///< set_threads(n > 1) only
-  LagrangianHessian hessian_model_ = LagrangianHessian::exact;
+  HessianMode hessian_model_ = HessianMode::exact;
   Eigen::VectorXd start_;
 
   std::vector<int> jac_rows_, jac_cols_;

@@ -14,7 +14,7 @@ namespace hrom {
 /// How Ipopt gets the Hessian of the Lagrangian.
 enum class OcpHessian {
   exact,          ///< exact, forward-over-forward AD through the dynamics
-  gauss_newton,   ///< the cost's curvature only (collocation::LagrangianHessian::gauss_newton)
+  gauss_newton,   ///< the cost's curvature only (collocation::HessianMode::gauss_newton)
   limited_memory,  ///< Ipopt's L-BFGS
   /// exact when t_f is free (the Gauss-Newton model lacks the defects' curvature in t_f,
   /// and Ipopt cycles on it), gauss_newton when t_f is fixed

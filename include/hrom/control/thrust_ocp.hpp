@@ -161,8 +161,12 @@ class ThrustOcp {
   /// collocation::SolveOptions::max_interval_error of each next solve (default 1e-3; 0
   /// measures nothing, which the MPC uses: its solves have a deadline). Kept by configure().
   void set_interval_error_limit(double limit) { interval_error_limit_ = limit; }
-  /// Threads for the per-point derivatives (collocation::Transcription::set_threads).
-  void set_threads(int n) { transcription_->set_threads(n); }
+  /// Threads for the per-point derivatives of the next solves (SolveOptions::threads;
+  /// set on the transcription at once). Kept by configure().
+  void set_threads(int n) {
+    transcription_->set_threads(n);
+    solve_options_.threads = n;
+  }
   /// Solve from a guess (states 13 x (N+1), wrenches 4 x (N+1), t_f).
   collocation::Solution solve(const collocation::Guess& guess);
   /// Solve from a primal-dual point (sizes of this transcription).
