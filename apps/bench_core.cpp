@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
   const double t_dyn = median_time([&] { dynamics(model, x, uL, T, xd); g_sink = xd(20); }, 20000, batches);
 
   State xs = x;
-  auto f = [&](double, const State& s, State& sd) { dynamics(model, s, uL, T, sd); };
+  auto f = [&](const State& s, double, State& sd) { dynamics(model, s, uL, T, sd); };
   const double t_rk4 = median_time([&] { xs = x; rk4_step(f, 0.0, cfg.sim.dt, xs); g_sink = xs(2); }, 5000, batches);
 
   // The walk's path: FastDynamics, the EDF wrench once per step, the stage trig cache.
@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
   const StateTrig trig_x = StateTrig::exact(x);
   const double t_fast = median_time([&] { fast(x, uL, T, xd, trig_x); g_sink = xd(20); }, 20000, batches);
   StageTrigCache cache;
-  auto f_fast = [&](double, const State& s, State& sd) { fast(s, uL, fast.thrust(T), sd, cache.get(s)); };
+  auto f_fast = [&](const State& s, double, State& sd) { fast(s, uL, fast.thrust(T), sd, cache.get(s)); };
   const double t_rk4_fast = median_time(
       [&] {
         xs = x;

@@ -13,7 +13,6 @@
 #include <exception>
 
 #include "hrom/collocation/collocation.hpp"
-#include "hrom/integrators/rk4.hpp"
 
 namespace col = hrom::collocation;
 
@@ -94,13 +93,11 @@ int main() {
     /// An independent check of the plan: integrate the pendulum with RK4 under the
     /// solution's torque (linear between knots). Upright is unstable, so the rollout
     /// drifts; it stays close when the collocation grid resolves the motion.
-    Eigen::Vector2d x_rk4 = Eigen::Vector2d::Zero();
-    const int steps = 20000;
-    const double h_s = solution.final_time / steps;
-    const auto f = [&](double t, const Eigen::Vector2d& xs, Eigen::Vector2d& xdot) {
-      pendulum(xs, Eigen::Matrix<double, 1, 1>(solution.control(t)), t, xdot);
+    const auto torque = [&](double t, const Eigen::Vector2d& /*x*/) {
+      return Eigen::Matrix<double, 1, 1>(solution.control(t));
     };
-    hrom::rk4_integrate(f, 0.0, h_s, steps, x_rk4);
+    const Eigen::Vector2d x_rk4 =
+        col::simulate(pendulum, Eigen::Vector2d(0.0, 0.0), torque, 0.0, solution.final_time, 20000);
     std::printf("RK4 rollout of the torque: theta(t_f) = %.4f rad, theta_dot(t_f) = %.4f rad/s\n", x_rk4(0),
                 x_rk4(1));
 

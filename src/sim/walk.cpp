@@ -278,7 +278,7 @@ struct Walk::Impl {
       // The fans' forces are four more states, integrated by the same RK4 step as the
       // body (docs/model.md §5); they started at the first command, as fans already
       // spinning at it.
-      auto f_fans = [this](double tau, const LaggedState& xa, LaggedState& xad) {
+      auto f_fans = [this](const LaggedState& xa, double tau, LaggedState& xad) {
         const State s = xa.head<StateLayout::nx>();
         const ThrustVec<double> T = xa.tail<StateLayout::n_thrusters>();
         State sd;
@@ -290,7 +290,7 @@ struct Walk::Impl {
       x = x_fans.head<StateLayout::nx>();
       T_fans = x_fans.tail<StateLayout::n_thrusters>();
     } else {
-      auto f = [this](double tau, const State& s, State& sd) {
+      auto f = [this](const State& s, double tau, State& sd) {
         fast(s, joint_inputs(tau, s), thrust_load, sd, trig.get(s));
       };
       rk4_step(f, t, dt, x);

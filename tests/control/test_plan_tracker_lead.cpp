@@ -55,7 +55,7 @@ TEST_CASE("with lagging fans the tracker commands u + tau u_dot, and the lag ret
   auto run_fans = [&](bool lead) {
     ThrustVec<double> T = A_inv * u0;
     const double dt = 1e-3;
-    auto f = [&](double t, const ThrustVec<double>& Ts, ThrustVec<double>& Td) {
+    auto f = [&](const ThrustVec<double>& Ts, double t, ThrustVec<double>& Td) {
       const ThrustVec<double> cmd = A_inv * lagged.wanted_wrench(plan, level, still, t, lead);
       Td = fan_force_rates(cfg.model.thrusters, Ts, cmd);
     };

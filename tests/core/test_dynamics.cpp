@@ -38,7 +38,7 @@ TEST_CASE("free fall on terrain none follows z0 - g t^2 / 2 to round-off", "[dyn
   const State x0 = x;
   const ThrustVec<double> T = ThrustVec<double>::Zero();
   const LegInputVec<double> uL = LegInputVec<double>::Zero();
-  auto f = [&](double, const State& s, State& sd) { dynamics(m, s, uL, T, sd); };
+  auto f = [&](const State& s, double, State& sd) { dynamics(m, s, uL, T, sd); };
   const double dt = 1e-3, t = rk4_integrate(f, 0.0, dt, 1000, x);
   const double g = 9.81;
   CHECK(t == Approx(1.0));
@@ -61,7 +61,7 @@ TEST_CASE("torque-free asymmetric body conserves energy and momentum at RK4's or
   omega(x0) = Vec3<double>(2.0, -1.0, 1.5);
   const ThrustVec<double> T = ThrustVec<double>::Zero();
   const LegInputVec<double> uL = LegInputVec<double>::Zero();
-  auto f = [&](double, const State& s, State& sd) { dynamics(m, s, uL, T, sd); };
+  auto f = [&](const State& s, double, State& sd) { dynamics(m, s, uL, T, sd); };
   const double E0 = kinetic_energy(m, x0);
   const Vec3<double> L0 = angular_momentum_W(m, x0);
 
@@ -92,7 +92,7 @@ TEST_CASE("standing still on flat ground or a beam's top settles at m g / (4 k)"
   State x = standing_state(m, m.nominal_leg_length);
   const ThrustVec<double> T = ThrustVec<double>::Zero();
   const JointVec<double> q0 = legs(x);
-  auto f = [&](double, const State& s, State& sd) {
+  auto f = [&](const State& s, double, State& sd) {
     const LegInputVec<double> uL = -400.0 * (legs(s) - q0) - 40.0 * legs_dot(s);
     dynamics(m, s, uL, T, sd);
   };

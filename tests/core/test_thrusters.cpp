@@ -113,7 +113,7 @@ namespace {
 template <class Exact>
 double fan_rk4_error(const Thrusters& th, const ThrustVec<double>& u, double h, double t_end, Exact exact) {
   ThrustVec<double> T = ThrustVec<double>::Zero();
-  auto f = [&](double, const ThrustVec<double>& x, ThrustVec<double>& xd) { xd = fan_force_rates(th, x, u); };
+  auto f = [&](const ThrustVec<double>& x, double, ThrustVec<double>& xd) { xd = fan_force_rates(th, x, u); };
   double worst = 0.0;
   const long n = std::lround(t_end / h);
   for (long k = 0; k < n; ++k) {
@@ -158,7 +158,7 @@ TEST_CASE("a rate-limited fan ramps at max_rate, then lags, and never moves fast
   ThrustVec<double> T(0.0, 19.6, 5.0, 5.0);
   const ThrustVec<double> cmd(19.6, 0.0, 5.0, 19.6);
   const double h = 1e-3;
-  auto f = [&](double, const ThrustVec<double>& x, ThrustVec<double>& xd) { xd = fan_force_rates(th, x, cmd); };
+  auto f = [&](const ThrustVec<double>& x, double, ThrustVec<double>& xd) { xd = fan_force_rates(th, x, cmd); };
   for (int k = 0; k < 1000; ++k) {
     const ThrustVec<double> before = T;
     rk4_step(f, k * h, h, T);

@@ -18,7 +18,7 @@ X simulate(const F& f, const X& x0, Policy&& policy, double t0, double duration,
   if (steps < 1 || !(duration >= 0.0))
     throw std::invalid_argument("collocation::simulate: need steps >= 1 and duration >= 0");
   X x = x0;
-  auto rhs = [&](double t, const X& xs, X& xdot) { f(xs, policy(t, xs), t, xdot); };
+  auto rhs = [&](const X& xs, double t, X& xdot) { f(xs, policy(t, xs), t, xdot); };
   rk4_integrate(rhs, t0, duration / static_cast<double>(steps), steps, x);
   return x;
 }
