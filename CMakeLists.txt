@@ -37,7 +37,7 @@ endif()
 # Three libraries, one per layer (docs/development.md, "Layout"); a consumer links what it
 # uses and gets the rest of a layer's dependencies through it:
 #   hrom::core         model, dynamics, terrain, thrust, integrators, AD scalars (Eigen)
-#   hrom::collocation  the Hermite-Simpson transcription and its Ipopt solver (+ Ipopt, threads)
+#   hrom::collocation  the Ipopt solver and the Hermite-Simpson transcription (+ Ipopt, threads)
 #   hrom::hrom         gait, controllers, simulator, config and output (+ both, yaml-cpp inside)
 # hrom's headers (one include folder for all three) are compiled as C++17 by consumers too.
 function(hrom_library target export_name)
@@ -58,7 +58,7 @@ hrom_library(hrom_collocation collocation)
 # std::thread (the collocation's derivative threads, collocation/parallel.hpp).
 find_package(Threads REQUIRED)
 target_link_libraries(hrom_collocation PUBLIC PkgConfig::IPOPT Threads::Threads)
-# dlopen: whether the HSL library an Ipopt linear_solver option needs is there (ipopt_adapter.cpp).
+# dlopen: whether the HSL library an Ipopt linear_solver option needs is there (src/solvers/ipopt/adapter.cpp).
 target_link_libraries(hrom_collocation PRIVATE ${CMAKE_DL_LIBS})
 
 hrom_library(hrom hrom)

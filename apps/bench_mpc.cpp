@@ -4,7 +4,7 @@
 /// Jacobian and gradient, so the ratio of the two solve times is measured on the
 /// problem the controller actually solves. Times are medians (the machine is shared).
 /// The walk runs twice, first with the C library's default allocator settings and then
-/// with freed memory retained (collocation/heap.hpp), as hrom-walk runs it.
+/// with freed memory retained (solvers/ipopt/heap.hpp), as hrom-walk runs it.
 #include <CLI/CLI.hpp>
 #include <sys/resource.h>
 
@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "hrom/collocation/heap.hpp"
+#include "hrom/solvers/ipopt/heap.hpp"
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/control/thrust_ocp.hpp"
@@ -129,7 +129,7 @@ int main(int argc, char** argv) {
   // ---- the MPC walk, first with the C library's default allocator settings, then
   // with freed memory retained (as hrom-walk runs it) ----
   const MpcWalk plain = mpc_walk(cfg);
-  const bool retained = hrom::collocation::retain_freed_memory();
+  const bool retained = hrom::solvers::retain_freed_memory();
   const MpcWalk walk = mpc_walk(cfg);
   const hrom::WalkResult& r = walk.result;
   const std::vector<hrom::SolveRecord>& solves = walk.solves;

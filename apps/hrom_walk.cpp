@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "hrom/collocation/heap.hpp"
+#include "hrom/solvers/ipopt/heap.hpp"
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/io/config.hpp"
@@ -129,7 +129,7 @@ ControllerChoice make_controller(const std::string& name, const hrom::Config& cf
 int main(int argc, char** argv) {
   // Ipopt's MUMPS allocates and frees its workspace at every solve; keeping the freed
   // memory spares the MPC walk its page faults (about a third of its time).
-  (void)hrom::collocation::retain_freed_memory();
+  (void)hrom::solvers::retain_freed_memory();
   CLI::App app{"hrom-walk: thrust-assisted trot of the Husky Carbon reduced-order model on a narrow path.\n"
                "Writes the walk as CSV (SI units, radians) and, with --summary, one JSON line of metrics."};
   std::string config_path, controller_name = "mpc", output = "walk.csv", plan_path, solves_path, list_keys;

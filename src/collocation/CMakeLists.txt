@@ -1,8 +1,5 @@
 target_sources(hrom_collocation PRIVATE
-  ${CMAKE_CURRENT_SOURCE_DIR}/heap.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/inputs.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_adapter.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/ipopt_registry.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parallel.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/problem_data.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/solution.cpp)

@@ -170,7 +170,7 @@ OptimizerReport OptimalThrust::report() const {
 
 // ---- receding horizon ----
 
-std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc) {
+std::map<std::string, solvers::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc) {
   // Measured on the default walk (docs/controllers.md, "mpc: the receding horizon"):
   // - keep the constraints' regularization on from the start: the time scale is fixed in
   //   the receding horizon, so its defect rows are empty and every solve's first KKT
@@ -185,7 +185,7 @@ std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptio
   //   percent);
   // - give MUMPS the workspace it otherwise grows to by refactorizing (10 % -> 80 %,
   //   about two extra factorizations per solve).
-  collocation::IpoptOptions options = {{"max_cpu_time", mpc.max_solve_time},
+  solvers::IpoptOptions options = {{"max_cpu_time", mpc.max_solve_time},
                                        {"perturb_always_cd", std::string("yes")},
                                        {"min_refinement_steps", 0},
                                        {"acceptable_iter", 1},
@@ -238,7 +238,7 @@ Eigen::Matrix<double, 13, 1> MpcThrust::predict(const Eigen::Matrix<double, 13, 
   return collocation::simulate(f, x0, wrench, t, duration, n);
 }
 
-collocation::WarmStart MpcThrust::shifted_warm_start(const collocation::Solution& from, double t_start,
+solvers::WarmStart MpcThrust::shifted_warm_start(const collocation::Solution& from, double t_start,
                                                     const Eigen::Matrix<double, 13, 1>& x0) const {
   const collocation::Layout& L = ocp_->transcription().layout();
   const int N = L.N;
@@ -249,8 +249,8 @@ collocation::WarmStart MpcThrust::shifted_warm_start(const collocation::Solution
   // old knot's, repeating the last one at the end. Off it: the primal values are the old
   // plan's interpolated, the multipliers the nearest old knot's.
   const bool aligned = std::abs(static_cast<double>(shift) * h - (t_start - from.times(0))) < 1e-9;
-  const collocation::WarmStart old = from.warm_start();
-  collocation::WarmStart w = old;
+  const solvers::WarmStart old = from.warm_start();
+  solvers::WarmStart w = old;
   auto knot = [&](long j) { return static_cast<int>(std::clamp<long>(j + shift, 0, N)); };
   for (int j = 0; j <= N; ++j) {
     for (auto* v : {&w.z_lower, &w.z_upper}) {
@@ -302,7 +302,7 @@ double MpcThrust::solve_at(const State& x, double t) {
   const collocation::Solution& from = have_late_ ? late_ : plan_;
   if (have_plan_ && !fallback_ && t_start >= from.times(0) && t_start < from.times(N)) {
     // Warm: the previous solution moved to the new knots, primal and dual.
-    collocation::WarmStart w = shifted_warm_start(from, t_start, x0);
+    solvers::WarmStart w = shifted_warm_start(from, t_start, x0);
     if (options_.plan_start == PlanStart::joined) {
       // The feedforward in force then is the old plan's wrench at t_start (inside the
       // EDFs' bounds, between two of its knots): the new plan starts from it.

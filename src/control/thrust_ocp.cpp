@@ -152,17 +152,17 @@ void ThrustOcp::set_final_time_range(double tf_lo, double tf_hi) {
 }
 
 void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double tolerance,
-                          const std::map<std::string, collocation::IpoptOption>& extra) {
+                          const std::map<std::string, solvers::IpoptOption>& extra) {
   if (hessian == OcpHessian::automatic) {
     const ThrustProblem& p = problem();
     hessian = p.tf_lower < p.tf_upper ? OcpHessian::exact : OcpHessian::gauss_newton;
   }
   const int threads = solve_options_.threads;  // set_threads() keeps its count
-  solve_options_ = collocation::SolveOptions{};
+  solve_options_ = solvers::SolveOptions{};
   solve_options_.threads = threads;
-  solve_options_.hessian = hessian == OcpHessian::limited_memory ? collocation::HessianMode::limited_memory
-                           : hessian == OcpHessian::gauss_newton ? collocation::HessianMode::gauss_newton
-                                                                 : collocation::HessianMode::exact;
+  solve_options_.hessian = hessian == OcpHessian::limited_memory ? solvers::HessianMode::limited_memory
+                           : hessian == OcpHessian::gauss_newton ? solvers::HessianMode::gauss_newton
+                                                                 : solvers::HessianMode::exact;
   // Also now, for whoever evaluates the transcription before the next solve.
   transcription_->set_hessian_model(solve_options_.hessian);
   solve_options_.ipopt["max_iter"] = max_iterations;
@@ -173,7 +173,7 @@ void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double toleran
 
 collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
   transcription_->set_guess(guess);
-  collocation::SolveOptions o = solve_options_;
+  solvers::SolveOptions o = solve_options_;
   o.warm_start = {};
   o.max_wall_seconds = wall_time_limit_;
   o.max_interval_error = interval_error_limit_;
@@ -182,15 +182,15 @@ collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
 
 collocation::Solution ThrustOcp::solve_from(const Eigen::VectorXd& y) {
   transcription_->set_start(y);
-  collocation::SolveOptions o = solve_options_;
+  solvers::SolveOptions o = solve_options_;
   o.warm_start = {};
   o.max_wall_seconds = wall_time_limit_;
   o.max_interval_error = interval_error_limit_;
   return collocation::solve(*transcription_, o);
 }
 
-collocation::Solution ThrustOcp::solve(const collocation::WarmStart& warm) {
-  collocation::SolveOptions o = solve_options_;
+collocation::Solution ThrustOcp::solve(const solvers::WarmStart& warm) {
+  solvers::SolveOptions o = solve_options_;
   o.warm_start = warm;
   o.max_wall_seconds = wall_time_limit_;
   o.max_interval_error = interval_error_limit_;

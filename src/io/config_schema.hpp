@@ -39,7 +39,7 @@ enum class Kind {
 struct Value {
   std::vector<double> numbers;
   std::string text;
-  collocation::IpoptOptions options = {};  ///< Kind::ipopt_options
+  solvers::IpoptOptions options = {};  ///< Kind::ipopt_options
 };
 
 /// Allowed interval for every number of a value; open or closed at each end.
@@ -123,7 +123,7 @@ KeySpec list_key(Kind kind, std::string key, std::string unit, std::string desc,
   return s;
 }
 
-/// For collocation::IpoptOptions: Ipopt options by name; `reserved` maps the names that
+/// For solvers::IpoptOptions: Ipopt options by name; `reserved` maps the names that
 /// other keys set to those keys.
 template <class Field>
 KeySpec ipopt_options_key(std::string key, std::string desc, std::map<std::string, std::string> reserved,

@@ -9,7 +9,7 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "hrom/collocation/ipopt_registry.hpp"
+#include "hrom/solvers/ipopt/registry.hpp"
 #include "hrom/io/output.hpp"
 #include "hrom/math/types.hpp"
 #include "key_suggestion.hpp"
@@ -78,7 +78,7 @@ namespace {
 
 /// The value of an Ipopt option as YAML flow text: numbers in shortest round-trip form,
 /// strings double-quoted (so "yes" stays a string and a file name may hold anything).
-std::string ipopt_value_text(const collocation::IpoptOption& value) {
+std::string ipopt_value_text(const solvers::IpoptOption& value) {
   if (const auto* d = std::get_if<double>(&value)) return format_double(*d);
   if (const auto* i = std::get_if<int>(&value)) return std::to_string(*i);
   std::string s = "\"";
@@ -103,11 +103,11 @@ std::string ipopt_value_text(const collocation::IpoptOption& value) {
 std::string ipopt_name_problem(const KeySpec& spec, const std::string& name) {
   if (auto it = spec.reserved.find(name); it != spec.reserved.end())
     return "Ipopt's " + name + " is set by " + it->second + "; use that key";
-  if (!collocation::ipopt_option_type(name)) {
+  if (!solvers::ipopt_option_type(name)) {
     std::string msg = "Ipopt has no option '" + name + "'";
     std::string best;
     std::size_t best_score = std::numeric_limits<std::size_t>::max();
-    for (const std::string& candidate : collocation::ipopt_option_names()) {
+    for (const std::string& candidate : solvers::ipopt_option_names()) {
       const std::size_t d = edit_distance(name, candidate);
       if (d < best_score) {
         best_score = d;
@@ -123,8 +123,8 @@ std::string ipopt_name_problem(const KeySpec& spec, const std::string& name) {
 /// The registered values of Ipopt's linear_solver that a trial solve accepts, e.g. "mumps".
 std::string usable_linear_solvers() {
   std::string usable;
-  for (const std::string& solver : collocation::ipopt_option_choices("linear_solver"))
-    if (!collocation::ipopt_option_refused_in_use({{"linear_solver", solver}}))
+  for (const std::string& solver : solvers::ipopt_option_choices("linear_solver"))
+    if (!solvers::ipopt_option_refused_in_use({{"linear_solver", solver}}))
       usable += (usable.empty() ? "" : ", ") + solver;
   return usable.empty() ? "none found" : usable;
 }
@@ -229,27 +229,27 @@ std::string shown(const std::string& text) {
   return out;
 }
 
-collocation::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
+solvers::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
                                            const std::string& source) {
   const std::string key = spec.key + "." + name;
   if (const std::string why = ipopt_name_problem(spec, name); !why.empty())
     throw ConfigError(key, source + ": key '" + key + "': " + why);
-  collocation::IpoptOption value;
-  const collocation::IpoptOptionType type = *collocation::ipopt_option_type(name);
+  solvers::IpoptOption value;
+  const solvers::IpoptOptionType type = *solvers::ipopt_option_type(name);
   // What the type allows, for the messages of a value that is not even of the type.
-  const std::string allowed = *collocation::ipopt_option_problem(
-      name, type == collocation::IpoptOptionType::string ? collocation::IpoptOption(0)
-                                                          : collocation::IpoptOption(std::string()));
+  const std::string allowed = *solvers::ipopt_option_problem(
+      name, type == solvers::IpoptOptionType::string ? solvers::IpoptOption(0)
+                                                          : solvers::IpoptOption(std::string()));
   if (!node.IsScalar()) throw value_error(source, key, describe_node(node), allowed + " (Ipopt's " + name + ")", "");
   switch (type) {
-    case collocation::IpoptOptionType::number: {
+    case solvers::IpoptOptionType::number: {
       double x = 0.0;
       if (read_number(node.Scalar(), x) != NumberText::ok)
         throw value_error(source, key, describe_node(node), allowed + " (Ipopt's " + name + ")", "");
       value = x;
       break;
     }
-    case collocation::IpoptOptionType::integer: {
+    case solvers::IpoptOptionType::integer: {
       double x = 0.0;
       if (read_number(node.Scalar(), x) != NumberText::ok || x != std::floor(x) ||
           std::abs(x) > static_cast<double>(std::numeric_limits<int>::max()))
@@ -257,9 +257,9 @@ collocation::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::strin
       value = static_cast<int>(x);
       break;
     }
-    case collocation::IpoptOptionType::string: value = node.Scalar(); break;
+    case solvers::IpoptOptionType::string: value = node.Scalar(); break;
   }
-  if (auto problem = collocation::ipopt_option_problem(name, value))
+  if (auto problem = solvers::ipopt_option_problem(name, value))
     throw value_error(source, key, describe_node(node), *problem + " (Ipopt's " + name + ")", "");
   return value;
 }
@@ -394,7 +394,7 @@ std::optional<Problem> check_value(const KeySpec& spec, const Value& value) {
       for (const auto& [name, option] : value.options) {
         if (const std::string why = ipopt_name_problem(spec, name); !why.empty())
           return Problem{name + ": " + ipopt_value_text(option), "an option no other key sets: " + why};
-        if (auto problem = collocation::ipopt_option_problem(name, option))
+        if (auto problem = solvers::ipopt_option_problem(name, option))
           return Problem{name + ": " + ipopt_value_text(option), *problem + " (Ipopt's " + name + ")"};
       }
       if (auto it = value.options.find("output_file"); it != value.options.end())
@@ -406,7 +406,7 @@ std::optional<Problem> check_value(const KeySpec& spec, const Value& value) {
                            std::string("a regular file Ipopt can write (") + e.what() + ")"};
           }
         }
-      if (auto name = collocation::ipopt_option_refused_in_use(value.options)) {
+      if (auto name = solvers::ipopt_option_refused_in_use(value.options)) {
         const std::string allowed =
             (*name == "linear_solver" ? "a linear solver this Ipopt build can load (here: " + usable_linear_solvers() + ")"
                                       : std::string("a setting this Ipopt build can use")) +

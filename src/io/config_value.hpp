@@ -23,7 +23,7 @@ Value parse_value(const KeySpec& spec, const YAML::Node& node, const std::string
 /// option Ipopt registers and not one another key sets, the node a scalar of the
 /// option's type within what Ipopt allows. Throws a ConfigError naming
 /// "<spec.key>.<name>" otherwise.
-collocation::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
+solvers::IpoptOption parse_ipopt_entry(const KeySpec& spec, const std::string& name, const YAML::Node& node,
                                            const std::string& source);
 
 /// What is wrong with a value: which part (e.g. "-5" or "[1] = -1") and what is allowed.

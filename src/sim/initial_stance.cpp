@@ -85,7 +85,8 @@ State terrain_state(const Model& model, const InitialState& init, double stance_
 State initial_state(const WalkSetup& setup) {
   const InitialState& init = setup.init;
   const bool no_surface = setup.model.terrain.type == TerrainType::none;
-  if (init.stance == InitialStance::terrain && !no_surface) return terrain_state(setup.model, init, setup.gait.stance_width);
+  if (init.stance == InitialStance::terrain && !no_surface)
+    return terrain_state(setup.model, init, setup.gait.stance_width);
   const State x = configured_state(init);
   if (init.stance == InitialStance::configured) check_feet_on_surface(setup.model, x);
   return x;

@@ -334,8 +334,8 @@ struct Walk::Impl {
     res.thrust_variation_per_fan_N = fan_variation;
     if (!fan_rates.empty()) {
       // The sample's 95th percentile as the ceil(0.95 n)-th smallest value.
-      const std::size_t i =
-          std::min(fan_rates.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * static_cast<double>(fan_rates.size()))) - 1);
+      const double n = static_cast<double>(fan_rates.size());
+      const std::size_t i = std::min(fan_rates.size() - 1, static_cast<std::size_t>(std::ceil(0.95 * n)) - 1);
       std::nth_element(fan_rates.begin(), fan_rates.begin() + static_cast<std::ptrdiff_t>(i), fan_rates.end());
       res.thrust_rate_p95_Nps = fan_rates[i];
     }

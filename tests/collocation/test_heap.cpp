@@ -5,7 +5,7 @@
 
 #include <cstdlib>
 
-#include "hrom/collocation/heap.hpp"
+#include "hrom/solvers/ipopt/heap.hpp"
 
 #if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 #define HROM_TEST_RETAINS 1  // retain_freed_memory works here
@@ -37,7 +37,7 @@ long faults_of_a_workspace(std::size_t bytes) {
 }  // namespace
 
 TEST_CASE("retain_freed_memory keeps a freed workspace resident", "[collocation][heap]") {
-  const bool retained = hrom::collocation::retain_freed_memory();
+  const bool retained = hrom::solvers::retain_freed_memory();
 #ifdef HROM_TEST_RETAINS
   REQUIRE(retained);
   constexpr std::size_t kBytes = 16u << 20;  // 4096 pages of 4 KiB

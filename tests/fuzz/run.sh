@@ -45,11 +45,12 @@ if ! have_fuzzer; then
 fi
 
 # ---- build ------------------------------------------------------------------
-# The io layer and what it uses (Ipopt's option registry and the adapter's trial solve,
-# for ocp.ipopt and mpc.ipopt); everything else of the library is headers here.
+# The io layer and what it uses (the ground's stable step for sim.dt; Ipopt's option
+# registry and the adapter's trial solve, for ocp.ipopt and mpc.ipopt); everything else
+# of the library is headers here.
 sources=(src/io/config.cpp src/io/config_schema.cpp src/io/config_schema_ocp.cpp src/io/config_value.cpp src/io/config_rules.cpp
          src/io/key_suggestion.cpp src/io/format.cpp src/io/output.cpp src/core/instantiate.cpp
-         src/collocation/ipopt_registry.cpp src/collocation/ipopt_adapter.cpp)
+         src/sim/stable_step.cpp src/solvers/ipopt/registry.cpp src/solvers/ipopt/adapter.cpp)
 san=(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
 flags=(-std=c++17 -O1 -g "${san[@]}" -Iinclude -Isrc/io $(pkg-config --cflags eigen3 yaml-cpp ipopt)
        -DHROM_VERSION=\"fuzz\" -Wall -Wextra -Wno-unused-parameter)

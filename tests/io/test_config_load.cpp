@@ -311,7 +311,7 @@ TEST_CASE("config_value_text gives one key's value") {
 }
 
 TEST_CASE("ocp.ipopt and mpc.ipopt take Ipopt options, typed by Ipopt's registry") {
-  using hrom::collocation::IpoptOption;
+  using hrom::solvers::IpoptOption;
   // A file's map, then one entry added and one replaced by --set, each typed as Ipopt
   // registers it: mu_init a number (even written "1"), print_level an integer,
   // mu_strategy a string.
@@ -326,7 +326,7 @@ TEST_CASE("ocp.ipopt and mpc.ipopt take Ipopt options, typed by Ipopt's registry
   CHECK(config_value_text(c, "mpc.ipopt") == "{mu_init: 1, mu_strategy: \"monotone\", print_level: 3}");
   // The map's own key replaces the whole map; {} empties it.
   CHECK(load_config_from_string("", {"mpc.ipopt.mu_init=0.01", "mpc.ipopt={print_level: 2}"}).mpc.ipopt ==
-        hrom::collocation::IpoptOptions{{"print_level", 2}});
+        hrom::solvers::IpoptOptions{{"print_level", 2}});
   CHECK(load_config_from_string("mpc: {ipopt: {mu_init: 0.5}}", {"mpc.ipopt={}"}).mpc.ipopt.empty());
   // The defaults have none.
   CHECK(Config().ocp.ipopt.empty());

@@ -8,10 +8,16 @@
 #include <cmath>
 #include <string>
 
-#include "hrom/collocation/ipopt_solver.hpp"
+#include "hrom/solvers/ipopt/solver.hpp"
 #include "hrom/collocation/problem.hpp"
 
 namespace hrom::collocation {
+
+// The solver's result types a Solution carries (solvers/ipopt/solver.hpp).
+using solvers::NlpResult;
+using solvers::SolveStatus;
+using solvers::WarmStart;
+using solvers::status_name;
 
 /// What solve() returns: the trajectory at the knots with its cost, multipliers and
 /// Ipopt's report, and its continuous interpolants state(t) and control(t).

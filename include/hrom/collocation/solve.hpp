@@ -3,11 +3,17 @@
 #include <Eigen/Core>
 
 #include "hrom/collocation/guess.hpp"
-#include "hrom/collocation/ipopt_solver.hpp"
+#include "hrom/solvers/ipopt/solver.hpp"
 #include "hrom/collocation/solution.hpp"
 #include "hrom/collocation/transcription.hpp"
 
 namespace hrom::collocation {
+
+// The options a solve takes and the Ipopt front end it runs (solvers/ipopt/).
+using solvers::IpoptOption;
+using solvers::IpoptOptions;
+using solvers::SolveOptions;
+using solvers::solve_nlp;
 
 /// Solution from an NLP result of transcription (evaluates f at the knots once).
 template <class P>

@@ -23,13 +23,21 @@
 
 #include "hrom/collocation/guess.hpp"
 #include "hrom/collocation/layout.hpp"
-#include "hrom/collocation/nlp.hpp"
+#include "hrom/solvers/nlp.hpp"
 #include "hrom/collocation/parallel.hpp"
 #include "hrom/collocation/point_derivatives.hpp"
 #include "hrom/collocation/problem.hpp"
 #include "hrom/math/finite_differences.hpp"
 
 namespace hrom::collocation {
+
+// The NLP interface a transcription implements (solvers/nlp.hpp), under the names the
+// collocation's users know it by.
+using solvers::ConstVecRef;
+using solvers::HessianMode;
+using solvers::IndexVec;
+using solvers::NlpInterface;
+using solvers::VecRef;
 
 /// How constraint Jacobian and cost gradient are computed.
 enum class JacobianMode {
@@ -61,7 +69,7 @@ template <class P>
 /// Y = (x_0 .. x_N, u_0 .. u_N, t_f) (Layout): Ipopt solves it through solve() or
 /// solve_nlp(). Keep one alive to re-solve with a warm start (MPC): the sparsity
 /// patterns are built once.
-class Transcription final : public NlpInterface {
+class Transcription final : public solvers::NlpInterface {
  public:
   /// The problem's compile-time sizes (Eigen::Dynamic allowed) and whether both are fixed.
   ///@{
@@ -193,7 +201,7 @@ class Transcription final : public NlpInterface {
   int jacobian_nonzeros() const override { return static_cast<int>(jac_rows_.size()); }
   int hessian_nonzeros() const override { return static_cast<int>(hess_rows_.size()); }
 
-  void bounds(VecRef yl, VecRef yu, VecRef cl, VecRef cu) const override {
+  void bounds(solvers::VecRef yl, solvers::VecRef yu, solvers::VecRef cl, solvers::VecRef cu) const override {
     const Layout& L = layout_;
     for (int j = 0; j <= L.N; ++j) {
       const Bounds xb = problem_.state_bounds_at(j), ub = problem_.control_bounds_at(j);
@@ -216,7 +224,7 @@ class Transcription final : public NlpInterface {
 
   Eigen::VectorXd start_point() const override { return start_; }
 
-  double objective(const ConstVecRef& y) override {
+  double objective(const solvers::ConstVecRef& y) override {
     update_values(y);
     double J = phi_;
     if (problem_.quadrature == CostQuadrature::simpson) {
@@ -229,7 +237,7 @@ class Transcription final : public NlpInterface {
     return J;
   }
 
-  void constraints(const ConstVecRef& y, VecRef c) override {
+  void constraints(const solvers::ConstVecRef& y, solvers::VecRef c) override {
     update_values(y);
     const Layout& L = layout_;
     for (int j = 0; j < L.N; ++j)
@@ -240,7 +248,7 @@ class Transcription final : public NlpInterface {
     c.segment(L.boundary_row(), L.nr) = r_;
   }
 
-  void objective_gradient(const ConstVecRef& y, VecRef grad) override {
+  void objective_gradient(const solvers::ConstVecRef& y, solvers::VecRef grad) override {
     if (jacobian_mode_ == JacobianMode::central_differences) {
       fd_gradient(y, grad);
       return;
@@ -271,12 +279,12 @@ class Transcription final : public NlpInterface {
       }
   }
 
-  void jacobian_structure(IndexVec& rows, IndexVec& cols) const override {
+  void jacobian_structure(solvers::IndexVec& rows, solvers::IndexVec& cols) const override {
     rows = Eigen::Map<const IndexVec>(jac_rows_.data(), static_cast<Eigen::Index>(jac_rows_.size()));
     cols = Eigen::Map<const IndexVec>(jac_cols_.data(), static_cast<Eigen::Index>(jac_cols_.size()));
   }
 
-  void jacobian_values(const ConstVecRef& y, VecRef values) override {
+  void jacobian_values(const solvers::ConstVecRef& y, solvers::VecRef values) override {
     if (jacobian_mode_ == JacobianMode::central_differences) {
       fd_jacobian(y, values);
       return;
@@ -303,13 +311,13 @@ class Transcription final : public NlpInterface {
       for (int k = 0; k < nb_; ++k) values(e++) = R_(i, k);
   }
 
-  void hessian_structure(IndexVec& rows, IndexVec& cols) const override {
+  void hessian_structure(solvers::IndexVec& rows, solvers::IndexVec& cols) const override {
     rows = Eigen::Map<const IndexVec>(hess_rows_.data(), static_cast<Eigen::Index>(hess_rows_.size()));
     cols = Eigen::Map<const IndexVec>(hess_cols_.data(), static_cast<Eigen::Index>(hess_cols_.size()));
   }
 
-  void hessian_values(const ConstVecRef& y, double sigma, const ConstVecRef& lambda,
-                      VecRef values) override {
+  void hessian_values(const solvers::ConstVecRef& y, double sigma, const solvers::ConstVecRef& lambda,
+                      solvers::VecRef values) override {
     if (hessian_model_ == HessianMode::gauss_newton) {
       gauss_newton_hessian(y, sigma, values);
       return;

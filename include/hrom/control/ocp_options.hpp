@@ -5,7 +5,7 @@
 #include <limits>
 #include <string>
 
-#include "hrom/collocation/ipopt_option.hpp"
+#include "hrom/solvers/ipopt/option.hpp"
 #include "hrom/core/smooth_ground.hpp"
 #include "hrom/math/types.hpp"
 
@@ -14,7 +14,7 @@ namespace hrom {
 /// How Ipopt gets the Hessian of the Lagrangian.
 enum class OcpHessian {
   exact,          ///< exact, forward-over-forward AD through the dynamics
-  gauss_newton,   ///< the cost's curvature only (collocation::HessianMode::gauss_newton)
+  gauss_newton,   ///< the cost's curvature only (solvers::HessianMode::gauss_newton)
   limited_memory,  ///< Ipopt's L-BFGS
   /// exact when t_f is free (the Gauss-Newton model lacks the defects' curvature in t_f,
   /// and Ipopt cycles on it), gauss_newton when t_f is fixed
@@ -111,7 +111,7 @@ struct ThrustOcpOptions {
   int threads = 2;
   /// More Ipopt options for the plan's solve (`ocp.ipopt`), applied last. Not those that
   /// have keys above (tol, max_iter, hessian_approximation).
-  collocation::IpoptOptions ipopt;
+  solvers::IpoptOptions ipopt;
 };
 
 /// Where each receding-horizon plan starts its wrench (`mpc.plan_start`).
@@ -177,7 +177,7 @@ struct MpcOptions {
   /// More Ipopt options for every solve (`mpc.ipopt`), applied after the measured ones of
   /// mpc_ipopt_options(). Not those that have keys above (tol, max_iter,
   /// hessian_approximation, max_cpu_time).
-  collocation::IpoptOptions ipopt;
+  solvers::IpoptOptions ipopt;
 };
 
 /// The receding horizon's problem: `ocp` with the weights of `mpc`.

@@ -130,7 +130,7 @@ class OptimalThrust final : public ThrustController {
 
 /// The Ipopt options of the receding horizon's solves besides iterations and tolerance:
 /// its time limit, the warm-start settings measured for it, then `mpc.ipopt`.
-std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc);
+std::map<std::string, solvers::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc);
 
 /// The receding-horizon controller: re-solves `mpc.horizon` every `mpc.period` from the
 /// simulated state, warm started from the shifted previous solution, and tracks it in
@@ -138,7 +138,7 @@ std::map<std::string, collocation::IpoptOption> mpc_ipopt_options(const MpcOptio
 /// takes over only that much later, and the solve starts from the state the optimizer's
 /// model predicts for then (delay compensation); with `mpc.deadline`, a solve that runs
 /// out of time leaves the previous plan in force. For real-time use, call
-/// collocation::retain_freed_memory() once at program start (hrom-walk does): without
+/// solvers::retain_freed_memory() once at program start (hrom-walk does): without
 /// it MUMPS's per-solve workspace costs about a quarter of each solve in page faults.
 class MpcThrust final : public ThrustController {
  public:
@@ -170,7 +170,7 @@ class MpcThrust final : public ThrustController {
   Eigen::Matrix<double, 13, 1> predict(const Eigen::Matrix<double, 13, 1>& x0, const State& x, double t,
                                        double duration) const;
   /// `plan` moved onto a horizon that starts at t_start with state x0.
-  collocation::WarmStart shifted_warm_start(const collocation::Solution& plan, double t_start,
+  solvers::WarmStart shifted_warm_start(const collocation::Solution& plan, double t_start,
                                             const Eigen::Matrix<double, 13, 1>& x0) const;
   /// Applies the last solve's outcome once t reaches its time.
   void take_pending(double t);

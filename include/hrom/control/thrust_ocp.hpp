@@ -154,11 +154,11 @@ class ThrustOcp {
   /// (name -> value) are applied last. OcpHessian::automatic is resolved against the t_f
   /// range at this call: configure again after set_final_time_range.
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
-                 const std::map<std::string, collocation::IpoptOption>& extra = {});
-  /// Wall-clock limit of each next solve [s] (collocation::SolveOptions::max_wall_seconds;
+                 const std::map<std::string, solvers::IpoptOption>& extra = {});
+  /// Wall-clock limit of each next solve [s] (solvers::SolveOptions::max_wall_seconds;
   /// 0: none). Kept by configure().
   void set_wall_time_limit(double seconds) { wall_time_limit_ = seconds; }
-  /// collocation::SolveOptions::max_interval_error of each next solve (default 1e-3; 0
+  /// solvers::SolveOptions::max_interval_error of each next solve (default 1e-3; 0
   /// measures nothing, which the MPC uses: its solves have a deadline). Kept by configure().
   void set_interval_error_limit(double limit) { interval_error_limit_ = limit; }
   /// Threads for the per-point derivatives of the next solves (SolveOptions::threads;
@@ -170,7 +170,7 @@ class ThrustOcp {
   /// Solve from a guess (states 13 x (N+1), wrenches 4 x (N+1), t_f).
   collocation::Solution solve(const collocation::Guess& guess);
   /// Solve from a primal-dual point (sizes of this transcription).
-  collocation::Solution solve(const collocation::WarmStart& warm);
+  collocation::Solution solve(const solvers::WarmStart& warm);
   /// Solve from a primal point only (a decision vector of this transcription), e.g. the
   /// solution of the same problem under other bounds.
   collocation::Solution solve_from(const Eigen::VectorXd& y);
@@ -193,9 +193,9 @@ class ThrustOcp {
   Mat4<double> A_inv_;
   std::unique_ptr<JointTrajectoryTable> table_;
   std::unique_ptr<ThrustTranscription> transcription_;
-  collocation::SolveOptions solve_options_;
+  solvers::SolveOptions solve_options_;
   double wall_time_limit_ = 0.0;
-  double interval_error_limit_ = collocation::SolveOptions{}.max_interval_error;
+  double interval_error_limit_ = solvers::SolveOptions{}.max_interval_error;
 };
 
 }  // namespace hrom

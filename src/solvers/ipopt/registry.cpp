@@ -1,7 +1,7 @@
 /// Ipopt's option registry, copied once into plain data: Ipopt's SmartPtr reference
 /// counts are not atomic, so configs validated on several threads at once must not share
 /// Ipopt objects; after the copy nothing of Ipopt's is touched.
-#include "hrom/collocation/ipopt_registry.hpp"
+#include "hrom/solvers/ipopt/registry.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpRegOptions.hpp>
@@ -10,7 +10,7 @@
 #include <map>
 #include <stdexcept>
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 namespace {
 
 struct OptionInfo {
@@ -154,4 +154,4 @@ std::optional<std::string> ipopt_option_problem(const std::string& name, const I
   return std::nullopt;
 }
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

@@ -7,7 +7,7 @@
 /// so callers need no new_x bookkeeping.
 #include <Eigen/Core>
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 /// Which Hessian of the Lagrangian the optimizer works with: one choice for the whole
 /// solve (SolveOptions::hessian), which collocation::solve() also hands to the
@@ -63,4 +63,4 @@ class NlpInterface {
                               VecRef values) = 0;
 };
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "hrom/collocation/ipopt_option.hpp"
+#include "hrom/solvers/ipopt/option.hpp"
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 /// The value type Ipopt registers for an option: a double, an int or a string.
 enum class IpoptOptionType { number, integer, string };
@@ -38,4 +38,4 @@ std::optional<std::string> ipopt_option_problem(const std::string& name, const I
 /// (takes the solver lock).
 std::optional<std::string> ipopt_option_refused_in_use(const IpoptOptions& options);
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// Non-template Ipopt front end for any NlpInterface: options pass-through, warm
-/// start, timing, status. Implemented in src/collocation/ipopt_solver.cpp.
+/// start, timing, status. Implemented in src/solvers/ipopt/adapter.cpp.
 ///
 /// Thread safety: Debian's MUMPS (dmumps_seq) keeps global state and is not
 /// thread-safe, so every solve in the process holds one mutex (the "MUMPS lock")
@@ -11,10 +11,10 @@
 #include <string>
 #include <variant>
 
-#include "hrom/collocation/ipopt_option.hpp"
-#include "hrom/collocation/nlp.hpp"
+#include "hrom/solvers/ipopt/option.hpp"
+#include "hrom/solvers/nlp.hpp"
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 /// How a solve ended: Ipopt's return statuses (ApplicationReturnStatus), in hrom's
 /// names so that hrom's headers do not need Ipopt's; status_name() gives Ipopt's name.
@@ -109,4 +109,4 @@ struct NlpResult {
 /// Throws std::invalid_argument when a warm start has the wrong sizes.
 NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options = {});
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

@@ -4,7 +4,7 @@
 #include <string>
 #include <variant>
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 /// An Ipopt option value: string, integer or number, passed to Ipopt as is.
 using IpoptOption = std::variant<std::string, int, double>;
@@ -12,4 +12,4 @@ using IpoptOption = std::variant<std::string, int, double>;
 /// Ipopt options by name, applied in name order.
 using IpoptOptions = std::map<std::string, IpoptOption>;
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

@@ -1,10 +1,10 @@
-#include "hrom/collocation/heap.hpp"
+#include "hrom/solvers/ipopt/heap.hpp"
 
 #if defined(__GLIBC__)
 #include <malloc.h>
 #endif
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 bool retain_freed_memory() {
 #if defined(__GLIBC__)
@@ -15,4 +15,4 @@ bool retain_freed_memory() {
 #endif
 }
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

@@ -8,7 +8,7 @@
 /// walk, a quarter to a third of its wall time (docs/performance.md).
 #include <cstddef>
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 /// Make the process keep the memory it frees for its later allocations: no mmap for
 /// large blocks and no trimming of the heap (glibc's mallopt M_MMAP_MAX = 0,
@@ -19,4 +19,4 @@ namespace hrom::collocation {
 /// sanitizer's malloc.
 bool retain_freed_memory();
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers

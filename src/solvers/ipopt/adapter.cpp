@@ -13,10 +13,10 @@
 #include <stdexcept>
 #include <type_traits>
 
-#include "hrom/collocation/ipopt_registry.hpp"
-#include "hrom/collocation/ipopt_solver.hpp"
+#include "hrom/solvers/ipopt/registry.hpp"
+#include "hrom/solvers/ipopt/solver.hpp"
 
-namespace hrom::collocation {
+namespace hrom::solvers {
 
 namespace {
 
@@ -404,4 +404,4 @@ NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options) {
   return result;
 }
 
-}  // namespace hrom::collocation
+}  // namespace hrom::solvers
