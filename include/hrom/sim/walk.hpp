@@ -102,9 +102,9 @@ TrotGait make_gait(const WalkSetup& setup);
 using WalkSink = std::function<void(const WalkSample&)>;
 
 /// One closed-loop walk, stepped by the caller or run to its end: RK4 steps of
-/// setup.sim.dt; at each control period (sim.control_rate) the support and fall checks,
-/// the gait's joint references, the controller's command and the metrics; a row to the
-/// sink at each output period. Deterministic: the same setup gives the same rows bit for
+/// setup.sim.dt, each followed by the fall checks; at each control period
+/// (sim.control_rate) the support check, the gait's joint references, the controller's
+/// command and the metrics; a row to the sink at each output period. Deterministic: the same setup gives the same rows bit for
 /// bit, stepped or run. Holds a reference to the controller, which must outlive it.
 class Walk {
  public:
