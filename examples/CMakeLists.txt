@@ -14,7 +14,7 @@ find_package(hrom 0.1 REQUIRED)
 # everything (Eigen, Ipopt, threads, yaml-cpp), hrom::collocation the transcription and
 # its solver (Eigen, Ipopt, threads). A program of the collocation alone can ask for just
 # that: find_package(hrom 0.1 REQUIRED COMPONENTS collocation).
-foreach(example simulate_walk dynamics_jacobian)
+foreach(example simulate_walk step_walk dynamics_jacobian)
   add_executable(${example} ${example}.cpp)
   target_link_libraries(${example} PRIVATE hrom::hrom)
 endforeach()

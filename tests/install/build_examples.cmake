@@ -61,6 +61,15 @@ endif()
 run("simulate_walk terrain.width=0.2 sim.duration=0.5" "${bin}/simulate_walk" terrain.width=0.2 sim.duration=0.5)
 expect("simulate_walk with overrides" "in 0\\.50 s on a 0\\.200 m beam, fell: no" "${run_out}")
 
+run("step_walk" "${bin}/step_walk")
+message(STATUS "step_walk:\n${run_out}")
+expect("step_walk" "stopped at t = ([0-9.]+) s after [0-9]+ steps, 0\\.2[0-9]* m along the 0\\.080 m beam, fell: no"
+       "${run_out}")
+# 0.2 m at the gait's 0.1 m/s: about 2 s, well before the walk's 3.5 s.
+if(match LESS 1.5 OR match GREATER 2.6)
+  message(FATAL_ERROR "build_examples: step_walk stopped at ${match} s, not 1.5 to 2.6 s")
+endif()
+
 run("dynamics_jacobian" "${bin}/dynamics_jacobian")
 message(STATUS "dynamics_jacobian:\n${run_out}")
 expect("dynamics_jacobian" "Jacobian df/d\\(x, u\\): (36 x 52)" "${run_out}")
