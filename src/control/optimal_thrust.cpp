@@ -284,18 +284,21 @@ double MpcThrust::solve_at(const State& x, double t) {
   // whole knot intervals, so that the plan's knots stay on the previous plan's grid and
   // its warm start is an exact shift (off the grid the solves took two to three times as
   // long, docs/controllers.md "Real time").
-  const double h_knot = options_.horizon / options_.intervals;
-  const double ahead = first                                      ? 0.0
-                       : options_.latency == MpcLatency::fixed    ? options_.latency_s
-                       : options_.latency == MpcLatency::measured ? std::ceil(last_wall_s_ / h_knot - 1e-9) * h_knot
-                                                                  : 0.0;
+  const collocation::Layout& L = ocp_->transcription().layout();
+  const int N = L.N;
+  const double h = options_.horizon / N;  // the knot interval [s]
+  // The latency of mpc.latency, with `measured` standing for the wall time given [s].
+  auto latency_of = [&](double measured_s) {
+    return first                                      ? 0.0
+           : options_.latency == MpcLatency::fixed    ? options_.latency_s
+           : options_.latency == MpcLatency::measured ? measured_s
+                                                      : 0.0;
+  };
+  const double ahead = latency_of(std::ceil(last_wall_s_ / h - 1e-9) * h);
   const double t_start = t + ahead;
   const Eigen::Matrix<double, 13, 1> x_now = ocp_state(x);
   const Eigen::Matrix<double, 13, 1> x0 = ahead > 0.0 ? predict(x_now, x, t, ahead) : x_now;
   ocp_->set_start_state(t_start, x0);
-  const collocation::Layout& L = ocp_->transcription().layout();
-  const int N = L.N;
-  const double h = options_.horizon / N;
   collocation::Solution s;
   // After a late solve its last iterate is the better start: a run of late solves then
   // goes on converging instead of starting over from the same stale plan each period.
@@ -333,10 +336,7 @@ double MpcThrust::solve_at(const State& x, double t) {
   rec.late = s.nlp.deadline_reached;
   const double wall_s = s.nlp.total_seconds;
   if (options_.latency == MpcLatency::measured) last_wall_s_ = wall_s;
-  const double latency = first                                      ? 0.0
-                         : options_.latency == MpcLatency::fixed    ? options_.latency_s
-                         : options_.latency == MpcLatency::measured ? wall_s
-                                                                    : 0.0;
+  const double latency = latency_of(wall_s);
   rec.applied_t = t + std::max(latency, ahead);
   solves_.push_back(rec);
   Pending next;
