@@ -147,12 +147,12 @@ struct Walk::Impl {
         model(setup.model),
         controller(c),
         on_sample(std::move(sink)),
-        gait(make_gait(setup)),
+        x(initial_state(setup)),
+        gait(make_gait(model, setup.gait, x, setup.sim.duration)),
         dt(setup.sim.dt),
         n_steps(std::lround(setup.sim.duration / dt)),
         control_every(steps_per_period(setup.sim.control_rate, dt)),
         output_every(steps_per_period(setup.sim.output_rate, dt)),
-        x(initial_state(setup)),
         x_start(x(0)),
         z_start(x(2)),
         check_support(model.terrain.type != TerrainType::none),
@@ -349,11 +349,11 @@ struct Walk::Impl {
   const Model& model;
   ThrustController& controller;
   WalkSink on_sample;
+  State x;  // the state at k dt; the gait starts from it
   TrotGait gait;
   double dt;
   long n_steps, control_every, output_every;
 
-  State x;
   double x_start, z_start;
   bool check_support;                  // support is checked at each control period, where there is a surface
   double t_supported = 0.0;            // last control instant with a foot on a top face
