@@ -1,5 +1,7 @@
 target_sources(hrom_collocation PRIVATE
+  ${CMAKE_CURRENT_SOURCE_DIR}/guess.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/inputs.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/parallel.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/problem_data.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/solution.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/solution.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/transcription_core.cpp)

@@ -7,6 +7,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <type_traits>
 
 #include "collocation/dense_matrices.hpp"
 #include "collocation/problems.hpp"
@@ -106,6 +107,8 @@ TEST_CASE("Jacobian and Hessian match central differences (knot-sum cost, free t
 TEST_CASE("Jacobian and Hessian match central differences (cart-pole, fixed t_f)",
           "[collocation][derivatives]") {
   Transcription tr(cart_pole_problem(5));
+  // 4 states and 1 control are among the compiled sizes: fixed-size assembly.
+  static_assert(std::is_base_of_v<TranscriptionCore<4, 1>, decltype(tr)>);
   check_derivatives_at_random_points(tr, 3u);
 }
 
@@ -130,6 +133,32 @@ TEST_CASE("declared boundary inputs: the same Hessian on a smaller pattern", "[c
     const Eigen::MatrixXd Hd = dense_hessian(tr, yy, 0.8, lambda), Ha = dense_hessian(all, yy, 0.8, lambda);
     CHECK((Hd - Ha).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Ha.cwiseAbs().maxCoeff()));
   }
+}
+
+TEST_CASE("a terminal cost without a boundary constraint: derivatives in the point's AD types",
+          "[collocation][derivatives]") {
+  // phi(x_N, t_f) alone is differentiated with the AD types of the point (nz = 6 > nx + 1),
+  // not of the boundary point (nb = 7): the same derivatives, checked against differences,
+  // with every boundary entry and with a declared subset of them.
+  auto p = make_problem<3, 2>(Wobbly{}, 3)
+               .with_running_cost(WobblyCost{}, CostQuadrature::simpson)
+               .with_terminal_cost(WobblyTerminal{});
+  p.set_final_time_bounds(0.5, 3.0);
+  Transcription tr(p);
+  // 3 states and 2 controls are not among the library's compiled sizes: run-time-size assembly.
+  static_assert(std::is_base_of_v<TranscriptionCore<Eigen::Dynamic, Eigen::Dynamic>, decltype(tr)>);
+  check_derivatives_at_random_points(tr, 11u);
+  p.boundary_inputs = {3, 4, 5, 6};  // x_N and t_f
+  Transcription declared(p);
+  CHECK(declared.hessian_nonzeros() < tr.hessian_nonzeros());
+  check_derivatives_at_random_points(declared, 12u);
+  tr.set_hessian_model(HessianMode::gauss_newton);
+  declared.set_hessian_model(HessianMode::gauss_newton);
+  const Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(tr.num_variables(), -0.6, 0.9);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Zero(tr.num_constraints());
+  const Eigen::MatrixXd Ha = dense_hessian(tr, y, 0.8, lambda), Hd = dense_hessian(declared, y, 0.8, lambda);
+  CHECK((Hd - Ha).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Ha.cwiseAbs().maxCoeff()));
+  CHECK(Ha.cwiseAbs().maxCoeff() > 0.0);
 }
 
 TEST_CASE("boundary inputs are checked and fixed by the pattern", "[collocation][derivatives]") {

@@ -1,10 +1,9 @@
 #pragma once
 /// Umbrella header of hrom/collocation: Hermite–Simpson transcription with free
-/// final time, exact sparse derivatives, solved by Ipopt.
+/// final time, exact sparse derivatives, solved by Ipopt. (Ipopt's option registry and the
+/// allocator tuning of solvers/ipopt/ are included where they are used.)
 #include "hrom/collocation/guess.hpp"
-#include "hrom/solvers/ipopt/heap.hpp"
 #include "hrom/collocation/inputs.hpp"
-#include "hrom/solvers/ipopt/registry.hpp"
 #include "hrom/solvers/ipopt/solver.hpp"
 #include "hrom/collocation/layout.hpp"
 #include "hrom/solvers/nlp.hpp"

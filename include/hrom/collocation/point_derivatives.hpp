@@ -39,6 +39,32 @@ void point_jacobian(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen
   }
 }
 
+/// Value (no) and Jacobian (no x nz) of fun at z when fun depends on the entries `inputs`
+/// of z only (at most ND of them; the other columns are zero): AD<ND> scalars, so a
+/// point of another size can reuse the AD type of one already compiled.
+template <int ND, int NO, int NZ, class Fun>
+void point_jacobian_in(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen::Index no,
+                       const std::vector<int>& inputs, Eigen::Matrix<double, NO, 1>& value,
+                       Eigen::Matrix<double, NO, NZ>& jacobian) {
+  using A = AD<ND>;
+  const Eigen::Index nz = z.size();
+  const Eigen::Index nd = static_cast<Eigen::Index>(inputs.size());
+  Eigen::Matrix<A, NZ, 1> za(nz);
+  for (Eigen::Index i = 0; i < nz; ++i) za(i) = A(z(i), Eigen::Matrix<double, ND, 1>::Zero(ND));
+  for (Eigen::Index a = 0; a < nd && a < ND; ++a) za(inputs[static_cast<std::size_t>(a)]).derivatives()(a) = 1.0;
+  Eigen::Matrix<A, NO, 1> out(no);
+  for (Eigen::Index k = 0; k < no; ++k) out(k) = A(0.0);
+  fun(za, out);
+  value.resize(no);
+  jacobian.setZero(no, nz);
+  for (Eigen::Index k = 0; k < no; ++k) {
+    value(k) = out(k).value();
+    if (out(k).derivatives().size() != ND) continue;  // a constant output
+    for (Eigen::Index a = 0; a < nd && a < ND; ++a)
+      jacobian(k, inputs[static_cast<std::size_t>(a)]) = out(k).derivatives()(a);
+  }
+}
+
 /// Value of fun at z with doubles (no AD overhead).
 template <int NO, int NZ, class Fun>
 void point_value(const Fun& fun, const Eigen::Matrix<double, NZ, 1>& z, Eigen::Index no,
@@ -218,7 +244,7 @@ void point_weighted_hessian_subset(const Fun& fun, const Eigen::Matrix<double, N
     const Eigen::Index nz = z.size();
     if (inputs.empty()) {
       hessian.setZero(nz, nz);
-    } else if (NZ != Eigen::Dynamic && NZ <= kSubsetDirections) {
+    } else if constexpr (NZ != Eigen::Dynamic && NZ <= kSubsetDirections) {
       point_weighted_hessian<NO, NZ, M>(fun, z, w, hessian);  // as cheap as the subset
     } else if (static_cast<int>(inputs.size()) <= kSubsetDirections) {
       hessian.setZero(nz, nz);

@@ -4,8 +4,6 @@
 /// trajectories (cubic Hermite states, docs/model.md §12; linear controls) and the
 /// per-interval error estimate of the interpolant.
 #include <Eigen/Core>
-#include <algorithm>
-#include <cmath>
 #include <string>
 
 #include "hrom/solvers/ipopt/solver.hpp"
@@ -60,46 +58,14 @@ struct Solution {
   int num_intervals() const { return static_cast<int>(times.size()) - 1; }
 
   /// Interval containing t (clamped to [t_0, t_N]) and the local s in [0, 1].
-  int locate(double t, double& s) const {
-    const int N = num_intervals();
-    t = std::clamp(t, times(0), times(N));
-    const int j = std::clamp(
-        static_cast<int>(std::upper_bound(times.data(), times.data() + N + 1, t) - times.data()) -
-            1,
-        0, N - 1);
-    s = (t - times(j)) / (times(j + 1) - times(j));
-    return j;
-  }
-
+  int locate(double t, double& s) const;
   /// State at t by the cubic Hermite interpolant of interval j (docs/model.md §12):
   /// x = c0 + c1 s + c2 s^2 + c3 s^3; size nx.
-  Eigen::VectorXd state(double t) const {
-    double s = 0.0;
-    const int j = locate(t, s);
-    const double h = times(j + 1) - times(j);
-    const auto x0 = states.col(j), x1 = states.col(j + 1);
-    const auto f0 = state_derivatives.col(j), f1 = state_derivatives.col(j + 1);
-    const Eigen::VectorXd c2 = -3.0 * x0 - 2.0 * h * f0 + 3.0 * x1 - h * f1;
-    const Eigen::VectorXd c3 = 2.0 * x0 + h * f0 - 2.0 * x1 + h * f1;
-    return x0 + s * (h * f0 + s * (c2 + s * c3));
-  }
+  Eigen::VectorXd state(double t) const;
   /// Time derivative of the interpolant at t; size nx.
-  Eigen::VectorXd state_rate(double t) const {
-    double s = 0.0;
-    const int j = locate(t, s);
-    const double h = times(j + 1) - times(j);
-    const auto x0 = states.col(j), x1 = states.col(j + 1);
-    const auto f0 = state_derivatives.col(j), f1 = state_derivatives.col(j + 1);
-    const Eigen::VectorXd c2 = -3.0 * x0 - 2.0 * h * f0 + 3.0 * x1 - h * f1;
-    const Eigen::VectorXd c3 = 2.0 * x0 + h * f0 - 2.0 * x1 + h * f1;
-    return (h * f0 + s * (2.0 * c2 + 3.0 * s * c3)) / h;
-  }
+  Eigen::VectorXd state_rate(double t) const;
   /// Control at t, linear between knots; size nu.
-  Eigen::VectorXd control(double t) const {
-    double s = 0.0;
-    const int j = locate(t, s);
-    return (1.0 - s) * controls.col(j) + s * controls.col(j + 1);
-  }
+  Eigen::VectorXd control(double t) const;
 };
 
 /// Per-interval error estimate (nx x N): entry (i, j) is the integral over

@@ -1,6 +1,7 @@
 #pragma once
 /// Solve a transcribed problem with Ipopt and unpack the result into a Solution.
 #include <Eigen/Core>
+#include <utility>
 
 #include "hrom/collocation/guess.hpp"
 #include "hrom/solvers/ipopt/solver.hpp"
@@ -18,24 +19,7 @@ using solvers::solve_nlp;
 /// Solution from an NLP result of transcription (evaluates f at the knots once).
 template <class P>
 Solution unpack_solution(Transcription<P>& transcription, NlpResult result) {
-  const Layout& L = transcription.layout();
-  Solution s;
-  const Eigen::VectorXd& y = result.x;
-  s.final_time = y(L.tf_index());
-  s.times = knot_times(transcription.problem(), s.final_time);
-  s.states.resize(L.nx, L.N + 1);
-  s.controls.resize(L.nu, L.N + 1);
-  s.state_derivatives.resize(L.nx, L.N + 1);
-  s.cost = transcription.objective(y);  // also refreshes the knot values at y
-  for (int j = 0; j <= L.N; ++j) {
-    s.states.col(j) = y.segment(L.state_index(j), L.nx);
-    s.controls.col(j) = y.segment(L.control_index(j), L.nu);
-    s.state_derivatives.col(j) = transcription.knot_derivative(j);
-  }
-  s.defect_multipliers =
-      Eigen::Map<const Eigen::MatrixXd>(result.lambda.data(), L.nx, L.N);
-  s.nlp = std::move(result);
-  return s;
+  return transcription.solution_from(std::move(result));
 }
 
 /// Solve an existing transcription from its start point (or options.warm_start), with

@@ -3,6 +3,7 @@
 /// The HROM's constants (Pinocchio's split: this holds no workspace): a rigid body
 /// with four massless legs, the compliant ground, the terrain and four EDFs.
 /// `cast<T>()` gives the same model in another scalar type (for AD).
+#include <Eigen/Dense>  // the physics takes cross products (Geometry) and 3x3 inverses (LU)
 #include <array>
 
 #include "hrom/core/ground.hpp"

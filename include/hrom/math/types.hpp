@@ -3,7 +3,7 @@
 /// Short names for the fixed-size Eigen types used throughout hrom, templated on
 /// the scalar so the same code runs with double and with automatic-differentiation
 /// scalars.
-#include <Eigen/Dense>  // cross products (Geometry) and 3x3 inverses (LU) too
+#include <Eigen/Core>  // headers that need Geometry or LU include <Eigen/Dense> themselves
 
 namespace hrom {
 
