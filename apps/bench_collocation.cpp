@@ -50,6 +50,13 @@ struct CartPoleNested : CartPoleProblem {
   explicit CartPoleNested(const CartPoleProblem& p) : CartPoleProblem(p) {}
 };
 
+/// The same problem on the run-time-size assembly, which a problem of sizes the library
+/// does not compile gets (CompiledCore).
+struct CartPoleRunTimeAssembly : CartPoleProblem {
+  static constexpr bool kRunTimeSizeAssembly = true;
+  explicit CartPoleRunTimeAssembly(const CartPoleProblem& p) : CartPoleProblem(p) {}
+};
+
 /// A 12-state, 4-input quadrotor-like body (the size of the receding-horizon thrust
 /// problem): x = (position, roll-pitch-yaw, velocity, body rates), u = four thrusts.
 struct Quad {
@@ -204,8 +211,8 @@ double hessian_microseconds(Tr& tr, int evaluations, bool after_jacobian) {
 }
 
 /// Median time of one AD Jacobian evaluation (microseconds) at a fresh point.
-double jacobian_microseconds(int N, int evaluations) {
-  Transcription<CartPoleProblem> tr(cart_pole(N));
+template <class Tr>
+double jacobian_microseconds(Tr& tr, int evaluations) {
   Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(tr.num_variables(), -1.0, 1.0);
   y(tr.layout().tf_index()) = 2.0;
   Eigen::VectorXd values(tr.jacobian_nonzeros());
@@ -387,8 +394,20 @@ int main(int argc, char** argv) {
   std::printf("\nOne AD Jacobian evaluation (median of 50):\n%6s %12s %14s\n", "N", "time [us]",
               "per interval");
   for (const int N : {50, 100, 200, 400, 800}) {
-    const double us = jacobian_microseconds(N, 50);
+    Transcription<CartPoleProblem> tr(cart_pole(N));
+    const double us = jacobian_microseconds(tr, 50);
     std::printf("%6d %12.1f %14.3f\n", N, us, us / N);
+  }
+  std::printf("\nThe assembly at the compiled sizes (4, 1) and at run-time sizes (what a problem of other\n"
+              "sizes gets), per interval [us], medians of 50; the Hessian after the Jacobian:\n"
+              "%6s %12s %12s %8s %12s %12s %8s\n", "N", "Jac fixed", "Jac run", "ratio", "Hess fixed", "Hess run",
+              "ratio");
+  for (const int N : {100, 400}) {
+    Transcription<CartPoleProblem> fixed(cart_pole(N));
+    Transcription<CartPoleRunTimeAssembly> run{CartPoleRunTimeAssembly(cart_pole(N))};
+    const double jf = jacobian_microseconds(fixed, 50) / N, jr = jacobian_microseconds(run, 50) / N;
+    const double hf = hessian_microseconds(fixed, 50, true) / N, hr = hessian_microseconds(run, 50, true) / N;
+    std::printf("%6d %12.3f %12.3f %8.2f %12.3f %12.3f %8.2f\n", N, jf, jr, jr / jf, hf, hr, hr / hf);
   }
   mpc_sized_report(repeats, false);
   return 0;

@@ -35,6 +35,19 @@ template <class P>
 struct second_order_of<P, std::void_t<decltype(P::kSecondOrderAD)>> {
   static constexpr SecondOrderAD value = P::kSecondOrderAD;  ///< the problem's choice
 };
+/// The assembly a problem runs on: CoreFor its sizes, or the run-time-size one when the
+/// problem type says `static constexpr bool kRunTimeSizeAssembly = true` (the benchmark
+/// compares the two on one problem).
+template <class P, class = void>
+struct core_of {
+  using type = CoreFor<P::kNX, P::kNU>;  ///< by the sizes
+};
+template <class P>
+struct core_of<P, std::void_t<decltype(P::kRunTimeSizeAssembly)>> {
+  /// by the problem's choice
+  using type = std::conditional_t<P::kRunTimeSizeAssembly, TranscriptionCore<Eigen::Dynamic, Eigen::Dynamic>,
+                                  CoreFor<P::kNX, P::kNU>>;
+};
 /// Holds the problem ahead of the core among Transcription's bases, so that the core's
 /// constructor can validate it and keep a reference to it.
 template <class P>
@@ -49,8 +62,8 @@ template <class P>
 /// solve_nlp(). Keep one alive to re-solve with a warm start (MPC): the sparsity
 /// patterns are built once. The NLP's functions are TranscriptionCore's; this class
 /// gives it the derivatives of P's functors at one point at a time, by AD at P's sizes.
-class Transcription final : private detail::ProblemHolder<P>, public CoreFor<P::kNX, P::kNU> {
-  using Core = CoreFor<P::kNX, P::kNU>;
+class Transcription final : private detail::ProblemHolder<P>, public detail::core_of<P>::type {
+  using Core = typename detail::core_of<P>::type;
   using detail::ProblemHolder<P>::problem_;
 
  public:
