@@ -1,11 +1,113 @@
 /// Locale-independent number text, JSON lines and CSV rows (see output.hpp).
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <stdexcept>
 
 #include "hrom/io/output.hpp"
 
 namespace hrom {
+namespace {
+
+/// 10^0 .. 10^22, every one exact in a double.
+constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
+                               1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+
+/// Writes finite v with P <= 9 significant digits exactly as std::to_chars(general, P)
+/// does and returns the end, or returns nullptr where this shortcut cannot be sure of
+/// the same digits: then the caller asks std::to_chars.
+///
+/// Why it is faster and still exact: the P digits are the integer nearest to
+/// |v| 10^(P-1-X) (X the decimal exponent), and that product in double arithmetic is
+/// off by at most half an ulp, below 10^P 2^-53 (1.1e-7 for P = 9). So where the
+/// product's fraction is farther than 10^P 1e-15 from one half, it rounds to the same
+/// integer as the exact value; a (near) tie, an exponent that does not settle, or a
+/// power of ten outside 10^+-22 takes the exact path. The CSV rows are such numbers,
+/// 100 to a row (docs/performance.md).
+char* general_digits_fast(char* out, double v, int P) {
+  if (v == 0.0) {
+    if (std::signbit(v)) *out++ = '-';
+    *out++ = '0';
+    return out;
+  }
+  const double a = std::fabs(v), lo = kPow10[P - 1], hi = kPow10[P];
+  // The binary exponent from the bits (frexp and floor are library calls here): a in
+  // [2^e, 2^(e+1)); a subnormal takes the exact path.
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &a, sizeof bits);
+  const int biased = static_cast<int>(bits >> 52);
+  if (biased == 0) return nullptr;
+  const int e = biased - 1023;
+  // floor(e log10(2)) to within one (78913 / 2^18 is log10(2) to 8e-7), on non-negative
+  // integers: log10(a) to within two, which the loop below corrects.
+  int X = (e * 78913 + (1 << 30)) / (1 << 18) - (1 << 12);
+  double p = 0.0;
+  bool settled = false;
+  for (int attempt = 0; attempt < 4 && !settled; ++attempt) {
+    const int k = P - 1 - X;
+    if (k > 22 || k < -22) return nullptr;
+    p = k >= 0 ? a * kPow10[k] : a / kPow10[-k];
+    if (p >= hi)
+      ++X;
+    else if (p < lo)
+      --X;
+    else
+      settled = true;
+  }
+  if (!settled) return nullptr;
+  double m = static_cast<double>(static_cast<std::int64_t>(p));  // floor: 0 < p < 2^30
+  const double frac = p - m;                                      // exact
+  if (std::fabs(frac - 0.5) <= hi * 1e-15) return nullptr;
+  if (frac > 0.5) m += 1.0;
+  if (m >= hi) {  // rounded up to 10^P: one digit, the next exponent
+    m = lo;
+    ++X;
+  }
+  char digits[9];
+  auto n = static_cast<unsigned long>(m);
+  for (int i = P - 1; i >= 0; --i, n /= 10) digits[i] = static_cast<char>('0' + n % 10);
+  int nd = P;
+  while (nd > 1 && digits[nd - 1] == '0') --nd;  // %g drops trailing zeros
+  if (v < 0) *out++ = '-';
+  if (X < -4 || X >= P) {  // scientific: d[.ddd]e+XX
+    *out++ = digits[0];
+    if (nd > 1) {
+      *out++ = '.';
+      for (int i = 1; i < nd; ++i) *out++ = digits[i];
+    }
+    *out++ = 'e';
+    *out++ = X < 0 ? '-' : '+';
+    const int ax = X < 0 ? -X : X;
+    if (ax >= 100) *out++ = static_cast<char>('0' + ax / 100);
+    *out++ = static_cast<char>('0' + ax / 10 % 10);
+    *out++ = static_cast<char>('0' + ax % 10);
+  } else if (X >= 0) {  // ddd[.ddd]
+    for (int i = 0; i <= X; ++i) *out++ = i < nd ? digits[i] : '0';
+    if (nd > X + 1) {
+      *out++ = '.';
+      for (int i = X + 1; i < nd; ++i) *out++ = digits[i];
+    }
+  } else {  // 0.000ddd
+    *out++ = '0';
+    *out++ = '.';
+    for (int i = 0; i < -X - 1; ++i) *out++ = '0';
+    for (int i = 0; i < nd; ++i) *out++ = digits[i];
+  }
+  return out;
+}
+
+/// Writes v with P >= 1 significant digits (std::to_chars's general form) into buf
+/// (at least 512 chars) and returns the end: by general_digits_fast where it is sure.
+char* general_digits(char* buf, std::size_t size, double v, int P) {
+  if (P <= 9)
+    if (char* end = general_digits_fast(buf, v, P)) return end;
+  const std::to_chars_result r = std::to_chars(buf, buf + size, v, std::chars_format::general, P);
+  if (r.ec != std::errc()) throw std::logic_error("format_double: buffer too small");
+  return r.ptr;
+}
+
+}  // namespace
 
 std::string format_double(double v, int significant_digits) {
   if (significant_digits < 0 || significant_digits > 17)
@@ -15,19 +117,15 @@ std::string format_double(double v, int significant_digits) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
   // std::to_chars never consults a locale, unlike printf, strtod and iostreams.
   char buf[512];  // the longest fixed form of a double below 1e16 or a 17-digit scientific one
-  std::to_chars_result r;
-  if (significant_digits > 0) {
-    r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, significant_digits);
-  } else {
-    // Shortest round-trip digits; written out in fixed notation when the decimal
-    // exponent is in [-4, 16) (as Python's repr: 0.0001, 8000, 1000000000) and in
-    // scientific notation otherwise (1e-05, 1e+16).
-    r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
-    const std::string sci(buf, r.ptr);
-    const int exponent = std::stoi(sci.substr(sci.find('e') + 1));
-    if (exponent < -4 || exponent >= 16) return sci;
-    r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
-  }
+  if (significant_digits > 0) return std::string(buf, general_digits(buf, sizeof buf, v, significant_digits));
+  // Shortest round-trip digits; written out in fixed notation when the decimal
+  // exponent is in [-4, 16) (as Python's repr: 0.0001, 8000, 1000000000) and in
+  // scientific notation otherwise (1e-05, 1e+16).
+  std::to_chars_result r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::scientific);
+  const std::string sci(buf, r.ptr);
+  const int exponent = std::stoi(sci.substr(sci.find('e') + 1));
+  if (exponent < -4 || exponent >= 16) return sci;
+  r = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
   if (r.ec != std::errc()) throw std::logic_error("format_double: buffer too small");
   return std::string(buf, r.ptr);
 }
@@ -154,9 +252,14 @@ std::string CsvFormatter::header(const std::vector<std::string>& names) const {
 
 void CsvFormatter::row(std::string& line, const double* values, std::size_t count) const {
   line.clear();
+  char buf[512];
   for (std::size_t i = 0; i < count; ++i) {
     if (i > 0) line += ',';
-    line += format_double(values[i], digits_);
+    const double v = values[i];
+    if (digits_ > 0 && std::isfinite(v))  // format_double's text, without a string per number
+      line.append(buf, general_digits(buf, sizeof buf, v, digits_));
+    else
+      line += format_double(v, digits_);
   }
 }
 

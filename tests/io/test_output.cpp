@@ -5,6 +5,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <charconv>
 #include <clocale>
 #include <cstdlib>
 #include <cmath>
@@ -13,7 +14,10 @@
 #include <iostream>
 #include <limits>
 #include <locale>
+#include <random>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "hrom/io/output.hpp"
 #include "io/comma_locale.hpp"
@@ -204,6 +208,44 @@ TEST_CASE("format_double: shortest round trip, fixed digits, never the locale") 
     CHECK(format_double(0.5, 9) == "0.5");
     std::setlocale(LC_ALL, "C");
   }
+}
+
+TEST_CASE("format_double with 1..17 digits writes std::to_chars's general form, digit for digit") {
+  // format_double's shortcut for up to 9 digits rounds |v| 10^k in doubles; the
+  // reference is the exact conversion. Values: random mantissas over 10^-30 .. 10^30,
+  // exact and near ties (n + 1/2 at the last digit), integers, powers of ten and their
+  // neighbours, and numbers that round up into the next decade (9.9999999996e-5 -> 0.0001).
+  std::mt19937_64 rng(2026);
+  std::uniform_real_distribution<double> mantissa(1.0, 10.0);
+  std::uniform_int_distribution<int> exponent(-30, 30), digits(1, 17), last(0, 999999999);
+  std::vector<double> values = {0.0, -0.0, 0.5, 1.5, 2.5, 123456789.5, 123456788.5, 99999999.95, 999999999.5,
+                                9.9999999995e-5, 9.99999995e-5, 1e-4, 1e-5, 1e9, 1e22, 1e23, 5e-324,
+                                1.7976931348623157e308, -2.2250738585072014e-308, 0.468651125, -0.001348875};
+  for (int e = -25; e <= 25; ++e) {
+    const double p = std::pow(10.0, e);
+    values.insert(values.end(), {p, std::nextafter(p, 0.0), std::nextafter(p, 1e300), -p});
+  }
+  for (int i = 0; i < 20000; ++i) {
+    const double tie = (last(rng) + 0.5) * std::pow(10.0, exponent(rng) / 3);
+    values.insert(values.end(), {tie, std::nextafter(tie, 0.0), std::nextafter(tie, 1e300),
+                                 static_cast<double>(last(rng))});
+  }
+  for (int i = 0; i < 200000; ++i) values.push_back((i % 2 ? -1.0 : 1.0) * mantissa(rng) * std::pow(10.0, exponent(rng)));
+  std::size_t mismatches = 0;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    const int P = i < 4000 ? 9 : digits(rng);
+    char ref[512];
+    const auto r = std::to_chars(ref, ref + sizeof ref, values[i], std::chars_format::general, P);
+    const std::string expected(ref, r.ptr), got = format_double(values[i], P);
+    if (got != expected && ++mismatches <= 5) FAIL_CHECK(values[i] << " with " << P << " digits: " << got << " != " << expected);
+  }
+  CHECK(mismatches == 0);
+  // CsvFormatter writes the same text.
+  const CsvFormatter fmt;
+  std::string line;
+  const double row[3] = {9.9999999995e-5, -0.0, 123456789.5};
+  fmt.row(line, row, 3);
+  CHECK(line == format_double(row[0], 9) + "," + format_double(row[1], 9) + "," + format_double(row[2], 9));
 }
 
 TEST_CASE("JsonLine: ordered keys, escaping, NaN as null") {
