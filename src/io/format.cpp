@@ -1,4 +1,5 @@
 /// Locale-independent number text, JSON lines and CSV rows (see output.hpp).
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -14,6 +15,12 @@ namespace {
 constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1e8,  1e9,  1e10, 1e11,
                                1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
 
+/// "00" "01" .. "99".
+constexpr char kDigitPairs[201] =
+    "00010203040506070809101112131415161718192021222324252627282930313233343536373839"
+    "40414243444546474849505152535455565758596061626364656667686970717273747576777879"
+    "8081828384858687888990919293949596979899";
+
 /// Writes finite v with P <= 9 significant digits exactly as std::to_chars(general, P)
 /// does and returns the end, or returns nullptr where this shortcut cannot be sure of
 /// the same digits: then the caller asks std::to_chars.
@@ -25,7 +32,8 @@ constexpr double kPow10[23] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,  1
 /// integer as the exact value; a (near) tie, an exponent that does not settle, or a
 /// power of ten outside 10^+-22 takes the exact path. The CSV rows are such numbers,
 /// 100 to a row (docs/performance.md).
-char* general_digits_fast(char* out, double v, int P) {
+template <int P>
+char* general_digits_fast(char* out, double v) {
   if (v == 0.0) {
     if (std::signbit(v)) *out++ = '-';
     *out++ = '0';
@@ -64,9 +72,13 @@ char* general_digits_fast(char* out, double v, int P) {
     m = lo;
     ++X;
   }
-  char digits[9];
-  auto n = static_cast<unsigned long>(m);
-  for (int i = P - 1; i >= 0; --i, n /= 10) digits[i] = static_cast<char>('0' + n % 10);
+  // The P digits, two at a time from the right (a division by 100 per pair, not by 10
+  // per digit).
+  char digits[10];
+  auto n = static_cast<std::uint32_t>(m);
+  int end = P;
+  for (; end >= 2; end -= 2, n /= 100) std::memcpy(digits + end - 2, kDigitPairs + 2 * (n % 100), 2);
+  if (end == 1) digits[0] = static_cast<char>('0' + n);
   int nd = P;
   while (nd > 1 && digits[nd - 1] == '0') --nd;  // %g drops trailing zeros
   if (v < 0) *out++ = '-';
@@ -98,10 +110,23 @@ char* general_digits_fast(char* out, double v, int P) {
 }
 
 /// Writes v with P >= 1 significant digits (std::to_chars's general form) into buf
-/// (at least 512 chars) and returns the end: by general_digits_fast where it is sure.
+/// (`size` chars, at least 32: the longest such text is 24) and returns the end: by
+/// general_digits_fast where it is sure.
 char* general_digits(char* buf, std::size_t size, double v, int P) {
-  if (P <= 9)
-    if (char* end = general_digits_fast(buf, v, P)) return end;
+  char* end = nullptr;
+  switch (P) {  // P a constant inside: the digit loops unroll
+    case 1: end = general_digits_fast<1>(buf, v); break;
+    case 2: end = general_digits_fast<2>(buf, v); break;
+    case 3: end = general_digits_fast<3>(buf, v); break;
+    case 4: end = general_digits_fast<4>(buf, v); break;
+    case 5: end = general_digits_fast<5>(buf, v); break;
+    case 6: end = general_digits_fast<6>(buf, v); break;
+    case 7: end = general_digits_fast<7>(buf, v); break;
+    case 8: end = general_digits_fast<8>(buf, v); break;
+    case 9: end = general_digits_fast<9>(buf, v); break;
+    default: break;
+  }
+  if (end) return end;
   const std::to_chars_result r = std::to_chars(buf, buf + size, v, std::chars_format::general, P);
   if (r.ec != std::errc()) throw std::logic_error("format_double: buffer too small");
   return r.ptr;
@@ -252,15 +277,28 @@ std::string CsvFormatter::header(const std::vector<std::string>& names) const {
 
 void CsvFormatter::row(std::string& line, const double* values, std::size_t count) const {
   line.clear();
-  char buf[512];
-  for (std::size_t i = 0; i < count; ++i) {
-    if (i > 0) line += ',';
-    const double v = values[i];
-    if (digits_ > 0 && std::isfinite(v))  // format_double's text, without a string per number
-      line.append(buf, general_digits(buf, sizeof buf, v, digits_));
-    else
-      line += format_double(v, digits_);
+  if (digits_ == 0) {
+    for (std::size_t i = 0; i < count; ++i) {
+      if (i > 0) line += ',';
+      line += format_double(values[i], 0);
+    }
+    return;
   }
+  // format_double's text written in place: at most kWidth chars a number and its comma.
+  constexpr std::size_t kWidth = 33;
+  line.resize(count * kWidth);
+  char* out = line.data();
+  for (std::size_t i = 0; i < count; ++i) {
+    if (i > 0) *out++ = ',';
+    const double v = values[i];
+    if (std::isfinite(v)) {
+      out = general_digits(out, kWidth - 1, v, digits_);
+    } else {
+      const std::string text = format_double(v, digits_);
+      out = std::copy(text.begin(), text.end(), out);
+    }
+  }
+  line.resize(static_cast<std::size_t>(out - line.data()));
 }
 
 std::string CsvFormatter::row(const std::vector<double>& values) const {
