@@ -8,7 +8,6 @@
 #include <string>
 
 #include "hrom/core/option_error.hpp"
-#include "hrom/math/autodiff.hpp"
 
 namespace hrom {
 namespace {
@@ -29,7 +28,7 @@ Bezier7 to_body_axes(const std::array<Vec3<double>, 7>& g, double v, double t0, 
 
 TrotGait::TrotGait(const GaitOptions& o, const Model& model, const std::array<Vec3<double>, 4>& feet0_B,
                    double horizon)
-    : options_(o), limits_(model.leg_limits) {
+    : options_(o), limits_(model.leg_limits), reach_test_(model.leg_limits) {
   if (!(o.swing_time > 0.0)) throw std::invalid_argument("gait.swing_time must be > 0");
   if (!(o.pause_time >= 0.0)) throw std::invalid_argument("gait.pause_time must be >= 0");
   if (!(o.velocity >= 0.0)) throw std::invalid_argument("gait.velocity must be >= 0");
@@ -104,25 +103,42 @@ double TrotGait::periodic_time(double t) const {
 }
 
 FootReference TrotGait::foot(int leg, double t) const {
+  const GaitSegment& seg = segment_at(leg, t);
+  FootReference r;
+  const double T = seg.t_end - seg.t_begin;
+  const double s = std::clamp((t - seg.t_begin) / T, 0.0, 1.0);
+  const CurvePoint c = seg.curve.evaluate(s);
+  r.p_B = c.p;
+  r.v_B = c.dp / T;
+  r.a_B = c.ddp / (T * T);
+  r.stance = seg.stance;
+  return r;
+}
+
+const GaitSegment& TrotGait::segment_at(int leg, double& t) const {
   const std::vector<GaitSegment>& segs = segments_[leg];
   t = periodic_time(t);
   // Segments are contiguous and sorted: find the one holding t.
   auto it = std::upper_bound(segs.begin(), segs.end(), t,
                              [](double tt, const GaitSegment& s) { return tt < s.t_end; });
-  FootReference r;
   if (it == segs.end()) it = std::prev(segs.end());  // t rounded onto the end
-  const double T = it->t_end - it->t_begin;
-  const double s = std::clamp((t - it->t_begin) / T, 0.0, 1.0);
-  const CurvePoint c = it->curve.evaluate(s);
-  r.p_B = c.p;
-  r.v_B = c.dp / T;
-  r.a_B = c.ddp / (T * T);
-  r.stance = it->stance;
-  return r;
+  return *it;
+}
+
+Vec3<double> TrotGait::foot_position_H(int leg, double t) const {
+  // The foot's position only: its derivatives are not needed for the reach.
+  const GaitSegment& seg = segment_at(leg, t);
+  const double s = std::clamp((t - seg.t_begin) / (seg.t_end - seg.t_begin), 0.0, 1.0);
+  return seg.curve.position(s) - hip_B_[leg];
 }
 
 IkResult TrotGait::reach(int leg, double t) const {
-  return leg_inverse_kinematics(foot(leg, t).p_B - hip_B_[leg], limits_);
+  return leg_inverse_kinematics(foot_position_H(leg, t), limits_);
+}
+
+bool TrotGait::reachable(int leg, double t) const {
+  const Vec3<double> p_H = foot_position_H(leg, t);
+  return reach_test_.surely_ok(p_H) || leg_inverse_kinematics(p_H, limits_).reachable();
 }
 
 JointReference TrotGait::joints(int leg, double t) const {
@@ -131,22 +147,7 @@ JointReference TrotGait::joints(int leg, double t) const {
   const IkResult ik = leg_inverse_kinematics(f.p_B - hip_B_[leg], limits_);
   j.q = ik.q;
   j.status = ik.status;
-  Vec3<double> p_H;
-  Mat3<double> J;
-  leg_kinematics(ik.q, p_H, J);
-  const Eigen::PartialPivLU<Mat3<double>> lu(J);
-  j.q_dot = lu.solve(f.v_B);
-  // J_dot q_dot by forward AD along q_dot: J(q + s q_dot) differentiated in s.
-  using AD1 = AD<1>;
-  Vec3<AD1> q_ad;
-  for (int k = 0; k < 3; ++k) q_ad(k) = AD1(ik.q(k), Eigen::Matrix<double, 1, 1>(j.q_dot(k)));
-  Vec3<AD1> p_ad;
-  Mat3<AD1> J_ad;
-  leg_kinematics(q_ad, p_ad, J_ad);
-  Mat3<double> J_dot;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) J_dot(r, c) = J_ad(r, c).derivatives()(0);
-  j.q_ddot = lu.solve(f.a_B - J_dot * j.q_dot);
+  leg_joint_rates(ik.q, f.v_B, f.a_B, j.q_dot, j.q_ddot);
   return j;
 }
 
@@ -158,14 +159,13 @@ TrotGait make_gait(const Model& model, const GaitOptions& options, const State& 
   for (long k = 0; k <= n; ++k) {
     const double t = k * 1e-3;
     for (int i = 0; i < 4; ++i) {
+      if (gait.reachable(i, t)) continue;
       const IkResult r = gait.reach(i, t);
-      if (!r.reachable()) {
-        std::ostringstream os;
-        os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t
-           << " s needs (phi, gamma, l) = (" << r.q(0) << ", " << r.q(1) << ", " << r.q(2)
-           << "): " << to_string(r.status) << " (legs.* limits)";
-        throw OptionError("gait", os.str());
-      }
+      std::ostringstream os;
+      os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t
+         << " s needs (phi, gamma, l) = (" << r.q(0) << ", " << r.q(1) << ", " << r.q(2)
+         << "): " << to_string(r.status) << " (legs.* limits)";
+      throw OptionError("gait", os.str());
     }
   }
   return gait;

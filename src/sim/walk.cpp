@@ -71,12 +71,11 @@ FallReason check_fall(const WalkSetup& setup, const State& x, double z_start, st
   return FallReason::none;
 }
 
-/// Whether a foot of x is carried by a top face of the terrain (ContactFace::top).
-bool supported(const Model& model, const State& x, const Mat3<double>& R_WB) {
-  for (int i = 0; i < 4; ++i) {
-    const Vec3<double> p = foot_position_W(model, x, R_WB, i);
+/// Whether a foot at p_W (four, world [m]) is carried by a top face of the terrain
+/// (ContactFace::top).
+bool supported(const Model& model, const std::array<Vec3<double>, 4>& p_W) {
+  for (const Vec3<double>& p : p_W)
     if (model.terrain.contact_face(p(0), p(1), p(2)) == ContactFace::top) return true;
-  }
   return false;
 }
 
@@ -180,17 +179,14 @@ struct Walk::Impl {
     return joint_accelerations(setup.joints, s, r_q + ds * r_qd + hs2 * r_qdd, r_qd + ds * r_qdd, r_qdd);
   }
 
-  /// Stance feet with no surface under them, once per stance phase; checked at every
-  /// control period, so that the count does not depend on the CSV's rate.
-  void count_feet_off_path(double t, const Mat3<double>& R_WB) {
-    if (model.terrain.type == TerrainType::none) return;
+  /// Stance feet (at p_W, world [m]) with no surface under them, once per stance phase;
+  /// checked at every control period, so that the count does not depend on the CSV's rate.
+  void count_feet_off_path(double t, const std::array<Vec3<double>, 4>& p_W) {
     for (int i = 0; i < 4; ++i) {
-      if (!gait.foot(i, t).stance) continue;
-      const GaitSegment* seg = nullptr;
-      for (const GaitSegment& g : gait.segments(i))
-        if (t >= g.t_begin && t < g.t_end) { seg = &g; break; }
+      const GaitSegment* seg = &gait.segment(i, t);
+      if (!seg->stance) continue;
       if (seg != seg_seen[i]) { seg_seen[i] = seg; seg_flagged[i] = false; }
-      const Vec3<double> p = foot_position_W(model, x, R_WB, i);
+      const Vec3<double>& p = p_W[static_cast<std::size_t>(i)];
       if (!seg_flagged[i] && !model.terrain.has_surface(p(0), p(1))) {
         seg_flagged[i] = true;
         ++res.feet_off_path;
@@ -218,7 +214,9 @@ struct Walk::Impl {
   bool control(double t) {
     const Mat3<double> R = rotation_zyx<double>(euler(x));
     if (check_support) {
-      supported_now = supported(model, x, R);
+      std::array<Vec3<double>, 4> feet_W;
+      for (int i = 0; i < 4; ++i) feet_W[static_cast<std::size_t>(i)] = foot_position_W(model, x, R, i);
+      supported_now = supported(model, feet_W);
       if (supported_now) {
         t_supported = t;
       } else if (t - t_supported > setup.fall.max_unsupported_time) {
@@ -231,8 +229,8 @@ struct Walk::Impl {
         res.fall_message = os.str();
         return false;
       }
+      count_feet_off_path(t, feet_W);
     }
-    count_feet_off_path(t, R);
     refs.update(gait, t);
     set_refs();
     if (n_control > 0) {

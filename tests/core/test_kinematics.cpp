@@ -68,6 +68,31 @@ TEST_CASE("leg Jacobian equals finite differences", "[kinematics][derivatives]")
   }
 }
 
+
+TEST_CASE("joint rates: J q_dot is the foot's velocity, and q_ddot its acceleration", "[kinematics][derivatives]") {
+  // Along a joint path q(t) with known q_dot, q_ddot: the foot's v = J q_dot and
+  // a = J q_ddot + J_dot q_dot (J_dot by central differences of J along the path) must
+  // give those joint rates back.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> a(-1.0, 1.0), len(0.25, 0.55);
+  for (int k = 0; k < 50; ++k) {
+    const Vec3<double> q(a(rng), 0.8 * a(rng), len(rng)), qd(a(rng), a(rng), 0.3 * a(rng)),
+        qdd(5.0 * a(rng), 5.0 * a(rng), a(rng));
+    Vec3<double> p;
+    Mat3<double> J, Jp, Jm;
+    leg_kinematics(q, p, J);
+    const double h = 1e-6;
+    leg_kinematics(Vec3<double>(q + h * qd), p, Jp);
+    leg_kinematics(Vec3<double>(q - h * qd), p, Jm);
+    const Vec3<double> v = J * qd, acc = J * qdd + (Jp - Jm) / (2.0 * h) * qd;
+    Vec3<double> qd_out, qdd_out;
+    leg_joint_rates(q, v, acc, qd_out, qdd_out);
+    CHECK((qd_out - qd).norm() < 1e-12 * (1.0 + qd.norm()));
+    CHECK((qdd_out - qdd).norm() < 1e-7 * (1.0 + qdd.norm()));
+    // J^-1 v by an LU solve, the general way.
+    CHECK((qd_out - J.partialPivLu().solve(v)).norm() < 1e-12 * (1.0 + qd.norm()));
+  }
+}
 TEST_CASE("inverse kinematics round-trips over the reachable workspace", "[kinematics]") {
   const LegLimits lim;
   int n = 0;
@@ -113,4 +138,37 @@ TEST_CASE("foot velocity is the time derivative of foot position", "[kinematics]
     CHECK((foot_position_W(model, x, rotation_zyx<double>(euler(x)), i) - foot_kinematics(model, x, i).p_W).norm() <
           1e-15);
   }
+}
+
+TEST_CASE("the reach test without trigonometry never accepts a foot the inverse kinematics refuses",
+          "[kinematics]") {
+  LegLimits limits;
+  limits.length_min = 0.2;
+  limits.length_max = 0.6;
+  limits.phi_max = 1.2;
+  limits.gamma_max = 0.8;
+  const LegReachTest test(limits);
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), tiny(-1e-8, 1e-8);
+  int accepted = 0, refused_inside = 0;
+  for (int k = 0; k < 200000; ++k) {
+    // Joints around and on every limit, then a foot a hair away from there.
+    Vec3<double> q(1.3 * u(rng), 0.9 * u(rng), 0.4 + 0.25 * u(rng));
+    if (k % 4 == 1) q(0) = (u(rng) > 0 ? 1.0 : -1.0) * limits.phi_max;
+    if (k % 4 == 2) q(1) = (u(rng) > 0 ? 1.0 : -1.0) * limits.gamma_max;
+    if (k % 4 == 3) q(2) = u(rng) > 0 ? limits.length_max : limits.length_min;
+    const Vec3<double> p = leg_forward_kinematics(q) + Vec3<double>(tiny(rng), tiny(rng), tiny(rng));
+    const bool ok = leg_inverse_kinematics(p, limits).reachable();
+    if (test.surely_ok(p)) {
+      ++accepted;
+      if (!ok) FAIL("accepted a foot the IK refuses: " << p.transpose());
+    } else if (ok && k % 4 == 0) {
+      ++refused_inside;
+    }
+  }
+  CHECK(accepted > 40000);  // the shortcut does serve the interior
+  CHECK(refused_inside < 200);  // and sends back only feet near a limit
+  LegLimits wide = limits;
+  wide.phi_max = 2.0;  // beyond 90 degrees: the tangent test does not hold, so it is off
+  CHECK_FALSE(LegReachTest(wide).surely_ok(Vec3<double>(0.0, 0.0, -0.4)));
 }

@@ -40,6 +40,24 @@ template <class S> void leg_kinematics(const Vec3<S>& q, Vec3<S>& p_H, Mat3<S>& 
   leg_kinematics<S>(q(2), sin(q(0)), cos(q(0)), sin(q(1)), cos(q(1)), p_H, J);
 }
 
+/// Joint rates q_dot = J^-1 v and accelerations q_ddot = J^-1 (a - J_dot q_dot) that move
+/// the foot of a leg at joints q = (phi, gamma, l) with velocity v and acceleration a
+/// (hip axes, [m/s], [m/s^2]). Closed form (docs/model.md §3): J's columns lie along
+/// orthonormal directions, so no 3x3 solve; l > 0 and cos(gamma) != 0 are required.
+inline void leg_joint_rates(const Vec3<double>& q, const Vec3<double>& v, const Vec3<double>& a,
+                            Vec3<double>& q_dot, Vec3<double>& q_ddot) {
+  const double l = q(2), sp = std::sin(q(0)), cp = std::cos(q(0)), sg = std::sin(q(1)), cg = std::cos(q(1));
+  const double lc = l * cg;
+  const Vec3<double> e_phi(-cp, 0.0, sp), e_gam(sp * sg, cg, cp * sg), d(-sp * cg, sg, -cp * cg);
+  const double phi_d = e_phi.dot(v) / lc, gam_d = e_gam.dot(v) / l, l_d = d.dot(v);
+  q_dot = Vec3<double>(phi_d, gam_d, l_d);
+  // J_dot q_dot along e_phi, e_gamma and d.
+  const double c_phi = 2.0 * phi_d * (l_d * cg - l * sg * gam_d);
+  const double c_gam = 2.0 * l_d * gam_d + l * cg * sg * phi_d * phi_d;
+  const double c_d = -l * (cg * cg * phi_d * phi_d + gam_d * gam_d);
+  q_ddot = Vec3<double>((e_phi.dot(a) - c_phi) / lc, (e_gam.dot(a) - c_gam) / l, d.dot(a) - c_d);
+}
+
 /// Why an inverse-kinematics query failed (or `ok`).
 enum class IkStatus { ok, too_short, too_long, phi_out_of_range, gamma_out_of_range };
 /// The status in words, for messages ("ok", "leg length below length_min", ...).
@@ -78,6 +96,39 @@ inline IkResult leg_inverse_kinematics(const Vec3<double>& p_H, const LegLimits&
   else if (std::abs(gamma) > limits.gamma_max) r.status = IkStatus::gamma_out_of_range;
   return r;
 }
+
+/// A test that a foot is within reach without the trigonometry of the inverse
+/// kinematics, for checks over many foot positions (make_gait checks every millisecond
+/// of a walk): surely_ok(p_H) is true only where leg_inverse_kinematics(p_H, limits)
+/// reports ok, by the squared length and the tangents of the two angles
+/// (tan(phi) = x / z, tan(gamma)^2 = y^2 / (x^2 + z^2)) against limits narrowed by 1e-9
+/// (far above the round-off of either way). Near a limit, or for angle limits of 90°
+/// and more, it says false: then ask leg_inverse_kinematics.
+class LegReachTest {
+ public:
+  /// The test for these limits.
+  explicit LegReachTest(const LegLimits& limits)
+      : l2_min_(sq(limits.length_min * (1.0 + kMargin))), l2_max_(sq(limits.length_max * (1.0 - kMargin))),
+        enabled_(limits.phi_max < kHalfPi - 1e-6 && limits.gamma_max < kHalfPi - 1e-6) {
+    if (enabled_) {
+      tan_phi_ = std::tan(limits.phi_max - kMargin);
+      tan2_gamma_ = sq(std::tan(limits.gamma_max - kMargin));
+    }
+  }
+  /// True only when the foot at p_H (hip axes [m]) is within every limit.
+  bool surely_ok(const Vec3<double>& p_H) const {
+    const double x2 = p_H(0) * p_H(0), y2 = p_H(1) * p_H(1), z2 = p_H(2) * p_H(2), l2 = x2 + y2 + z2;
+    return enabled_ && l2 > l2_min_ && l2 < l2_max_ && -p_H(2) > 0.0 && std::abs(p_H(0)) < tan_phi_ * -p_H(2) &&
+           y2 < tan2_gamma_ * (x2 + z2);
+  }
+
+ private:
+  static constexpr double kMargin = 1e-9;
+  static constexpr double kHalfPi = 1.5707963267948966;
+  static double sq(double v) { return v * v; }
+  double l2_min_, l2_max_, tan_phi_ = 0.0, tan2_gamma_ = 0.0;
+  bool enabled_;
+};
 
 /// One foot's kinematics in the world.
 template <class S> struct FootKinematics {

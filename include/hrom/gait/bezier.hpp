@@ -21,28 +21,34 @@ struct Bezier {
   static_assert(N >= 3, "a Bezier curve with two derivatives needs at least 3 control points");
   std::array<Vec3<double>, N> control;  ///< control points P_0 .. P_{N-1}
 
-  /// B(s) = sum_k C(n, k) s^k (1 - s)^(n-k) P_k, n = N - 1, and its derivatives, which
-  /// are Bezier curves of the control-point differences (n (P_{k+1} - P_k), ...).
+  /// B(s) = sum_k C(n, k) s^k (1 - s)^(n-k) P_k, n = N - 1, and its derivatives, from one
+  /// pass of de Casteljau's algorithm: with b_k the points of the level that has three,
+  /// B'' = n (n - 1) (b_2 - 2 b_1 + b_0); one level on, with two points c_k,
+  /// B' = n (c_1 - c_0) and B = (1 - s) c_0 + s c_1.
   CurvePoint evaluate(double s) const {
     constexpr int n = N - 1;
+    std::array<Vec3<double>, N> pts = control;
+    reduce_to(pts, 3, s);
     CurvePoint out;
-    out.p = de_casteljau<N>(control, s);
-    std::array<Vec3<double>, N - 1> d1;
-    for (int k = 0; k < n; ++k) d1[k] = n * (control[k + 1] - control[k]);
-    out.dp = de_casteljau<N - 1>(d1, s);
-    std::array<Vec3<double>, N - 2> d2;
-    for (int k = 0; k < n - 1; ++k) d2[k] = (n - 1) * (d1[k + 1] - d1[k]);
-    out.ddp = de_casteljau<N - 2>(d2, s);
+    out.ddp = (n * (n - 1)) * (pts[2] - 2.0 * pts[1] + pts[0]);
+    reduce_to(pts, 2, s, 3);
+    out.dp = n * (pts[1] - pts[0]);
+    out.p = (1.0 - s) * pts[0] + s * pts[1];
     return out;
+  }
+  /// B(s) alone.
+  Vec3<double> position(double s) const {
+    std::array<Vec3<double>, N> pts = control;
+    reduce_to(pts, 1, s);
+    return pts[0];
   }
 
  private:
-  /// De Casteljau's algorithm: numerically stable repeated linear interpolation.
-  template <int M>
-  static Vec3<double> de_casteljau(std::array<Vec3<double>, M> pts, double s) {
-    for (int r = M - 1; r > 0; --r)
+  /// De Casteljau's algorithm (numerically stable repeated linear interpolation) from the
+  /// points pts[0 .. m) of the current level down to the level of `m_end` points.
+  static void reduce_to(std::array<Vec3<double>, N>& pts, int m_end, double s, int m = N) {
+    for (int r = m - 1; r >= m_end; --r)
       for (int k = 0; k < r; ++k) pts[k] = (1.0 - s) * pts[k] + s * pts[k + 1];
-    return pts[0];
   }
 };
 

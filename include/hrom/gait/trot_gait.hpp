@@ -82,6 +82,11 @@ class TrotGait {
   JointReference joints(int leg, double t) const;
   /// Whether the legs can reach `leg`'s foot reference at t (the IK alone, no rates).
   IkResult reach(int leg, double t) const;
+  /// reach(leg, t).reachable(), without the inverse kinematics' trigonometry where the
+  /// foot is clearly within reach (LegReachTest).
+  bool reachable(int leg, double t) const;
+  /// The swing or stance segment foot(leg, t) evaluates (no curve evaluated).
+  const GaitSegment& segment(int leg, double t) const { return segment_at(leg, t); }
   /// Reference body position at t in the frame of the initial body pose [m].
   Vec3<double> body_position(double t) const { return Vec3<double>(options_.velocity * t, 0.0, 0.0); }
 
@@ -95,9 +100,15 @@ class TrotGait {
   double first_touchdown(int leg) const;
 
  private:
+  /// The segment of `leg` holding t; t becomes periodic_time(t) (segment() is this).
+  const GaitSegment& segment_at(int leg, double& t) const;
+  /// foot(leg, t).p_B from the hip (hip axes [m]), without its derivatives.
+  Vec3<double> foot_position_H(int leg, double t) const;
+
   GaitOptions options_;
   std::array<Vec3<double>, 4> hip_B_;
   LegLimits limits_;
+  LegReachTest reach_test_;
   std::array<std::vector<GaitSegment>, 4> segments_;
   double periodic_end_ = 0.0;  ///< where every leg's segments still hold: the earliest last t_end [s]
 };
