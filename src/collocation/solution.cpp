@@ -32,26 +32,34 @@ int Solution::locate(double t, double& s) const {
   return j;
 }
 
+namespace {
+/// Interval j's cubic Hermite interpolant at local s in [0, 1]: x = x0 + s (h f0 + s (c2 + s c3)).
+struct HermiteCubic {
+  Eigen::VectorXd x0, f0, c2, c3;
+  double s = 0.0, h = 0.0;
+};
+HermiteCubic hermite_at(const Solution& sol, double t) {
+  HermiteCubic c;
+  const int j = sol.locate(t, c.s);
+  c.h = sol.times(j + 1) - sol.times(j);
+  const auto x1 = sol.states.col(j + 1);
+  const auto f1 = sol.state_derivatives.col(j + 1);
+  c.x0 = sol.states.col(j);
+  c.f0 = sol.state_derivatives.col(j);
+  c.c2 = -3.0 * c.x0 - 2.0 * c.h * c.f0 + 3.0 * x1 - c.h * f1;
+  c.c3 = 2.0 * c.x0 + c.h * c.f0 - 2.0 * x1 + c.h * f1;
+  return c;
+}
+}  // namespace
+
 Eigen::VectorXd Solution::state(double t) const {
-  double s = 0.0;
-  const int j = locate(t, s);
-  const double h = times(j + 1) - times(j);
-  const auto x0 = states.col(j), x1 = states.col(j + 1);
-  const auto f0 = state_derivatives.col(j), f1 = state_derivatives.col(j + 1);
-  const Eigen::VectorXd c2 = -3.0 * x0 - 2.0 * h * f0 + 3.0 * x1 - h * f1;
-  const Eigen::VectorXd c3 = 2.0 * x0 + h * f0 - 2.0 * x1 + h * f1;
-  return x0 + s * (h * f0 + s * (c2 + s * c3));
+  const HermiteCubic c = hermite_at(*this, t);
+  return c.x0 + c.s * (c.h * c.f0 + c.s * (c.c2 + c.s * c.c3));
 }
 
 Eigen::VectorXd Solution::state_rate(double t) const {
-  double s = 0.0;
-  const int j = locate(t, s);
-  const double h = times(j + 1) - times(j);
-  const auto x0 = states.col(j), x1 = states.col(j + 1);
-  const auto f0 = state_derivatives.col(j), f1 = state_derivatives.col(j + 1);
-  const Eigen::VectorXd c2 = -3.0 * x0 - 2.0 * h * f0 + 3.0 * x1 - h * f1;
-  const Eigen::VectorXd c3 = 2.0 * x0 + h * f0 - 2.0 * x1 + h * f1;
-  return (h * f0 + s * (2.0 * c2 + 3.0 * s * c3)) / h;
+  const HermiteCubic c = hermite_at(*this, t);
+  return (c.h * c.f0 + c.s * (2.0 * c.c2 + 3.0 * c.s * c.c3)) / c.h;
 }
 
 Eigen::VectorXd Solution::control(double t) const {
