@@ -144,10 +144,11 @@ bool TrotGait::reachable(int leg, double t) const {
 JointReference TrotGait::joints(int leg, double t) const {
   const FootReference f = foot(leg, t);
   JointReference j;
-  const IkResult ik = leg_inverse_kinematics(f.p_B - hip_B_[leg], limits_);
+  const Vec3<double> p_H = f.p_B - hip_B_[leg];
+  const IkResult ik = leg_inverse_kinematics(p_H, limits_);
   j.q = ik.q;
   j.status = ik.status;
-  leg_joint_rates(ik.q, f.v_B, f.a_B, j.q_dot, j.q_ddot);
+  leg_joint_rates(p_H, f.v_B, f.a_B, j.q_dot, j.q_ddot);
   return j;
 }
 

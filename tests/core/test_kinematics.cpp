@@ -78,15 +78,15 @@ TEST_CASE("joint rates: J q_dot is the foot's velocity, and q_ddot its accelerat
   for (int k = 0; k < 50; ++k) {
     const Vec3<double> q(a(rng), 0.8 * a(rng), len(rng)), qd(a(rng), a(rng), 0.3 * a(rng)),
         qdd(5.0 * a(rng), 5.0 * a(rng), a(rng));
-    Vec3<double> p;
+    Vec3<double> p, p_shifted;
     Mat3<double> J, Jp, Jm;
     leg_kinematics(q, p, J);
     const double h = 1e-6;
-    leg_kinematics(Vec3<double>(q + h * qd), p, Jp);
-    leg_kinematics(Vec3<double>(q - h * qd), p, Jm);
+    leg_kinematics(Vec3<double>(q + h * qd), p_shifted, Jp);
+    leg_kinematics(Vec3<double>(q - h * qd), p_shifted, Jm);
     const Vec3<double> v = J * qd, acc = J * qdd + (Jp - Jm) / (2.0 * h) * qd;
     Vec3<double> qd_out, qdd_out;
-    leg_joint_rates(q, v, acc, qd_out, qdd_out);
+    leg_joint_rates(p, v, acc, qd_out, qdd_out);  // the foot at p_H(q)
     CHECK((qd_out - qd).norm() < 1e-12 * (1.0 + qd.norm()));
     CHECK((qdd_out - qdd).norm() < 1e-7 * (1.0 + qdd.norm()));
     // J^-1 v by an LU solve, the general way.

@@ -41,13 +41,17 @@ template <class S> void leg_kinematics(const Vec3<S>& q, Vec3<S>& p_H, Mat3<S>& 
 }
 
 /// Joint rates q_dot = J^-1 v and accelerations q_ddot = J^-1 (a - J_dot q_dot) that move
-/// the foot of a leg at joints q = (phi, gamma, l) with velocity v and acceleration a
-/// (hip axes, [m/s], [m/s^2]). Closed form (docs/model.md §3): J's columns lie along
-/// orthonormal directions, so no 3x3 solve; l > 0 and cos(gamma) != 0 are required.
-inline void leg_joint_rates(const Vec3<double>& q, const Vec3<double>& v, const Vec3<double>& a,
+/// the foot at p_H (hip axes [m], off the leg's axis x = z = 0) with velocity v and
+/// acceleration a ([m/s], [m/s^2]), at the joints leg_inverse_kinematics(p_H) gives.
+/// Closed form (docs/model.md §3): J's columns lie along orthonormal directions, so no
+/// 3x3 solve; and the angles' sines and cosines come from p_H itself (sin(phi) = -x/rho,
+/// cos(phi) = -z/rho, sin(gamma) = y/l, cos(gamma) = rho/l, rho = hypot(x, z)), so no
+/// trigonometry on top of the inverse kinematics'.
+inline void leg_joint_rates(const Vec3<double>& p_H, const Vec3<double>& v, const Vec3<double>& a,
                             Vec3<double>& q_dot, Vec3<double>& q_ddot) {
-  const double l = q(2), sp = std::sin(q(0)), cp = std::cos(q(0)), sg = std::sin(q(1)), cg = std::cos(q(1));
-  const double lc = l * cg;
+  const double l = p_H.norm(), rho = std::hypot(p_H(0), p_H(2));
+  const double sp = -p_H(0) / rho, cp = -p_H(2) / rho, sg = p_H(1) / l, cg = rho / l;
+  const double lc = rho;  // l cos(gamma)
   const Vec3<double> e_phi(-cp, 0.0, sp), e_gam(sp * sg, cg, cp * sg), d(-sp * cg, sg, -cp * cg);
   const double phi_d = e_phi.dot(v) / lc, gam_d = e_gam.dot(v) / l, l_d = d.dot(v);
   q_dot = Vec3<double>(phi_d, gam_d, l_d);
