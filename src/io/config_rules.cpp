@@ -60,7 +60,7 @@ std::optional<RuleViolation> rate_rule(const char* rate_key, double rate, double
 /// when it is not whole.
 long whole(double steps) {
   const double n = std::round(steps);
-  return n >= 1.0 && std::abs(steps - n) <= 1e-6 * n ? static_cast<long>(n) : 0;
+  return n >= 1.0 && n <= 1e15 && std::abs(steps - n) <= 1e-6 * n ? static_cast<long>(n) : 0;
 }
 
 /// `key`'s rate [Hz] must give a whole number of RK4 steps per period (the walk acts on
@@ -101,8 +101,12 @@ std::optional<RuleViolation> joint_gain_rule(const Config& c) {
 /// grow with the duration, and a walk of hours is a sweep's job, not one run's.
 std::optional<RuleViolation> duration_rule(const Config& c) {
   constexpr double kMaxDuration = 1e4;
+  // The walk counts its steps, and the rates their periods, in longs.
+  constexpr double kMaxSteps = 1e10;
   const double T = c.sim.duration, dt = c.sim.dt;
-  if (T >= dt && T <= kMaxDuration) return std::nullopt;
+  if (T >= dt && T <= kMaxDuration && T <= kMaxSteps * dt) return std::nullopt;
+  if (T <= kMaxDuration && T >= dt)
+    return RuleViolation{{{"sim.dt", ">= sim.duration / 1e10 = " + num(T / kMaxSteps) + " s (at most 1e10 RK4 steps)"}}};
   if (T > kMaxDuration)
     return RuleViolation{{{"sim.duration", "<= " + num(kMaxDuration) + " s (2.8 hours)"}}};
   return RuleViolation{{{"sim.duration", ">= sim.dt = " + num(dt) + " s (at least one RK4 step)"},

@@ -68,6 +68,7 @@ const std::vector<BadInput> kBadInputs = {
   {"", {"legs.phi_max=2"}, "legs.phi_max", "2 is not allowed: must be in (0, pi/2 = 1.5707963267948966] [rad]"},
   {"", {"legs.gamma_max=0"}, "legs.gamma_max", "must be in (0, pi/2 = 1.5707963267948966] [rad]"},
   {"", {"sim.dt=0"}, "sim.dt", "0 is not allowed: must be > 0 [s]"},
+  {"", {"sim.dt=5e-55"}, "sim.dt", ">= sim.duration / 1e10 = 3.5e-10 s (at most 1e10 RK4 steps)"},
   {"", {"sim.duration=-1"}, "sim.duration", "must be > 0 [s]"},
   {"", {"sim.control_rate=0"}, "sim.control_rate", "must be > 0 [Hz]"},
   {"", {"sim.output_rate=0"}, "sim.output_rate", "must be > 0 [Hz]"},
