@@ -1,7 +1,8 @@
 /// hrom-bench-collocation: Kelly's (2017) cart-pole swing-up, stated exactly as
-/// in the literature so the figures compare, solved four ways in one run:
-/// exact AD Jacobian + exact Hessian by Dual2 (the default), the same with the
-/// Hessian by Eigen's nested AutoDiffScalar (the reference second-order AD),
+/// in the literature so the figures compare, solved five ways in one run:
+/// exact AD Jacobian + exact Hessian by Dual2 in the directions the dynamics declare
+/// (the default), the same in all directions of a point, the same with the Hessian by
+/// Eigen's nested AutoDiffScalar (the reference second-order AD),
 /// AD Jacobian + limited-memory Hessian, and a dense central-difference Jacobian +
 /// limited-memory Hessian (fmincon's default). Also times one Jacobian and one
 /// Hessian evaluation for several N (linear in N).
@@ -32,9 +33,22 @@ struct ForceSquared {
   S operator()(const X&, const U& u, const S&) const { return S(u(0) * u(0)); }
 };
 
-auto cart_pole(int N) {
-  auto p = make_problem<4, 1>(CartPole{}, N).with_running_cost(ForceSquared{},
-                                                                CostQuadrature::simpson);
+/// The cart-pole without its declaration of the entries it reads (CartPole::kInputs): the
+/// Dual2 Hessian in all six directions of a point.
+struct CartPoleAllDirections {
+  CartPole f;
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S& t,
+                  Eigen::Matrix<S, 4, 1>& xdot) const {
+    f(x, u, t, xdot);
+  }
+};
+
+/// The swing-up with dynamics `f`; the cost declares that it reads the force only.
+template <class F = CartPole>
+auto cart_pole(int N, F f = {}) {
+  auto p = make_problem<4, 1>(f, N).with_running_cost(ForceSquared{}, CostQuadrature::simpson,
+                                                      PointInputs(4, 1).controls());
   p.set_final_time(2.0);
   p.set_state_bounds(Eigen::Vector4d(-2.0, -kInfinity, -kInfinity, -kInfinity),
                      Eigen::Vector4d(2.0, kInfinity, kInfinity, kInfinity));
@@ -44,6 +58,7 @@ auto cart_pole(int N) {
   return p;
 }
 using CartPoleProblem = decltype(cart_pole(1));
+using CartPoleAllDirectionsProblem = decltype(cart_pole(1, CartPoleAllDirections{}));
 /// The same problem with the exact Hessian by Eigen's nested AutoDiffScalar.
 struct CartPoleNested : CartPoleProblem {
   static constexpr SecondOrderAD kSecondOrderAD = SecondOrderAD::nested_forward;
@@ -149,6 +164,10 @@ std::unique_ptr<Variant> make_variant(int N, const std::string& name, int mumps_
   if (name == "limited-memory" || name == "fd-jacobian") v->options.hessian = HessianMode::limited_memory;
   if (name == "exact-nested") {
     auto tr = std::make_unique<Transcription<CartPoleNested>>(CartPoleNested(problem));
+    tr->set_guess(guess);
+    attach(*v, std::move(tr));
+  } else if (name == "exact-all-directions") {
+    auto tr = std::make_unique<Transcription<CartPoleAllDirectionsProblem>>(cart_pole(N, CartPoleAllDirections{}));
     tr->set_guess(guess);
     attach(*v, std::move(tr));
   } else {
@@ -320,7 +339,8 @@ int main(int argc, char** argv) {
   // The exact Hessian by Dual2 against Eigen's nested AutoDiffScalar, interleaved.
   std::vector<Row> hessian_rows;
   for (const int N : {50, 100, 200, 400})
-    for (const Row& r : run_interleaved(N, {"exact", "exact-nested"}, repeats)) hessian_rows.push_back(r);
+    for (const Row& r : run_interleaved(N, {"exact", "exact-all-directions", "exact-nested"}, repeats))
+      hessian_rows.push_back(r);
   std::vector<Row> rows;
   for (const int N : {100, 400}) {
     for (const Row& r : run_interleaved(N, {"limited-memory"}, repeats)) rows.push_back(r);
@@ -333,33 +353,39 @@ int main(int argc, char** argv) {
   }
   struct EvalRow {
     int N;
-    double dual2_us, nested_us;                // a fresh point
-    double dual2_after_jac_us, nested_after_jac_us;  // after the Jacobian there, as in a solve
+    double dual2_us, all_us, nested_us;  // right after the Jacobian at the point, as in a solve
   };
   std::vector<EvalRow> evals;
   for (const int N : {50, 100, 200, 400, 800}) {
     Transcription<CartPoleProblem> tr(cart_pole(N));
+    Transcription<CartPoleAllDirectionsProblem> tr_all(cart_pole(N, CartPoleAllDirections{}));
     Transcription<CartPoleNested> tr_nested{CartPoleNested(cart_pole(N))};
-    evals.push_back({N, hessian_microseconds(tr, 50, false), hessian_microseconds(tr_nested, 50, false),
-                     hessian_microseconds(tr, 50, true), hessian_microseconds(tr_nested, 50, true)});
+    // Interleaved in rounds, so that a change of machine load hits the three alike.
+    std::vector<double> d, a, n;
+    for (int round = 0; round < 5; ++round) {
+      d.push_back(hessian_microseconds(tr, 10, true));
+      a.push_back(hessian_microseconds(tr_all, 10, true));
+      n.push_back(hessian_microseconds(tr_nested, 10, true));
+    }
+    evals.push_back({N, median(d), median(a), median(n)});
   }
 
   if (json) {
     for (const Row& r : hessian_rows) print_json(r);
     for (const Row& r : rows) print_json(r);
     for (const EvalRow& e : evals)
-      std::printf("{\"problem\": \"cart-pole-hessian-evaluation\", \"N\": %d, \"dual2_us\": %.3f, "
-                  "\"nested_us\": %.3f, \"dual2_us_per_interval\": %.4f, \"nested_us_per_interval\": %.4f, "
-                  "\"dual2_after_jacobian_us_per_interval\": %.4f, \"nested_after_jacobian_us_per_interval\": %.4f}\n",
-                  e.N, e.dual2_us, e.nested_us, e.dual2_us / e.N, e.nested_us / e.N, e.dual2_after_jac_us / e.N,
-                  e.nested_after_jac_us / e.N);
+      std::printf("{\"problem\": \"cart-pole-hessian-evaluation\", \"N\": %d, "
+                  "\"dual2_us_per_interval\": %.4f, \"dual2_all_directions_us_per_interval\": %.4f, "
+                  "\"nested_us_per_interval\": %.4f}\n",
+                  e.N, e.dual2_us / e.N, e.all_us / e.N, e.nested_us / e.N);
     mpc_sized_report(repeats, true);
     return 0;
   }
 
   std::printf("Cart-pole swing-up (Kelly 2017): T = 2 s, |u| <= 20, |x| <= 2, Simpson cost of u^2,\n"
               "Ipopt tol 1e-8, MUMPS, mumps_mem_percent 10 unless stated; times are medians.\n"
-              "exact: Hessian by Dual2; exact-nested: by Eigen's nested AutoDiffScalar.\n\n");
+              "exact: Hessian by Dual2 in the 4 directions the dynamics declare; exact-all-directions: by\n"
+              "Dual2 in all 6 of a point; exact-nested: by Eigen's nested AutoDiffScalar (in all 6).\n\n");
   std::printf("%5s  %-30s %7s %6s %11s %12s %11s %14s  %s\n", "N", "variant", "repeats", "iter",
               "solve [ms]", "derivs [ms]", "ipopt [ms]", "cost", "status");
   auto print_row = [](const Row& r) {
@@ -368,13 +394,15 @@ int main(int argc, char** argv) {
   };
   for (const Row& r : hessian_rows) print_row(r);
   for (const Row& r : rows) print_row(r);
-  std::printf("\nexact / exact-nested, same run:\n%6s %12s %14s %12s %16s\n", "N", "solve", "derivatives",
-              "same iter", "|cost difference|");
-  for (std::size_t i = 0; i + 1 < hessian_rows.size(); i += 2) {
-    const Row &n = hessian_rows[i], &o = hessian_rows[i + 1];
-    std::printf("%6d %12.3f %14.3f %12s %16.2e\n", n.N, n.solve_ms / o.solve_ms, n.derivative_ms / o.derivative_ms,
-                n.iterations == o.iterations ? "yes" : "no", std::abs(n.cost - o.cost));
-  }
+  std::printf("\nexact against the other two, same run (ratios of medians):\n%6s %-22s %8s %13s %10s %17s\n", "N",
+              "exact / ...", "solve", "derivatives", "same iter", "|cost difference|");
+  for (std::size_t i = 0; i + 2 < hessian_rows.size(); i += 3)
+    for (std::size_t o = i + 1; o <= i + 2; ++o) {
+      const Row &n = hessian_rows[i], &r = hessian_rows[o];
+      std::printf("%6d %-22s %8.3f %13.3f %10s %17.2e\n", n.N, r.variant.c_str(), n.solve_ms / r.solve_ms,
+                  n.derivative_ms / r.derivative_ms, n.iterations == r.iterations ? "yes" : "no",
+                  std::abs(n.cost - r.cost));
+    }
   if (!skip_fd) {
     double exact = 0.0, fd = 0.0;
     for (const Row& r : hessian_rows)
@@ -383,14 +411,12 @@ int main(int argc, char** argv) {
       if (r.N == 400 && r.variant == "fd-jacobian") fd = r.solve_ms;
     std::printf("\nN = 400: finite-difference solve / exact solve = %.1fx\n", fd / exact);
   }
-  std::printf("\nOne exact Hessian evaluation (median of 50), per interval [us]: at a fresh point, and right\n"
-              "after the Jacobian at that point (as Ipopt asks for them in a solve):\n"
-              "%6s %12s %12s %8s %14s %14s %8s\n", "N", "Dual2", "nested", "ratio", "Dual2 a.J.", "nested a.J.",
-              "ratio");
+  std::printf("\nOne exact Hessian evaluation right after the Jacobian at its point (as Ipopt asks for\n"
+              "them in a solve), per interval [us]: the median over 5 interleaved rounds of each one's median of 10:\n"
+              "%6s %12s %14s %8s %12s %8s\n", "N", "Dual2", "Dual2 all 6", "ratio", "nested", "ratio");
   for (const EvalRow& e : evals)
-    std::printf("%6d %12.3f %12.3f %8.3f %14.3f %14.3f %8.3f\n", e.N, e.dual2_us / e.N, e.nested_us / e.N,
-                e.dual2_us / e.nested_us, e.dual2_after_jac_us / e.N, e.nested_after_jac_us / e.N,
-                e.dual2_after_jac_us / e.nested_after_jac_us);
+    std::printf("%6d %12.3f %14.3f %8.3f %12.3f %8.3f\n", e.N, e.dual2_us / e.N, e.all_us / e.N,
+                e.dual2_us / e.all_us, e.nested_us / e.N, e.dual2_us / e.nested_us);
   std::printf("\nOne AD Jacobian evaluation (median of 50):\n%6s %12s %14s\n", "N", "time [us]",
               "per interval");
   for (const int N : {50, 100, 200, 400, 800}) {

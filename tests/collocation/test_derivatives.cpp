@@ -1,6 +1,7 @@
 /// Derivative tests: constraint Jacobian and Lagrangian Hessian against central
 /// differences (the shared harness), and Ipopt's own derivative checker.
 #include <catch2/catch.hpp>
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "collocation/dense_matrices.hpp"
 #include "collocation/problems.hpp"
@@ -132,6 +134,89 @@ TEST_CASE("declared boundary inputs: the same Hessian on a smaller pattern", "[c
     all.set_hessian_model(h);
     const Eigen::MatrixXd Hd = dense_hessian(tr, yy, 0.8, lambda), Ha = dense_hessian(all, yy, 0.8, lambda);
     CHECK((Hd - Ha).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Ha.cwiseAbs().maxCoeff()));
+  }
+}
+
+namespace {
+/// The cart-pole without its declaration of the entries it reads: the Hessian in all
+/// six directions, the reference for the declared one.
+struct CartPoleUndeclared {
+  CartPole f;
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S& t,
+                  Eigen::Matrix<S, 4, 1>& xdot) const {
+    f(x, u, t, xdot);
+  }
+};
+/// The cart-pole declaring too few entries: the pole angle (entry 1), which it reads, is
+/// left out.
+struct CartPoleMisdeclared : CartPoleUndeclared {
+  static constexpr std::array<int, 3> kInputs = {2, 3, 4};
+};
+/// L = x_0^2 + u^2: reads the cart's position, which the dynamics do not.
+struct PositionAndEffort {
+  template <class X, class U, class S>
+  S operator()(const X& x, const U& u, const S&) const {
+    return S(x(0) * x(0) + u.squaredNorm());
+  }
+};
+/// The cart-pole swing-up with free t_f in [1.5, 2.5] and running cost `cost`.
+template <class F, class L>
+auto free_time_cart_pole(F f, L cost, std::vector<int> cost_inputs) {
+  auto p = make_problem<4, 1>(f, 4).with_running_cost(cost, CostQuadrature::simpson, std::move(cost_inputs));
+  p.set_final_time_bounds(1.5, 2.5);
+  return p;
+}
+/// The exact Hessian of the Lagrangian of tr at one fixed point.
+template <class P>
+Eigen::MatrixXd hessian_at_fixed_point(Transcription<P>& tr) {
+  const int n = tr.num_variables(), m = tr.num_constraints();
+  Eigen::VectorXd y = Eigen::VectorXd::LinSpaced(n, -0.9, 0.7).array().sin();
+  y(tr.layout().tf_index()) = 1.9;
+  return dense_hessian(tr, y, 0.8, Eigen::VectorXd::LinSpaced(m, 0.6, -1.1));
+}
+}  // namespace
+
+TEST_CASE("dynamics that declare their inputs: the same Hessian in fewer directions",
+          "[collocation][derivatives]") {
+  using Declared = decltype(free_time_cart_pole(CartPole{}, ControlEffort{}, {}));
+  using Undeclared = decltype(free_time_cart_pole(CartPoleUndeclared{}, ControlEffort{}, {}));
+  static_assert(Transcription<Declared>::kDynamicsInDeclaredDirections);
+  static_assert(Transcription<Declared>::kDynamicsInputs == 4);
+  static_assert(!Transcription<Undeclared>::kDynamicsInDeclaredDirections);
+  // Running costs that read entries among the dynamics' (one pass for f and L: the cost
+  // declares {4}), may read any (undeclared: L on its own) or read one the dynamics do not
+  // (x_0, entry 0: L on its own).
+  const std::vector<int> effort_only = {4}, position_and_effort = {0, 4};
+  SECTION("a cost on the force, declared") {
+    Transcription tr(free_time_cart_pole(CartPole{}, ControlEffort{}, effort_only));
+    Transcription ref(free_time_cart_pole(CartPoleUndeclared{}, ControlEffort{}, effort_only));
+    const Eigen::MatrixXd H = hessian_at_fixed_point(tr), H_ref = hessian_at_fixed_point(ref);
+    CHECK((H - H_ref).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + H_ref.cwiseAbs().maxCoeff()));
+    check_derivatives_at_random_points(tr, 11u);
+  }
+  SECTION("a cost on the force, undeclared") {
+    Transcription tr(free_time_cart_pole(CartPole{}, ControlEffort{}, {}));
+    Transcription ref(free_time_cart_pole(CartPoleUndeclared{}, ControlEffort{}, {}));
+    const Eigen::MatrixXd H = hessian_at_fixed_point(tr), H_ref = hessian_at_fixed_point(ref);
+    CHECK((H - H_ref).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + H_ref.cwiseAbs().maxCoeff()));
+    check_derivatives_at_random_points(tr, 12u);
+  }
+  SECTION("a cost on an entry the dynamics do not read") {
+    Transcription tr(free_time_cart_pole(CartPole{}, PositionAndEffort{}, position_and_effort));
+    Transcription ref(free_time_cart_pole(CartPoleUndeclared{}, PositionAndEffort{}, position_and_effort));
+    const Eigen::MatrixXd H = hessian_at_fixed_point(tr), H_ref = hessian_at_fixed_point(ref);
+    CHECK((H - H_ref).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + H_ref.cwiseAbs().maxCoeff()));
+    // The position's second derivative (2 sigma times the quadrature weights) is there.
+    CHECK(H(0, 0) > 0.1);
+    check_derivatives_at_random_points(tr, 13u);
+  }
+  SECTION("a declaration that leaves out an entry read gives another Hessian") {
+    // The declaration is trusted, not checked: this is what a wrong one costs.
+    Transcription tr(free_time_cart_pole(CartPoleMisdeclared{}, ControlEffort{}, effort_only));
+    Transcription ref(free_time_cart_pole(CartPoleUndeclared{}, ControlEffort{}, effort_only));
+    const Eigen::MatrixXd H = hessian_at_fixed_point(tr), H_ref = hessian_at_fixed_point(ref);
+    CHECK((H - H_ref).cwiseAbs().maxCoeff() > 1e-3 * H_ref.cwiseAbs().maxCoeff());
   }
 }
 

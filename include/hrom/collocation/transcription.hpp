@@ -9,6 +9,7 @@
 /// time; the assembly of the NLP from those point derivatives is TranscriptionCore
 /// (transcription_core.hpp), compiled once in the library.
 #include <Eigen/Core>
+#include <algorithm>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -48,6 +49,23 @@ struct core_of<P, std::void_t<decltype(P::kRunTimeSizeAssembly)>> {
   using type = std::conditional_t<P::kRunTimeSizeAssembly, TranscriptionCore<Eigen::Dynamic, Eigen::Dynamic>,
                                   CoreFor<P::kNX, P::kNU>>;
 };
+/// The entries of the point z = (x, u, t) a dynamics functor F declares that it reads,
+/// as `static constexpr std::array<int, K> kInputs`: `size` K, or 0 when F declares none.
+template <class F, class = void>
+struct dynamics_inputs_of {
+  static constexpr int size = 0;  ///< no declaration
+};
+template <class F>
+struct dynamics_inputs_of<F, std::void_t<decltype(F::kInputs)>> {
+  static constexpr int size = static_cast<int>(F::kInputs.size());  ///< the declared count
+};
+/// Whether a declaration `inputs` lists entries of a point of nz entries, ascending, each once.
+template <class Array>
+constexpr bool ascending_entries(const Array& inputs, int nz) {
+  for (std::size_t a = 0; a < inputs.size(); ++a)
+    if (inputs[a] < 0 || inputs[a] >= nz || (a > 0 && inputs[a] <= inputs[a - 1])) return false;
+  return true;
+}
 /// Holds the problem ahead of the core among Transcription's bases, so that the core's
 /// constructor can validate it and keep a reference to it.
 template <class P>
@@ -83,6 +101,16 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   /// How the exact Hessian differentiates to second order: Dual2 unless the problem type
   /// says otherwise with `static constexpr SecondOrderAD kSecondOrderAD`.
   static constexpr SecondOrderAD kSecondOrder = detail::second_order_of<P>::value;
+  /// How many entries of z = (x, u, t) P's dynamics read, when its functor declares them
+  /// with `static constexpr std::array<int, K> kInputs` (ascending, in the numbering of
+  /// PointInputs); 0 when it does not. A declaration of structure (the dynamics must not
+  /// read other entries): with fixed sizes and Dual2, the exact Hessian then
+  /// differentiates f in these K directions instead of nx + nu + 1
+  /// (docs/collocation.md, "Declared structure").
+  static constexpr int kDynamicsInputs = detail::dynamics_inputs_of<typename P::DynamicsType>::size;
+  /// Whether the point Hessian takes the declared directions of the dynamics.
+  static constexpr bool kDynamicsInDeclaredDirections =
+      kFixedSize && kSecondOrder == SecondOrderAD::dual2 && kDynamicsInputs > 0 && kDynamicsInputs < PZ;
 
   /// Validates the problem (std::invalid_argument on bad input) and builds the
   /// sparsity patterns. The start point is the guess (default: all zeros, t_f at
@@ -91,6 +119,13 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       : detail::ProblemHolder<P>{std::move(problem)},
         Core(problem_, !std::is_same<typename P::TerminalCostType, NoTerminalCost>::value) {
     for (int k = problem_.nx; k <= 2 * problem_.nx; ++k) terminal_inputs_.push_back(k);
+    if constexpr (kDynamicsInputs > 0) {
+      using Dyn = typename P::DynamicsType;
+      static_assert(!kFixedSize || detail::ascending_entries(Dyn::kInputs, PZ),
+                    "the dynamics' kInputs must list entries of z = (x, u, t), ascending, each once");
+      dynamics_inputs_.assign(Dyn::kInputs.begin(), Dyn::kInputs.end());
+    }
+    note_running_cost_inputs();
   }
 
   /// The problem as transcribed (after modify(), the modified one).
@@ -105,6 +140,7 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
     const typename Core::Structure before = this->structure();
     edit(problem_);
     this->after_edit(before);
+    note_running_cost_inputs();
   }
 
  private:
@@ -130,6 +166,21 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   static constexpr bool kTerminalInPointAD =
       kFixedSize && kSecondOrder == SecondOrderAD::dual2 && PZ <= kMaxDual2Directions;
   std::vector<int> terminal_inputs_;  ///< (x_N, t_f): entries nx .. 2 nx of the boundary point
+  std::vector<int> dynamics_inputs_;  ///< the dynamics' declared entries of z (kInputs), or none
+  /// Whether L reads only entries the dynamics declare (no running cost, or declared
+  /// running_cost_inputs among them): then one pass gives the point Hessian of (f, L).
+  bool running_cost_in_dynamics_inputs_ = false;
+
+  void note_running_cost_inputs() {
+    if (std::is_same<typename P::RunningCostType, NoRunningCost>::value) {
+      running_cost_in_dynamics_inputs_ = true;
+      return;
+    }
+    const std::vector<int>& in = problem_.running_cost_inputs;
+    running_cost_in_dynamics_inputs_ = !in.empty() && std::all_of(in.begin(), in.end(), [this](int i) {
+      return std::find(dynamics_inputs_.begin(), dynamics_inputs_.end(), i) != dynamics_inputs_.end();
+    });
+  }
 
   int nx() const { return problem_.nx; }
   int nu() const { return problem_.nu; }
@@ -214,8 +265,32 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   }
   void point_hessian(const VecZ& z, const VecF& w, MatZZ& H) const override {
     PMatZZ Hp;
-    point_weighted_hessian<PF, PZ, kSecondOrder>(augmented_function(), PVecZ(z), PVecF(w), Hp);
+    if constexpr (kDynamicsInDeclaredDirections) {
+      // (f, L) in the dynamics' declared directions; when L may read other entries, its
+      // weight is left out of that pass and its Hessian taken on its own.
+      const PVecZ zp(z);
+      Hp.setZero();
+      PVecF w_pass(w);
+      if (!running_cost_in_dynamics_inputs_) w_pass(NX) = 0.0;
+      detail::dual2_weighted_hessian<kDynamicsInputs, PF, PZ>(augmented_function(), zp, w_pass, &dynamics_inputs_, Hp);
+      if (!running_cost_in_dynamics_inputs_ && w(NX) != 0.0) add_running_cost_hessian(zp, w(NX), Hp);
+    } else {
+      point_weighted_hessian<PF, PZ, kSecondOrder>(augmented_function(), PVecZ(z), PVecF(w), Hp);
+    }
     H = Hp;
+  }
+  /// Adds sigma times the exact Hessian of L at zp into Hp (nothing without a running cost).
+  void add_running_cost_hessian(const PVecZ& zp, double sigma, PMatZZ& Hp) const {
+    if constexpr (!std::is_same<typename P::RunningCostType, NoRunningCost>::value) {
+      const Eigen::Matrix<double, 1, 1> w = Eigen::Matrix<double, 1, 1>::Constant(sigma);
+      PMatZZ HL;
+      if (problem_.running_cost_inputs.empty())
+        point_weighted_hessian<1, PZ, kSecondOrder>(running_function(), zp, w, HL);
+      else
+        point_weighted_hessian_subset<1, PZ, kSecondOrder>(running_function(), zp, w,
+                                                           problem_.running_cost_inputs, HL);
+      Hp += HL;
+    }
   }
   void running_cost_model_hessian(const VecZ& z, double sigma, MatZZ& H) const override {
     using Cost = typename P::RunningCostType;
@@ -238,12 +313,8 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       collocation::point_jacobian<NR, PZ>(rfun, zp, NR, r, Jr);
       Hp.noalias() = (2.0 * sigma) * (Jr.transpose() * Jr);
     } else {
-      const Eigen::Matrix<double, 1, 1> w = Eigen::Matrix<double, 1, 1>::Constant(sigma);
-      if (problem_.running_cost_inputs.empty())
-        point_weighted_hessian<1, PZ, kSecondOrder>(running_function(), zp, w, Hp);
-      else
-        point_weighted_hessian_subset<1, PZ, kSecondOrder>(running_function(), zp, w,
-                                                           problem_.running_cost_inputs, Hp);
+      Hp.setZero(z.size(), z.size());
+      add_running_cost_hessian(zp, sigma, Hp);
     }
     H = Hp;
   }

@@ -3,6 +3,7 @@
 /// Kelly (2017)'s cart-pole, a standard test problem for trajectory optimization: the
 /// benchmark and the tests state it once, here.
 #include <Eigen/Core>
+#include <array>
 #include <cmath>
 
 namespace hrom::collocation::examples {
@@ -13,6 +14,10 @@ struct CartPole {
   ///@{
   double m1 = 1.0, m2 = 0.3, l = 0.5, g = 9.81;  ///< cart [kg], pole [kg], pole length [m], [m/s^2]
   ///@}
+  /// The entries of the point z = (x, u, t) that f reads: the pole angle, both rates and
+  /// the force (the cart's position and the time do not enter), so that the exact
+  /// Hessian is taken in 4 directions instead of 6.
+  static constexpr std::array<int, 4> kInputs = {1, 2, 3, 4};
   /// xdot = f(x, u) for scalar S (time-invariant: t is not used).
   template <class S>
   void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S&,
