@@ -27,21 +27,11 @@ using namespace hrom::collocation;
 constexpr double kPi = 3.14159265358979323846;
 
 using hrom::collocation::examples::CartPole;
+using hrom::collocation::examples::CartPoleUndeclared;
 
 struct ForceSquared {
   template <class X, class U, class S>
   S operator()(const X&, const U& u, const S&) const { return S(u(0) * u(0)); }
-};
-
-/// The cart-pole without its declaration of the entries it reads (CartPole::kInputs): the
-/// Dual2 Hessian in all six directions of a point.
-struct CartPoleAllDirections {
-  CartPole f;
-  template <class S>
-  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S& t,
-                  Eigen::Matrix<S, 4, 1>& xdot) const {
-    f(x, u, t, xdot);
-  }
 };
 
 /// The swing-up with dynamics `f`; the cost declares that it reads the force only.
@@ -58,7 +48,7 @@ auto cart_pole(int N, F f = {}) {
   return p;
 }
 using CartPoleProblem = decltype(cart_pole(1));
-using CartPoleAllDirectionsProblem = decltype(cart_pole(1, CartPoleAllDirections{}));
+using CartPoleAllDirectionsProblem = decltype(cart_pole(1, CartPoleUndeclared{}));
 /// The same problem with the exact Hessian by Eigen's nested AutoDiffScalar.
 struct CartPoleNested : CartPoleProblem {
   static constexpr SecondOrderAD kSecondOrderAD = SecondOrderAD::nested_forward;
@@ -167,7 +157,7 @@ std::unique_ptr<Variant> make_variant(int N, const std::string& name, int mumps_
     tr->set_guess(guess);
     attach(*v, std::move(tr));
   } else if (name == "exact-all-directions") {
-    auto tr = std::make_unique<Transcription<CartPoleAllDirectionsProblem>>(cart_pole(N, CartPoleAllDirections{}));
+    auto tr = std::make_unique<Transcription<CartPoleAllDirectionsProblem>>(cart_pole(N, CartPoleUndeclared{}));
     tr->set_guess(guess);
     attach(*v, std::move(tr));
   } else {
@@ -358,7 +348,7 @@ int main(int argc, char** argv) {
   std::vector<EvalRow> evals;
   for (const int N : {50, 100, 200, 400, 800}) {
     Transcription<CartPoleProblem> tr(cart_pole(N));
-    Transcription<CartPoleAllDirectionsProblem> tr_all(cart_pole(N, CartPoleAllDirections{}));
+    Transcription<CartPoleAllDirectionsProblem> tr_all(cart_pole(N, CartPoleUndeclared{}));
     Transcription<CartPoleNested> tr_nested{CartPoleNested(cart_pole(N))};
     // Interleaved in rounds, so that a change of machine load hits the three alike.
     std::vector<double> d, a, n;

@@ -138,16 +138,7 @@ TEST_CASE("declared boundary inputs: the same Hessian on a smaller pattern", "[c
 }
 
 namespace {
-/// The cart-pole without its declaration of the entries it reads: the Hessian in all
-/// six directions, the reference for the declared one.
-struct CartPoleUndeclared {
-  CartPole f;
-  template <class S>
-  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S& t,
-                  Eigen::Matrix<S, 4, 1>& xdot) const {
-    f(x, u, t, xdot);
-  }
-};
+using hrom::collocation::examples::CartPoleUndeclared;
 /// The cart-pole declaring too few entries: the pole angle (entry 1), which it reads, is
 /// left out.
 struct CartPoleMisdeclared : CartPoleUndeclared {

@@ -34,4 +34,17 @@ struct CartPole {
   }
 };
 
+/// The same dynamics without the declaration kInputs: the Hessian in all six directions
+/// of a point, as a problem that declares nothing gets it. The benchmark and the tests
+/// compare the two.
+struct CartPoleUndeclared {
+  CartPole f;  ///< the dynamics evaluated
+  /// xdot = f(x, u), as CartPole.
+  template <class S>
+  void operator()(const Eigen::Matrix<S, 4, 1>& x, const Eigen::Matrix<S, 1, 1>& u, const S& t,
+                  Eigen::Matrix<S, 4, 1>& xdot) const {
+    f(x, u, t, xdot);
+  }
+};
+
 }  // namespace hrom::collocation::examples
