@@ -106,7 +106,7 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   /// PointInputs); 0 when it does not. A declaration of structure (the dynamics must not
   /// read other entries): with fixed sizes and Dual2, the exact Hessian then
   /// differentiates f in these K directions instead of nx + nu + 1
-  /// (docs/collocation.md, "Declared structure").
+  /// (docs/collocation.md, "Derivatives").
   static constexpr int kDynamicsInputs = detail::dynamics_inputs_of<typename P::DynamicsType>::size;
   /// Whether the point Hessian takes the declared directions of the dynamics.
   static constexpr bool kDynamicsInDeclaredDirections =
