@@ -252,14 +252,18 @@ void TranscriptionCore<NX, NU>::hessian_values(const solvers::ConstVecRef& y, do
     point_hessian(zm_[j], mu, Hc);
     // Coefficient-based products: at these sizes Eigen's blocked GEMM costs more.
     HcZ.noalias() = Hc.lazyProduct(Zc_[j]);
-    Hloc.noalias() = (-2.0 * h / 3.0) * Zc_[j].transpose().lazyProduct(HcZ);
+    // Only the lower triangle goes to Ipopt: Zc^T Hc Zc there, one dot product an entry.
+    const double c = -2.0 * h / 3.0;
+    for (Eigen::Index b = 0; b < nv_; ++b)
+      for (Eigen::Index a = b; a < nv_; ++a) Hloc(a, b) = c * Zc_[j].col(a).dot(HcZ.col(b));
     // t_f enters through h as well: rank-two terms in the t_f row/column.
     g_ab = knot_pullback(j, 0, Jk_[j].transpose() * mu) + knot_pullback(j, 1, Jk_[j + 1].transpose() * mu);
     g_c.noalias() = Zc_[j].transpose() * JcTmu;
     g_d = knot_pullback(j, 0, Jk_[j].transpose() * nu_w) - knot_pullback(j, 1, Jk_[j + 1].transpose() * nu_w);
     r = (-delta / 6.0) * g_ab - (2.0 * delta / 3.0) * g_c - (h * delta / 12.0) * g_d;
-    Hloc.col(nv_ - 1) += r;
+    // r in the t_f column and row: the row holds the lower part, the diagonal takes r twice.
     Hloc.row(nv_ - 1) += r.transpose();
+    Hloc(nv_ - 1, nv_ - 1) += r(nv_ - 1);
     add_lower(Hloc, &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)], values);
   }
   MatZZ Hk(nz_, nz_), Hg(nz_, nz_);
