@@ -30,6 +30,10 @@ struct LatencyRun {
 LatencyRun run(std::vector<std::string> overrides) {
   overrides.push_back("sim.duration=0.2");
   overrides.push_back("sim.output_rate=1000");
+  // No CPU-time limit on a solve (Ipopt's max_cpu_time): on a slow machine or under the
+  // sanitizers it would turn solves into PD fallbacks with no plan. mpc.deadline, which
+  // these tests exercise, is a separate wall-clock limit.
+  overrides.push_back("mpc.max_solve_time=600");
   const Config cfg = load_config(default_config_path(), overrides);
   MpcThrust mpc = make_mpc_thrust(cfg);
   mpc.keep_plans = true;
