@@ -583,7 +583,8 @@ TEST_CASE("an empty config file means all defaults: the same CSV as the built-in
   write_text(dir / "comment.yaml", "# nothing but a comment\n");
   const auto walk = [&](const std::string& config, const std::string& out) {
     const CommandResult r =
-        run_command(kExe + " --quiet --duration 0.05 " + config + " --output " + (dir / out).string() + " 2>&1");
+        run_command(kExe + " --quiet" + kNoSolveTimeLimit + " --duration 0.05 " + config + " --output " +
+                    (dir / out).string() + " 2>&1");
     INFO(config << " -> " << r.out);
     CHECK(r.exit_code == 0);
     return read_file((dir / out).string());
