@@ -8,7 +8,7 @@
 ///
 /// TranscriptionCore<NX, NU> asks its derived class (Transcription<P>) for those point
 /// derivatives through a few virtual functions, so the assembly is compiled once, in
-/// src/collocation/transcription_core.cpp, not in every program that writes a problem:
+/// src/collocation/transcription_core_*.cpp, not in every program that writes a problem:
 /// there for run-time sizes and for the sizes of hrom's own problems (CompiledCore);
 /// a problem of other sizes runs the run-time-size assembly, with its AD still at its
 /// own fixed sizes.
@@ -261,7 +261,7 @@ class TranscriptionCore : public solvers::NlpInterface {
 /// run-time-size core.
 template <int NX, int NU>
 struct CompiledCore : std::false_type {};
-/// The sizes src/collocation/transcription_core.cpp compiles.
+/// The sizes src/collocation/transcription_core_*.cpp compile, one a file.
 ///@{
 template <>
 struct CompiledCore<4, 1> : std::true_type {};

@@ -1,5 +1,9 @@
-// The Hermite–Simpson assembly, compiled once for run-time sizes and for the fixed sizes
-// CompiledCore lists (transcription_core.hpp).
+// The Hermite–Simpson assembly's definitions, private to src/: each
+// transcription_core_*.cpp includes them and compiles one size, the run-time sizes or one
+// that CompiledCore lists (transcription_core.hpp). One size a translation unit, because
+// each is minutes of compiler time under the sanitizers and they then build in parallel.
+#pragma once
+
 #include "hrom/collocation/transcription_core.hpp"
 
 #include <algorithm>
@@ -665,10 +669,5 @@ void TranscriptionCore<NX, NU>::fd_gradient(const ConstVecRef& y, VecRef grad) {
     grad(k) = (fp - fm) / (2.0 * step_k);
   }
 }
-
-template class TranscriptionCore<Eigen::Dynamic, Eigen::Dynamic>;
-template class TranscriptionCore<4, 1>;
-template class TranscriptionCore<12, 4>;
-template class TranscriptionCore<13, 4>;
 
 }  // namespace hrom::collocation
