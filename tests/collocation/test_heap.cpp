@@ -7,7 +7,23 @@
 
 #include "hrom/solvers/ipopt/heap.hpp"
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
+// GCC says which sanitizer is on by __SANITIZE_*__, Clang (before 17) by __has_feature.
+#if defined(__SANITIZE_ADDRESS__)
+#define HROM_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define HROM_TEST_ASAN 1
+#endif
+#endif
+#if defined(__SANITIZE_THREAD__)
+#define HROM_TEST_TSAN 1
+#elif defined(__has_feature)
+#if __has_feature(thread_sanitizer)
+#define HROM_TEST_TSAN 1
+#endif
+#endif
+
+#if defined(__GLIBC__) && !defined(HROM_TEST_ASAN) && !defined(HROM_TEST_TSAN)
 #define HROM_TEST_RETAINS 1  // retain_freed_memory works here
 #endif
 
@@ -48,7 +64,7 @@ TEST_CASE("retain_freed_memory keeps a freed workspace resident", "[collocation]
   // fault both: the block is mmapped and unmapped each time).
   CHECK(first >= 1000);
   CHECK(second < 100);
-#elif defined(__SANITIZE_ADDRESS__)
+#elif defined(HROM_TEST_ASAN)
   // AddressSanitizer's malloc ignores the settings; the call must say so.
   CHECK_FALSE(retained);
 #else
