@@ -105,8 +105,28 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     : options_(options),
       ocp_(ThrustOcp::whole_walk(walk, options)),
       tracker_(walk.model, feedback, tracking_budget(walk.model, options)) {
-  plan_ = ocp_->solve(collocation::resample_guess(ocp_->problem(), first_guess.times, first_guess.states,
-                                                  first_guess.wrenches, walk.duration));
+  const auto guess_for = [&](const ThrustOcp& ocp) {
+    return collocation::resample_guess(ocp.problem(), first_guess.times, first_guess.states, first_guess.wrenches,
+                                       walk.duration);
+  };
+  if (options.objective == OcpObjective::min_time) {
+    // From the PD guess min_time ends Restoration_Failed: its optimum's wrenches are far
+    // from PD's. The tracking plan at t_f = walk.duration is feasible for it (the force
+    // budget lies within the EDF range, the attitude well within its bounds) and close to
+    // it, so min_time starts there (docs/controllers.md, "Objectives").
+    ThrustOcpOptions tracking = options;
+    tracking.objective = OcpObjective::tracking;
+    const std::unique_ptr<ThrustOcp> start_ocp = ThrustOcp::whole_walk(walk, tracking);
+    const collocation::Solution start = start_ocp->solve(guess_for(*start_ocp));
+    solves_.push_back(record_of(start, 0.0));
+    if (!start.success())
+      throw std::runtime_error("the optimal controller's starting plan (ocp.objective tracking, for min_time) did "
+                               "not converge: Ipopt returned " + start.status() + " after " +
+                               std::to_string(start.iterations()) + " iterations");
+    plan_ = ocp_->solve_from(start.nlp.x);
+  } else {
+    plan_ = ocp_->solve(guess_for(*ocp_));
+  }
   solves_.push_back(record_of(plan_, 0.0));
   if (!plan_.success())
     throw std::runtime_error("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +

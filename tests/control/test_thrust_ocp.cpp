@@ -258,6 +258,31 @@ TEST_CASE("free t_f on the HROM: the optimal cost is stationary in t_f, as re-so
   CHECK(std::abs(dJ_track + w_t) < 0.05 * w_t);
 }
 
+TEST_CASE("free t_f on the HROM: min_time from the tracking plan converges to a faster walk",
+          "[control][ocp][free_time]") {
+  const Config cfg = short_walk(OcpObjective::min_time, 0.0);
+  const OptimalThrust opt = make_optimal_thrust(cfg);
+  // Two solves: the tracking plan at t_f = sim.duration, then min_time from it.
+  REQUIRE(opt.solves().size() == 2);
+  CHECK(opt.solves()[0].success);
+  const collocation::Solution& plan = opt.plan();
+  INFO("min_time: " << plan.status() << " after " << plan.iterations() << " iterations, t_f " << plan.final_time);
+  REQUIRE(plan.status() == "Solve_Succeeded");
+  const double T = cfg.sim.duration;
+  CHECK(plan.final_time < 0.99 * T);  // faster than the gait's own pace: time is what it prices
+  CHECK(plan.final_time >= cfg.ocp.tf_min_ratio * T - 1e-6);
+  // Within its bounds: every EDF force in [0, max_force], roll and pitch within 5 deg.
+  const Eigen::MatrixXd forces = opt.plan_forces();
+  CHECK(forces.minCoeff() >= -1e-6);
+  CHECK(forces.maxCoeff() <= cfg.model.thrusters.max_force + 1e-6);
+  CHECK(plan.states.row(4).cwiseAbs().maxCoeff() <= cfg.ocp.max_pitch + 1e-6);
+  CHECK(plan.states.row(5).cwiseAbs().maxCoeff() <= cfg.ocp.max_roll + 1e-6);
+  // The cost is t_f plus a tracking sum that is never negative: so it is at least t_f,
+  // and below T it beats every plan at t_f = T, the start it came from included.
+  CHECK(plan.cost >= plan.final_time - 1e-9);
+  CHECK(plan.cost < T);
+}
+
 TEST_CASE("free t_f from the fixed-t_f optimum moves the way the price on time says", "[control][ocp][free_time]") {
   // The tracking cost falls as the walk slows (slower steps disturb the body less): with
   // no price on time t_f grows; with a price far above that slope it shrinks.

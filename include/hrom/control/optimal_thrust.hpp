@@ -99,8 +99,10 @@ class OptimalThrust final : public ThrustController {
  public:
   /// Solves the whole `walk` for options.objective from `first_guess` (resampled onto
   /// the knots, over walk.duration: e.g. the PD walk's rollout, sim/walk.hpp
-  /// pd_rollout()); the plan is tracked with `feedback`'s gains. Throws
-  /// std::runtime_error when Ipopt does not converge (the message names the status).
+  /// pd_rollout()); under OcpObjective::min_time it first solves the tracking plan at
+  /// t_f = walk.duration from it and starts min_time there (two solves). The plan is
+  /// tracked with `feedback`'s gains. Throws std::runtime_error when Ipopt does not
+  /// converge (the message names the status).
   OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback, const ThrustOcpOptions& options,
                 const BodyTrajectory& first_guess);
   std::string name() const override { return "optimal"; }
