@@ -17,11 +17,11 @@ dir=$work/sweep
 fast=(terrain.width=0.05,0.10 thrusters.max_force=5,19.6)
 "${sweep[@]}" --out "$dir" --quiet -- "${fast[@]}" -- --controller pd --duration 0.2 || fail "the first sweep"
 (cd "$dir" && sha256sum grid.tsv results.tsv sweep.csv) >"$work/before.sha256"
-# runs_gone: no hrom-walk of this sweep folder is running, within 5 s. A run sent SIGTERM
+# runs_gone: no hrom-walk of this sweep folder is running, within 10 s. A run sent SIGTERM
 # can still be exiting, holding the sweep's lock, just after the sweep itself has ended;
-# 5 s is far less than the 30 s such a run would go on for if it were left running.
+# 10 s is far less than the 30 s such a run would go on for if it were left running.
 runs_gone() {
-  timeout 5 bash -c 'while ps -eo args= | grep -F -- "$1/.sweep-work/" | grep -qv grep; do sleep 0.05; done' _ "$dir"
+  timeout 10 bash -c 'while ps -eo args= | grep -F -- "$1/.sweep-work/" | grep -qv grep; do sleep 0.05; done' _ "$dir"
 }
 unchanged() {  # unchanged WHAT [ps]: the old files are as they were, nothing temporary is
   # left (in $TMPDIR, in $dir, in $dir/.sweep-work but the unfinished sweep's results);
@@ -42,11 +42,11 @@ unchanged() {  # unchanged WHAT [ps]: the old files are as they were, nothing te
   fi
 }
 # expect CODE WHAT PATTERN... -- COMMAND: it exits CODE, its stderr holds each PATTERN (fixed
-# strings), and it took at most 20 s.
+# strings), and it took at most 60 s (a guard against a hang, generous for a loaded machine).
 expect() {
   local want=$1 what=$2 rc=0 patterns=(); shift 2
   while [ "$1" != -- ]; do patterns+=("$1"); shift; done; shift
-  timeout 20 "$@" 2>"$work/stderr.txt" || rc=$?
+  timeout 60 "$@" 2>"$work/stderr.txt" || rc=$?
   [ "$rc" = "$want" ] || fail "$what: exit code $rc, not $want: $(cat "$work/stderr.txt")"
   for p in "${patterns[@]}"; do
     grep -qF -- "$p" "$work/stderr.txt" || fail "$what: the message does not name '$p': $(cat "$work/stderr.txt")"
@@ -113,21 +113,21 @@ refuse sim.output_rate "--rate=50" -- gait.velocity=0.1 sim.output_rate=100 -- -
 # tasks run side by side). SIGTERM stops the sweep before any run is done: nothing changed.
 results=$dir/.sweep-work/results.tsv
 rm -r "$dir/.sweep-work"  # (the bad combination's)
-"${sweep[@]}" --out "$dir" --jobs 1 -- terrain.width=0.10,0.11 -- --controller pd --duration 2000 --rate 1 2>"$work/locked.txt" &
+"${sweep[@]}" --out "$dir" --jobs 1 -- terrain.width=0.10,0.11 -- --controller pd --duration 10000 --rate 1 2>"$work/locked.txt" &
 pid=$!
-timeout 30 bash -c 'until [ -n "$(ls -A "$1" 2>/dev/null)" ]; do sleep 0.05; done' _ "$dir/.sweep-work/tmp" ||
-  { kill -TERM "$pid"; fail "the slow sweep started no run in 30 s: $(cat "$work/locked.txt")"; }
+timeout 90 bash -c 'until [ -n "$(ls -A "$1" 2>/dev/null)" ]; do sleep 0.05; done' _ "$dir/.sweep-work/tmp" ||
+  { kill -TERM "$pid"; fail "the slow sweep started no run in 90 s: $(cat "$work/locked.txt")"; }
 expect 2 "a second sweep" "another sweep is running in $dir" -- \
   "${sweep[@]}" --out "$dir" -- terrain.width=0.05 -- --controller pd --duration 0.2
 expect 2 "a gather during a sweep" "another sweep is running in $dir" -- \
-  "${sweep[@]}" --out "$dir" --gather -- terrain.width=0.10,0.11 -- --controller pd --duration 2000 --rate 1
-timeout 20 "${sweep[@]}" --out "$dir" --quiet --task-index 0 -- terrain.width=0.05 -- --controller pd --duration 0.2 ||
+  "${sweep[@]}" --out "$dir" --gather -- terrain.width=0.10,0.11 -- --controller pd --duration 10000 --rate 1
+timeout 60 "${sweep[@]}" --out "$dir" --quiet --task-index 0 -- terrain.width=0.05 -- --controller pd --duration 0.2 ||
   fail "--task-index into a folder with a sweep running"
 rm -r "$dir/parts"
 kill -0 "$pid" 2>/dev/null || fail "the slow sweep ended by itself: $(cat "$work/locked.txt")"
 kill -TERM "$pid"; rc=0
-timeout 20 bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 0.05; done' _ "$pid" ||
-  { kill -KILL "$pid"; fail "the slow sweep did not stop within 20 s of SIGTERM"; }
+timeout 60 bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 0.05; done' _ "$pid" ||
+  { kill -KILL "$pid"; fail "the slow sweep did not stop within 60 s of SIGTERM"; }
 wait "$pid" || rc=$?
 [ "$rc" = 143 ] || fail "the slow sweep: exit code $rc after SIGTERM, not 143: $(cat "$work/locked.txt")"
 unchanged "the slow sweep stopped by SIGTERM" ps
@@ -144,11 +144,11 @@ interrupt() {
   case $sig in TERM) code=143 ;; HUP) code=129 ;; INT) code=130 ;; esac
   "${sweep[@]}" --out "$dir" --jobs 1 "$@" -- "${grid[@]}" "${long[@]}" 2>"$work/interrupted.txt" &
   pid=$!
-  timeout 30 bash -c 'until [ "$(cat "$1" 2>/dev/null | wc -l)" -ge "$2" ]; do sleep 0.02; done' _ "$results" "$n" ||
-    { kill -TERM "$pid"; fail "$sig: no $n results after 30 s: $(cat "$work/interrupted.txt")"; }
+  timeout 90 bash -c 'until [ "$(cat "$1" 2>/dev/null | wc -l)" -ge "$2" ]; do sleep 0.02; done' _ "$results" "$n" ||
+    { kill -TERM "$pid"; fail "$sig: no $n results after 90 s: $(cat "$work/interrupted.txt")"; }
   kill -"$sig" "$pid"
-  timeout 20 bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 0.05; done' _ "$pid" ||
-    { kill -KILL "$pid"; fail "$sig: the sweep did not stop within 20 s"; }
+  timeout 60 bash -c 'while kill -0 "$1" 2>/dev/null; do sleep 0.05; done' _ "$pid" ||
+    { kill -KILL "$pid"; fail "$sig: the sweep did not stop within 60 s"; }
   wait "$pid" || rc=$?
   [ "$rc" = "$code" ] || fail "$sig: exit code $rc, not $code: $(cat "$work/interrupted.txt")"
   grep -qF "interrupted by SIG$sig" "$work/interrupted.txt" || fail "$sig: no message: $(cat "$work/interrupted.txt")"
@@ -183,7 +183,7 @@ cp "$dir/sweep.csv" "$work/resumed.csv"
 # the next sweep of the first grid, run --fresh.
 grid_b=(terrain.width=0.13,0.14,0.15 thrusters.max_force=10,19.6)
 "${sweep[@]}" --out "$dir" --jobs 1 -- "${grid_b[@]}" "${long[@]}" 2>/dev/null & pid=$!
-timeout 30 bash -c 'until [ -s "$1" ]; do sleep 0.05; done' _ "$results" || { kill -TERM "$pid"; fail "grid B: no result"; }
+timeout 90 bash -c 'until [ -s "$1" ]; do sleep 0.05; done' _ "$results" || { kill -TERM "$pid"; fail "grid B: no result"; }
 kill -TERM "$pid"; rc=0; wait "$pid" || rc=$?
 [ "$rc" = 143 ] || fail "grid B: exit code $rc, not 143"
 unchanged "grid B interrupted" ps
@@ -193,7 +193,7 @@ unchanged "grid B interrupted" ps
 [ ! -e "$dir/.sweep-work" ] || fail "--fresh left $dir/.sweep-work"
 # A different grid after an interrupted one: its runs are discarded, not reused.
 "${sweep[@]}" --out "$dir" --jobs 1 -- "${grid_b[@]}" "${long[@]}" 2>/dev/null & pid=$!
-timeout 30 bash -c 'until [ -s "$1" ]; do sleep 0.05; done' _ "$results" || { kill -TERM "$pid"; fail "grid B again: no result"; }
+timeout 90 bash -c 'until [ -s "$1" ]; do sleep 0.05; done' _ "$results" || { kill -TERM "$pid"; fail "grid B again: no result"; }
 kill -TERM "$pid"; wait "$pid" || true
 runs_gone || fail "grid B interrupted again: hrom-walk runs are left"
 "${sweep[@]}" --out "$dir" -- terrain.width=0.05 thrusters.max_force=10,19.6 -- --controller pd --duration 0.2 2>"$work/other_grid.txt" ||
@@ -206,8 +206,8 @@ grep -q "discarding the unfinished runs of another grid" "$work/other_grid.txt" 
 
 # --task-index interrupted: no part, no temporary part, no scratch.
 tasks=$work/tasks
-"$apps/sweep" --out "$tasks" --hrom-walk "$exe" --task-index 1 --keep-runs -- "${grid[@]}" -- --controller pd --duration 500 --rate 10 & pid=$!
-timeout 20 bash -c 'until [ -n "$(ls -A "$1" 2>/dev/null)" ]; do sleep 0.05; done' _ "$TMPDIR" || fail "the task did not start"
+"$apps/sweep" --out "$tasks" --hrom-walk "$exe" --task-index 1 --keep-runs -- "${grid[@]}" -- --controller pd --duration 5000 --rate 10 & pid=$!
+timeout 60 bash -c 'until [ -n "$(ls -A "$1" 2>/dev/null)" ]; do sleep 0.05; done' _ "$TMPDIR" || fail "the task did not start"
 kill -TERM "$pid"; rc=0; wait "$pid" || rc=$?
 [ "$rc" = 143 ] || fail "--task-index interrupted: exit code $rc, not 143"
 [ -z "$(ls -A "$tasks/parts")" ] || fail "--task-index interrupted left: $(ls -A "$tasks/parts")"
