@@ -238,6 +238,14 @@ int main(int argc, char** argv) {
     if (show_progress && controller_name == "optimal")
       std::fputs("hrom-walk: solving the optimal plan of the whole walk...\n", stderr);
     choice = make_controller(controller_name, cfg);
+  } catch (const hrom::PlanNotConverged& e) {
+    std::cerr << "hrom-walk: error: " << e.what() << "\n";
+    // A sweep records the failed plan as a row (apps/sweep): its Ipopt status and
+    // iterations, no walk. No file is written.
+    if (summary)
+      (output == "-" ? std::cerr : std::cout) << hrom::plan_failure_summary(controller_name, e.report).str()
+                                              << std::endl;
+    return kExitOptimizer;
   } catch (const std::exception& e) {
     std::cerr << "hrom-walk: error: " << e.what() << "\n";
     return controller_name == "optimal" ? kExitOptimizer : kExitFailure;

@@ -4,14 +4,15 @@
 Usage:
   apps/plot_sweep.py DIR/sweep.csv [DIR2/sweep.csv ...] --x KEY --y KEY --value SUMMARY_KEY
                      [--out heatmap.png] [--label TEXT ...] [--where KEY=VALUE ...]
-                     [--agg mean|min|max] [--title TEXT] [--quiet]
+                     [--agg mean|min|max] [--vmin V] [--vmax V] [--title TEXT] [--quiet]
 
 e.g. apps/plot_sweep.py out/sweep/sweep.csv --x terrain.width --y thrusters.max_force --value fell
 Several sweep.csv files (e.g. the same grid under two controllers) are drawn side by
 side, one panel each, titled by --label (one per file, in order; default: the file's
 folder name).
 Booleans (fell) are drawn as 0/1 (1 = true), empty cells (e.g. fall_time_s of a run that
-walked) as blank. When the sweep has more swept keys than --x and --y, pick a slice with
+walked) as blank. A cell whose runs all ended without a converged optimal plan (exit_code 4:
+no walk) says "no plan"; a cell with runs that fell (exit_code 3) says so under its value. When the sweep has more swept keys than --x and --y, pick a slice with
 --where KEY=VALUE or combine the runs of each cell with --agg (default mean; the title
 says so). Runs with Debian's /usr/bin/python3 and python3-matplotlib. Exit codes: 0 ok,
 1 could not write, 2 bad input, 4 matplotlib/numpy missing.
@@ -37,6 +38,7 @@ KEY_UNITS = {
 SUMMARY_UNITS = {"fell": "1 = fell, 0 = walked", "exit_code": "-", "steps": "-", "feet_off_path": "-",
                  "thrust_saturated_fraction": "-", "realtime_factor": "-"}
 META_COLUMNS = ("exit_code", "run")
+FELL, NO_PLAN = "3", "4"  # apps/sweep's exit_code of a run that fell, of one without a converged plan
 
 
 def unit_of_summary(key):
@@ -66,11 +68,15 @@ def parse_args(argv):
                    help="keep only the runs with this swept value (repeatable)")
     p.add_argument("--agg", choices=("mean", "min", "max"), default="mean",
                    help="how runs falling into one cell are combined (default: mean)")
+    p.add_argument("--vmin", type=float, help="value at the bottom of the colour scale (default: the smallest)")
+    p.add_argument("--vmax", type=float, help="value at the top of the colour scale (default: the largest)")
     p.add_argument("--title", help="figure title")
     p.add_argument("--quiet", "-q", action="store_true", help="no messages on stderr except errors")
     a = p.parse_args(argv)
     if not a.out.lower().endswith(".png"):
         p.error("--out: '%s' must end in .png" % a.out)
+    if a.vmin is not None and a.vmax is not None and not a.vmin < a.vmax:
+        p.error("--vmin %g is not below --vmax %g" % (a.vmin, a.vmax))
     if a.label and len(a.label) != len(a.csv):
         p.error("--label: %d given for %d CSV files; give one per file or none" % (len(a.label), len(a.csv)))
     return a
@@ -133,12 +139,14 @@ def load_table(path, args, np):
                                 % (path, args.value, rows[0][args.value]))
     t = Table()
     t.xs, t.ys = sort_values({r[args.x] for r in rows}), sort_values({r[args.y] for r in rows})
-    cells = {}
+    cells, codes = {}, {}
     for r, v in zip(rows, vals):
         cells.setdefault((r[args.x], r[args.y]), []).append(v)
+        codes.setdefault((r[args.x], r[args.y]), set()).add((r.get("exit_code") or "").strip())
     agg = {"mean": np.nanmean, "min": np.nanmin, "max": np.nanmax}[args.agg]
     t.grid = np.full((len(t.ys), len(t.xs)), np.nan)
     t.count = np.zeros((len(t.ys), len(t.xs)), dtype=int)
+    t.codes = {(t.ys.index(y), t.xs.index(x)): c for (x, y), c in codes.items()}
     import warnings
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN cells stay NaN
@@ -147,7 +155,8 @@ def load_table(path, args, np):
             t.count[t.ys.index(y), t.xs.index(x)] = len(v)
     t.combined = t.count.max() > 1
     t.others = [k for k in swept if k not in (args.x, args.y)]
-    t.is_bool = args.value == "fell" or all(r[args.value].strip().lower() in ("true", "false") for r in rows)
+    present = [r[args.value].strip().lower() for r in rows if r[args.value].strip()]
+    t.is_bool = args.value == "fell" or bool(present) and all(v in ("true", "false") for v in present)
     return t
 
 
@@ -157,23 +166,30 @@ def draw_panel(fig, ax, t, args, np, plt, panel_title):
     grid, count, xs, ys, is_bool, combined = t.grid, t.count, t.xs, t.ys, t.is_bool, t.combined
     if is_bool and not combined:
         cmap = colors.ListedColormap(["#4daf4a", "#e41a1c"])
+        cmap.set_bad("0.85")
         ax.imshow(grid, origin="lower", cmap=cmap, vmin=0, vmax=1, aspect="auto")
     else:
         cmap = plt.get_cmap("RdYlGn_r" if is_bool else "viridis").copy()
         cmap.set_bad("0.85")
         im = ax.imshow(grid, origin="lower", cmap=cmap, aspect="auto",
-                       vmin=0 if is_bool else None, vmax=1 if is_bool else None)
+                       vmin=0 if is_bool else args.vmin, vmax=1 if is_bool else args.vmax)
         cb = fig.colorbar(im, ax=ax)
         what = ("fraction of runs with %s = true" % args.value) if is_bool else args.value
         cb.set_label(label(what if not combined or is_bool else "%s of %s" % (args.agg, args.value),
                            None if is_bool else unit_of_summary(args.value)))
     finite = grid[np.isfinite(grid)]
-    span = (finite.max() - finite.min()) if finite.size else 0.0
+    # The colour scale's ends, for the text colour: dark cells get white text.
+    lo = args.vmin if args.vmin is not None else (finite.min() if finite.size else 0.0)
+    hi = args.vmax if args.vmax is not None else (finite.max() if finite.size else 0.0)
+    span = hi - lo
     for iy in range(len(ys)):
         for ix in range(len(xs)):
             v = grid[iy, ix]
+            codes = t.codes.get((iy, ix), set())
             if count[iy, ix] == 0:
                 text = "no run"
+            elif codes == {NO_PLAN}:
+                text = "no plan"
             elif not np.isfinite(v):
                 text = "none"
             elif is_bool and not combined:
@@ -181,9 +197,11 @@ def draw_panel(fig, ax, t, args, np, plt, panel_title):
                                                                            ("true" if v > 0.5 else "false"))
             else:
                 text = "%.3g" % v
+            if FELL in codes and args.value != "fell" and np.isfinite(v):
+                text += "\nfell"
             if combined and count[iy, ix] > 0:
                 text += "\n(n=%d)" % count[iy, ix]
-            dark = is_bool or (finite.size and span > 0 and (v - finite.min()) / span < 0.45)
+            dark = is_bool or (finite.size and span > 0 and (v - lo) / span < 0.45)
             ax.text(ix, iy, text, ha="center", va="center", fontsize=9,
                     color="white" if dark and np.isfinite(v) else "black")
     ax.set_xticks(range(len(xs)))

@@ -120,17 +120,30 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     const collocation::Solution start = start_ocp->solve(guess_for(*start_ocp));
     solves_.push_back(record_of(start, 0.0));
     if (!start.success())
-      throw std::runtime_error("the optimal controller's starting plan (ocp.objective tracking, for min_time) did "
-                               "not converge: Ipopt returned " + start.status() + " after " +
-                               std::to_string(start.iterations()) + " iterations");
+      throw PlanNotConverged("the optimal controller's starting plan (ocp.objective tracking, for min_time) did "
+                             "not converge: Ipopt returned " + start.status() + " after " +
+                             std::to_string(start.iterations()) + " iterations",
+                             failure_report(start));
     plan_ = ocp_->solve_from(start.nlp.x);
   } else {
     plan_ = ocp_->solve(guess_for(*ocp_));
   }
   solves_.push_back(record_of(plan_, 0.0));
   if (!plan_.success())
-    throw std::runtime_error("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
-                             " after " + std::to_string(plan_.iterations()) + " iterations");
+    throw PlanNotConverged("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
+                           " after " + std::to_string(plan_.iterations()) + " iterations",
+                           failure_report(plan_));
+}
+
+OptimizerReport OptimalThrust::failure_report(const collocation::Solution& failed) const {
+  OptimizerReport r;
+  r.ipopt_status = failed.status();
+  for (const SolveRecord& s : solves_) r.ipopt_iterations += s.iterations;
+  r.t_f = failed.final_time;
+  r.objective = to_string(options_.objective);
+  solve_time_stats(solves_, r);
+  r.solve_count = static_cast<long>(solves_.size());
+  return r;
 }
 
 std::string active_constraints(const ThrustOcp& ocp, const collocation::Solution& plan) {

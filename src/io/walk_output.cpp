@@ -41,33 +41,45 @@ void walk_csv_values(const WalkSample& s, std::vector<double>& out) {
   for (int i = 0; i < 4; ++i) out.push_back(s.thrust_cmd_N(i));
 }
 
-JsonLine walk_summary(const WalkResult& r, const std::string& controller, const OptimizerReport* opt) {
+namespace {
+/// The summary's keys; those of the walk are null when `r` is null (a run stopped
+/// before it walked), those of the optimizer when `opt` is.
+JsonLine summary_line(const WalkResult* r, const std::string& controller, const OptimizerReport* opt) {
   JsonLine j;
-  j.add("controller", controller)
-      .add("duration_s", r.duration_s)
-      .add("distance_m", r.distance_m)
-      .add("avg_speed_mps", r.avg_speed_mps)
-      .add("lateral_drift_m", r.lateral_drift_m)
-      .add("max_abs_roll_deg", r.max_abs_roll_deg)
-      .add("max_abs_pitch_deg", r.max_abs_pitch_deg)
-      .add("rms_attitude_error_deg", r.rms_attitude_error_deg)
-      .add("thrust_max_N", r.thrust_max_N)
-      .add("thrust_min_N", r.thrust_min_N)
-      .add("thrust_saturated_fraction", r.thrust_saturated_fraction)
-      .add("thrust_total_variation_N", r.thrust_total_variation_N)
-      .add("thrust_total_variation_FR_N", r.thrust_variation_per_fan_N(0))
-      .add("thrust_total_variation_HR_N", r.thrust_variation_per_fan_N(1))
-      .add("thrust_total_variation_FL_N", r.thrust_variation_per_fan_N(2))
-      .add("thrust_total_variation_HL_N", r.thrust_variation_per_fan_N(3))
-      .add("thrust_rate_p95_Nps", r.thrust_rate_p95_Nps)
-      .add("feet_off_path", r.feet_off_path)
-      .add("fell", r.fell);
-  if (r.fell) {
-    j.add("fall_time_s", r.fall_time_s).add("fall_reason", std::string(to_string(r.fall_reason)));
+  j.add("controller", controller);
+  const auto put = [&](const char* key, auto value_of) {
+    if (r)
+      j.add(key, value_of(*r));
+    else
+      j.add_null(key);
+  };
+  using W = WalkResult;
+  put("duration_s", [](const W& w) { return w.duration_s; });
+  put("distance_m", [](const W& w) { return w.distance_m; });
+  put("avg_speed_mps", [](const W& w) { return w.avg_speed_mps; });
+  put("lateral_drift_m", [](const W& w) { return w.lateral_drift_m; });
+  put("max_abs_roll_deg", [](const W& w) { return w.max_abs_roll_deg; });
+  put("max_abs_pitch_deg", [](const W& w) { return w.max_abs_pitch_deg; });
+  put("rms_attitude_error_deg", [](const W& w) { return w.rms_attitude_error_deg; });
+  put("thrust_max_N", [](const W& w) { return w.thrust_max_N; });
+  put("thrust_min_N", [](const W& w) { return w.thrust_min_N; });
+  put("thrust_saturated_fraction", [](const W& w) { return w.thrust_saturated_fraction; });
+  put("thrust_total_variation_N", [](const W& w) { return w.thrust_total_variation_N; });
+  put("thrust_total_variation_FR_N", [](const W& w) { return w.thrust_variation_per_fan_N(0); });
+  put("thrust_total_variation_HR_N", [](const W& w) { return w.thrust_variation_per_fan_N(1); });
+  put("thrust_total_variation_FL_N", [](const W& w) { return w.thrust_variation_per_fan_N(2); });
+  put("thrust_total_variation_HL_N", [](const W& w) { return w.thrust_variation_per_fan_N(3); });
+  put("thrust_rate_p95_Nps", [](const W& w) { return w.thrust_rate_p95_Nps; });
+  put("feet_off_path", [](const W& w) { return w.feet_off_path; });
+  put("fell", [](const W& w) { return w.fell; });
+  if (r && r->fell) {
+    j.add("fall_time_s", r->fall_time_s).add("fall_reason", std::string(to_string(r->fall_reason)));
   } else {
     j.add_null("fall_time_s").add_null("fall_reason");
   }
-  j.add("wall_time_s", r.wall_time_s).add("realtime_factor", r.realtime_factor).add("steps", r.steps);
+  put("wall_time_s", [](const W& w) { return w.wall_time_s; });
+  put("realtime_factor", [](const W& w) { return w.realtime_factor; });
+  put("steps", [](const W& w) { return w.steps; });
   if (opt) {
     j.add("ipopt_status", opt->ipopt_status)
         .add("ipopt_iterations", opt->ipopt_iterations)
@@ -76,12 +88,17 @@ JsonLine walk_summary(const WalkResult& r, const std::string& controller, const 
         .add("solve_ms_median", opt->solve_ms_median)
         .add("solve_ms_p95", opt->solve_ms_p95)
         .add("solve_ms_max", opt->solve_ms_max)
-        .add("fallback_count", opt->fallback_count)
-        .add("plan_tracking_error_deg", opt->plan_tracking_error_deg)
-        .add("plan_tracking_rms_deg", opt->plan_tracking_rms_deg)
-        .add("objective", opt->objective);
-    // The whole-walk plan's own figures; the receding horizon has no single plan.
-    if (opt->active_constraints.empty()) {
+        .add("fallback_count", opt->fallback_count);
+    // Plan-to-walk deviation needs a walk; plan figures need a plan (the receding
+    // horizon has no single one).
+    if (r) {
+      j.add("plan_tracking_error_deg", opt->plan_tracking_error_deg)
+          .add("plan_tracking_rms_deg", opt->plan_tracking_rms_deg);
+    } else {
+      j.add_null("plan_tracking_error_deg").add_null("plan_tracking_rms_deg");
+    }
+    j.add("objective", opt->objective);
+    if (!r || opt->active_constraints.empty()) {
       j.add_null("plan_distance_m").add_null("active_constraints");
     } else {
       j.add("plan_distance_m", opt->plan_distance_m).add("active_constraints", opt->active_constraints);
@@ -94,6 +111,15 @@ JsonLine walk_summary(const WalkResult& r, const std::string& controller, const 
       j.add_null(k);
   }
   return j;
+}
+}  // namespace
+
+JsonLine walk_summary(const WalkResult& r, const std::string& controller, const OptimizerReport* opt) {
+  return summary_line(&r, controller, opt);
+}
+
+JsonLine plan_failure_summary(const std::string& controller, const OptimizerReport& failed) {
+  return summary_line(nullptr, controller, &failed);
 }
 
 const std::vector<std::string>& plan_csv_columns() {

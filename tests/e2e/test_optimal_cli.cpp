@@ -186,6 +186,45 @@ TEST_CASE("a plan that does not converge: exit 4, the status named, nothing writ
   CHECK(read_file(out) == "keep\n");
 }
 
+/// The keys of a one-line JSON object, in order.
+static std::vector<std::string> json_keys(const std::string& line) {
+  std::vector<std::string> keys;
+  for (std::size_t i = line.find("{\""); i != std::string::npos; i = line.find(",\"", i + 1)) {
+    const std::size_t end = line.find("\":", i + 2);
+    if (end == std::string::npos) break;
+    keys.push_back(line.substr(i + 2, end - i - 2));
+  }
+  return keys;
+}
+
+// A sweep records such a run as a row (apps/sweep): the summary line is still printed.
+TEST_CASE("a plan that does not converge, with --summary: a walk's keys, the walk's null, the solves' named",
+          "[e2e][optimal][errors]") {
+  const std::string out = tmp("not_converged_summary.csv");
+  std::remove(out.c_str());
+  const std::string walk_args = kExe + " --quiet --summary --controller optimal --duration 0.3 --output " + out;
+  const CommandResult ok = run_command(walk_args);
+  REQUIRE(ok.exit_code == 0);
+  std::remove(out.c_str());
+  for (const char* objective : {"tracking", "min_time"}) {
+    INFO("ocp.objective " << objective);
+    const CommandResult r = run_command(walk_args + " --set ocp.max_iterations=2 --set ocp.objective=" + objective +
+                                        " 2>/dev/null");
+    CHECK(r.exit_code == 4);
+    CHECK(json_keys(r.out) == json_keys(ok.out));
+    const auto s = parse_flat_json(r.out);
+    CHECK(s.at("controller") == "optimal");
+    CHECK(s.at("objective") == objective);
+    CHECK(s.at("ipopt_status") == "Maximum_Iterations_Exceeded");
+    CHECK(s.at("ipopt_iterations") == "2");
+    CHECK(s.at("solve_count") == "1");  // min_time: its tracking start is the solve that failed
+    CHECK(std::stod(s.at("t_f")) == Approx(0.3));
+    for (const char* k : {"duration_s", "distance_m", "fell", "steps", "plan_tracking_error_deg", "active_constraints"})
+      CHECK(s.at(k) == "null");
+    CHECK(!std::ifstream(out).good());
+  }
+}
+
 TEST_CASE("mpc.ipopt and ocp.ipopt reach Ipopt, after hrom's own options", "[e2e][mpc][optimal]") {
   // Ipopt's own list of the options it was given, written to its output_file: the
   // config's mu_init must replace the MPC's measured 1e-4.

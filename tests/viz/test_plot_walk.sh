@@ -47,6 +47,28 @@ for v in fell distance_m fall_time_s; do
   is_png "$work/heat_$v.png" || fail "plot_sweep.py --value $v"
 done
 
+# A sweep of the optimal controller: a run without a converged plan (exit_code 4) is a row
+# with the walk's columns empty, one that fell a row with fell=true.
+cat >"$work/sweep_noplan.csv" <<'CSV'
+terrain.width,thrusters.max_force,controller,distance_m,avg_speed_mps,fell,ipopt_status,exit_code,run
+0.05,5,optimal,,,,Maximum_Iterations_Exceeded,4,0
+0.05,19.6,optimal,0.2,0.06,true,Solve_Succeeded,3,1
+0.10,5,optimal,0.3,0.09,false,Solve_Succeeded,0,2
+0.10,19.6,optimal,0.35,0.1,false,Solve_Succeeded,0,3
+CSV
+for v in fell avg_speed_mps; do
+  "$apps/plot_sweep.py" "$work/sweep_noplan.csv" --x terrain.width --y thrusters.max_force --value $v \
+    --out "$work/heat_noplan_$v.png" --quiet
+  is_png "$work/heat_noplan_$v.png" || fail "plot_sweep.py --value $v with a run without a plan"
+done
+"$apps/plot_sweep.py" "$work/sweep_noplan.csv" --x terrain.width --y thrusters.max_force --value avg_speed_mps \
+  --vmin 0 --vmax 0.2 --out "$work/heat_range.png" --quiet
+is_png "$work/heat_range.png" || fail "plot_sweep.py --vmin --vmax"
+rc=0; "$apps/plot_sweep.py" "$work/sweep_noplan.csv" --x terrain.width --y thrusters.max_force --value avg_speed_mps \
+  --vmin 0.2 --vmax 0.1 --out "$work/heat_bad_range.png" --quiet 2>"$work/err.txt" || rc=$?
+[ "$rc" = 2 ] && grep -q -- "--vmin 0.2 is not below --vmax 0.1" "$work/err.txt" && [ ! -e "$work/heat_bad_range.png" ] ||
+  fail "plot_sweep.py --vmin above --vmax: exit $rc, $(cat "$work/err.txt")"
+
 # Two sweeps side by side, one panel each, titled by --label; a label count that does not
 # match the files is bad input.
 cp "$work/sweep.csv" "$work/sweep_b.csv"

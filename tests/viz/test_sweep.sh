@@ -43,6 +43,34 @@ only_files "$work/sweep/runs" 0000.csv 0001.csv 0002.csv 0003.csv
 tmp_empty "the sweep"
 [ "$(cut -f1 "$work/sweep/results.tsv" | tr '\n' ' ')" = "0 1 2 3 " ] || fail "results.tsv is not one line per point in grid order"
 
+# The optimal controller's plan that does not converge (hrom-walk exit code 4) is a row,
+# not a failed sweep: exit_code 4, its Ipopt status, the walk's columns empty, no run CSV.
+noplan=(ocp.max_iterations=2,300 terrain.width=0.05,0.10)
+"$apps/sweep" --out "$work/noplan" --hrom-walk "$exe" --jobs 2 --keep-runs -- "${noplan[@]}" -- --duration 0.3 \
+  --controller optimal 2>"$work/noplan.txt" || { cat "$work/noplan.txt" >&2; fail "a sweep with plans that do not converge exited with $?"; }
+grep -q "4 runs (0 fell, 2 without a converged plan)" "$work/noplan.txt" || fail "no count of the runs without a plan: $(cat "$work/noplan.txt")"
+python3 - "$work/noplan/sweep.csv" <<'PY' || fail "the rows of runs without a plan"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1], newline="")))
+assert len(rows) == 4, rows
+for r in rows:
+    if r["ocp.max_iterations"] == "2":
+        assert (r["exit_code"], r["ipopt_status"], r["distance_m"], r["fell"]) == \
+            ("4", "Maximum_Iterations_Exceeded", "", ""), r
+        assert float(r["ipopt_iterations"]) == 2 and r["objective"] == "tracking", r
+    else:
+        assert (r["exit_code"], r["ipopt_status"], r["fell"]) == ("0", "Solve_Succeeded", "false"), r
+        assert float(r["distance_m"]) > 0, r
+PY
+only_files "$work/noplan/runs" 0002.csv 0003.csv
+# A --task-index part of a run without a plan is a result: not run again.
+"$apps/sweep" --out "$work/noplan_task" --hrom-walk "$exe" --task-index 0 --keep-runs --quiet -- "${noplan[@]}" -- \
+  --duration 0.3 --controller optimal || fail "--task-index of a run without a plan exited with $?"
+"$apps/sweep" --out "$work/noplan_task" --hrom-walk "$exe" --task-index 0 --keep-runs -- "${noplan[@]}" -- \
+  --duration 0.3 --controller optimal 2>"$work/noplan_task.txt" || fail "--task-index 0 again failed"
+grep -q "grid point 0 is done already" "$work/noplan_task.txt" || fail "a task without a plan ran again: $(cat "$work/noplan_task.txt")"
+tmp_empty "the sweep of the optimal controller"
+
 # On a terminal (script(1) gives the sweep one) it shows progress; with --quiet it does not.
 if command -v script >/dev/null; then
   cmd="'$apps/sweep' --out '$work/tty' --hrom-walk '$exe' -- gait.velocity=0.05,0.1 -- --duration 0.2"

@@ -11,7 +11,9 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "hrom/control/pd_thrust.hpp"
@@ -93,6 +95,16 @@ class PlanTracker {
 /// percentile, max) [ms].
 void solve_time_stats(const std::vector<SolveRecord>& solves, OptimizerReport& r);
 
+/// Thrown by OptimalThrust when a plan's Ipopt solve does not converge. what() names
+/// the solve and its status; `report` carries the solves as far as they went
+/// (ipopt_status of the failed solve, iterations summed, t_f of its last iterate,
+/// solve times, objective; no plan figures), e.g. for a summary of the failed run.
+struct PlanNotConverged : std::runtime_error {
+  /// `what`: the message; `r`: the report of the solves so far.
+  PlanNotConverged(const std::string& what, OptimizerReport r) : std::runtime_error(what), report(std::move(r)) {}
+  OptimizerReport report;  ///< the solves so far (OptimalThrust::report()'s keys, no plan figures)
+};
+
 /// The offline optimal controller: one plan of the whole walk, solved in the
 /// constructor, tracked with PD on the deviation (PlanTracker).
 class OptimalThrust final : public ThrustController {
@@ -101,8 +113,8 @@ class OptimalThrust final : public ThrustController {
   /// the knots, over walk.duration: e.g. the PD walk's rollout, sim/walk.hpp
   /// pd_rollout()); under OcpObjective::min_time it first solves the tracking plan at
   /// t_f = walk.duration from it and starts min_time there (two solves). The plan is
-  /// tracked with `feedback`'s gains. Throws std::runtime_error when Ipopt does not
-  /// converge (the message names the status).
+  /// tracked with `feedback`'s gains. Throws PlanNotConverged when a solve does not
+  /// converge.
   OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback, const ThrustOcpOptions& options,
                 const BodyTrajectory& first_guess);
   std::string name() const override { return "optimal"; }
@@ -121,6 +133,9 @@ class OptimalThrust final : public ThrustController {
   OptimizerReport report() const;
 
  private:
+  /// The report of a run stopped by the solve `failed` (the last of solves_).
+  OptimizerReport failure_report(const collocation::Solution& failed) const;
+
   ThrustOcpOptions options_;
   std::unique_ptr<ThrustOcp> ocp_;
   collocation::Solution plan_;

@@ -22,6 +22,10 @@ void walk_csv_values(const WalkSample& s, std::vector<double>& out);
 /// Summary of a walk as one JSON object (keys documented in docs/cli.md). The optimizer
 /// keys (ipopt_status ... plan_tracking_error_deg) are null without a report.
 JsonLine walk_summary(const WalkResult& r, const std::string& controller, const OptimizerReport* optimizer = nullptr);
+/// The summary of a run whose plan did not converge (PlanNotConverged::report): the
+/// same keys as walk_summary(), in the same order, the walk's null (nothing was
+/// walked), the optimizer's from the failed solves (plan figures null).
+JsonLine plan_failure_summary(const std::string& controller, const OptimizerReport& failed);
 
 /// The plan CSV's columns: solve, knot, t, the body state (as the walk CSV names it),
 /// sigma, the wrench, the EDF forces, t_f.
