@@ -114,6 +114,7 @@ ocp:
   max_pitch: 0.08726646259971647  # rad (5 deg), min_time: |pitch| bound at every knot
   tf_min_ratio: 0.9               # time_weighted, min_time: shortest walk the plan may pick, x sim.duration
   tf_max_ratio: 1.1               # time_weighted, min_time: longest walk, x sim.duration [measured: docs/controllers.md]
+  min_time_step: 0.1              # min_time: largest step of t_f's lower bound per solve, x sim.duration [measured]
   smoothing:                      # the optimizer's smooth ground (the simulator keeps its own) [est]
     penetration: 5.0e-4           # m, softplus width of the penetration
     force: 0.5                    # N, softplus width of max(0, normal force)

@@ -124,7 +124,24 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
                              "not converge: Ipopt returned " + start.status() + " after " +
                              std::to_string(start.iterations()) + " iterations",
                              failure_report(start));
-    plan_ = ocp_->solve_from(start.nlp.x);
+    // One solve converges from there only to a bound on t_f near walk.duration; a lower
+    // one is reached in steps of at most ocp.min_time_step, each started from the last
+    // (docs/controllers.md, "What stops min_time").
+    const int steps = min_time_steps(options);
+    Eigen::VectorXd x = start.nlp.x;
+    for (int k = 1; k <= steps; ++k) {
+      const double lo = 1.0 - (1.0 - options.tf_min_ratio) * k / steps;
+      ocp_->set_final_time_range(lo * walk.duration, options.tf_max_ratio * walk.duration);
+      plan_ = ocp_->solve_from(x);
+      if (k == steps) break;
+      solves_.push_back(record_of(plan_, 0.0));
+      if (!plan_.success())
+        throw PlanNotConverged("min_time's step " + std::to_string(k) + " of " + std::to_string(steps) + " (t_f >= " +
+                               std::to_string(lo * walk.duration) + " s) did not converge: Ipopt returned " +
+                               plan_.status() + " after " + std::to_string(plan_.iterations()) + " iterations",
+                               failure_report(plan_));
+      x = plan_.nlp.x;
+    }
   } else {
     plan_ = ocp_->solve(guess_for(*ocp_));
   }
@@ -133,6 +150,12 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     throw PlanNotConverged("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
                            " after " + std::to_string(plan_.iterations()) + " iterations",
                            failure_report(plan_));
+}
+
+int min_time_steps(const ThrustOcpOptions& o) {
+  if (o.tf_min_ratio >= 1.0) return 1;
+  // The tolerance keeps a whole number of steps (0.5 / 0.1) from rounding up to one more.
+  return std::max(1, static_cast<int>(std::ceil((1.0 - o.tf_min_ratio) / o.min_time_step - 1e-9)));
 }
 
 OptimizerReport OptimalThrust::failure_report(const collocation::Solution& failed) const {

@@ -143,6 +143,11 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
   out.push_back(scalar_key("ocp.tf_max_ratio", "-",
                            "time_weighted, min_time: longest walk the plan may pick, as a multiple of sim.duration",
                            positive(), [](auto& c) -> auto& { return c.ocp.tf_max_ratio; }));
+  out.push_back(scalar_key("ocp.min_time_step", "-",
+                           "min_time: largest step of the lower bound on t_f per solve, as a multiple of sim.duration "
+                           "(the bound goes down from sim.duration to ocp.tf_min_ratio, each solve from the last; "
+                           "at most 100 solves)",
+                           Range{0.01, 1.0, false, false, {}}, [](auto& c) -> auto& { return c.ocp.min_time_step; }));
   out.push_back(scalar_key("ocp.smoothing.penetration", "m", "optimizer's ground: softplus width of the penetration",
                            positive(), [](auto& c) -> auto& { return c.ocp.smoothing.penetration; }));
   out.push_back(scalar_key("ocp.smoothing.force", "N", "optimizer's ground: softplus width of max(0, normal force)",

@@ -283,6 +283,39 @@ TEST_CASE("free t_f on the HROM: min_time from the tracking plan converges to a 
   CHECK(plan.cost < T);
 }
 
+TEST_CASE("min_time_steps: equal steps of at most ocp.min_time_step down to tf_min_ratio", "[control][ocp]") {
+  ThrustOcpOptions o;
+  const auto steps = [&](double ratio, double step) {
+    o.tf_min_ratio = ratio;
+    o.min_time_step = step;
+    return min_time_steps(o);
+  };
+  CHECK(steps(0.9, 0.1) == 1);  // the default: one solve
+  CHECK(steps(0.5, 0.1) == 5);  // a whole number of steps does not round up to one more
+  CHECK(steps(0.45, 0.1) == 6);
+  CHECK(steps(0.5, 0.25) == 2);
+  CHECK(steps(0.5, 1.0) == 1);
+  CHECK(steps(1.0, 0.1) == 1);  // t_f's range at or above sim.duration: no step down
+  CHECK(steps(1.05, 0.1) == 1);
+}
+
+TEST_CASE("free t_f on the HROM: min_time in steps lowers t_f past the first step's bound",
+          "[control][ocp][free_time]") {
+  Config cfg = short_walk(OcpObjective::min_time, 0.0);
+  cfg.ocp.tf_min_ratio = 0.8;  // the default ocp.min_time_step 0.1: t_f >= 0.9 T, then t_f >= 0.8 T
+  const OptimalThrust opt = make_optimal_thrust(cfg);
+  REQUIRE(opt.solves().size() == 3);  // the tracking start and the two steps
+  for (const SolveRecord& s : opt.solves()) CHECK(s.success);
+  const collocation::Solution& plan = opt.plan();
+  const double T = cfg.sim.duration;
+  INFO("t_f " << plan.final_time << " s of T = " << T << " s");
+  CHECK(plan.final_time < 0.9 * T - 1e-3);
+  CHECK(plan.final_time >= 0.8 * T - 1e-6);
+  const Eigen::MatrixXd forces = opt.plan_forces();
+  CHECK(forces.minCoeff() >= -1e-6);
+  CHECK(forces.maxCoeff() <= cfg.model.thrusters.max_force + 1e-6);
+}
+
 TEST_CASE("free t_f from the fixed-t_f optimum moves the way the price on time says", "[control][ocp][free_time]") {
   // The tracking cost falls as the walk slows (slower steps disturb the body less): with
   // no price on time t_f grows; with a price far above that slope it shrinks.

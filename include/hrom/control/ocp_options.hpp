@@ -99,6 +99,10 @@ struct ThrustOcpOptions {
   ///@{
   double tf_min_ratio = 0.9, tf_max_ratio = 1.1;
   ///@}
+  /// min_time: the largest step of the lower bound on t_f per solve, as a multiple of
+  /// sim.duration; the bound goes down from sim.duration to tf_min_ratio in
+  /// min_time_steps() solves, each started from the last (optimal_thrust.hpp).
+  double min_time_step = 0.1;
   GroundSmoothing smoothing;  ///< the optimizer's contact model (the simulator keeps its own)
   /// auto by default: Gauss-Newton for a fixed t_f (from the PD guess the exact Hessian is
   /// indefinite far from the optimum and Ipopt stalls, docs/controllers.md), exact for a

@@ -95,6 +95,11 @@ class PlanTracker {
 /// percentile, max) [ms].
 void solve_time_stats(const std::vector<SolveRecord>& solves, OptimizerReport& r);
 
+/// The min_time solves after the tracking start: the bound on t_f steps down from
+/// sim.duration to o.tf_min_ratio sim.duration in equal steps of at most
+/// o.min_time_step (1 when tf_min_ratio >= 1).
+int min_time_steps(const ThrustOcpOptions& o);
+
 /// Thrown by OptimalThrust when a plan's Ipopt solve does not converge. what() names
 /// the solve and its status; `report` carries the solves as far as they went
 /// (ipopt_status of the failed solve, iterations summed, t_f of its last iterate,
@@ -112,7 +117,8 @@ class OptimalThrust final : public ThrustController {
   /// Solves the whole `walk` for options.objective from `first_guess` (resampled onto
   /// the knots, over walk.duration: e.g. the PD walk's rollout, sim/walk.hpp
   /// pd_rollout()); under OcpObjective::min_time it first solves the tracking plan at
-  /// t_f = walk.duration from it and starts min_time there (two solves). The plan is
+  /// t_f = walk.duration from it and starts min_time there, lowering the bound on t_f in
+  /// min_time_steps(options) solves. The plan is
   /// tracked with `feedback`'s gains. Throws PlanNotConverged when a solve does not
   /// converge.
   OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback, const ThrustOcpOptions& options,
