@@ -11,6 +11,7 @@
 #include "hrom/io/config.hpp"
 #include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
+#include "support/mpc_time_limit.hpp"
 
 using namespace hrom;
 
@@ -30,10 +31,8 @@ struct LatencyRun {
 LatencyRun run(std::vector<std::string> overrides) {
   overrides.push_back("sim.duration=0.2");
   overrides.push_back("sim.output_rate=1000");
-  // No CPU-time limit on a solve (Ipopt's max_cpu_time): on a slow machine or under the
-  // sanitizers it would turn solves into PD fallbacks with no plan. mpc.deadline, which
-  // these tests exercise, is a separate wall-clock limit.
-  overrides.push_back("mpc.max_solve_time=600");
+  // No CPU-time limit on a solve; mpc.deadline, which these tests exercise, stays.
+  overrides.push_back(hrom::test::kNoMpcTimeLimit);
   const Config cfg = load_config(default_config_path(), overrides);
   MpcThrust mpc = make_mpc_thrust(cfg);
   mpc.keep_plans = true;

@@ -9,6 +9,7 @@
 #include "hrom/io/config.hpp"
 #include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
+#include "support/mpc_time_limit.hpp"
 
 using namespace hrom;
 
@@ -16,10 +17,8 @@ namespace {
 
 /// The largest jump of the planned wrench at a re-solve: |u_new(t_k) - u_old(t_k)|.
 double largest_jump(const std::string& plan_start) {
-  // No CPU-time limit on a solve: on a slow machine or under the sanitizers it would turn
-  // solves into PD fallbacks, which keep no plan.
   const Config cfg = load_config(default_config_path(),
-                                 {"sim.duration=0.1", "mpc.plan_start=" + plan_start, "mpc.max_solve_time=600"});
+                                 {"sim.duration=0.1", "mpc.plan_start=" + plan_start, hrom::test::kNoMpcTimeLimit});
   MpcThrust mpc = make_mpc_thrust(cfg);
   mpc.keep_plans = true;
   const WalkResult r = run_walk(cfg, mpc);

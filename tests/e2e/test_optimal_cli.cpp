@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "support/run_command.hpp"
+#include "support/mpc_time_limit.hpp"
 
 using namespace hrom::test;
 
@@ -31,9 +32,7 @@ struct Run {
     const std::string out = tmp(tag + controller + ".csv"), plan_file = tmp(tag + controller + "_plan.csv"),
                       solves_file = tmp(tag + controller + "_solves.csv");
     const bool optimizer = controller == "optimal" || controller == "mpc";
-    // The MPC without its time limit (mpc.max_solve_time): a slow machine or a sanitizer
-    // build must not turn solves into PD fallbacks and so change the walk being compared.
-    const std::string no_time_limit = controller == "mpc" ? " --set mpc.max_solve_time=600" : "";
+    const std::string no_time_limit = controller == "mpc" ? hrom::test::kNoMpcTimeLimitArg : "";
     run = run_command(kExe + " --quiet --summary --controller " + controller + no_time_limit + extra + " --output " + out +
                       (optimizer ? " --plan " + plan_file + " --solves " + solves_file : std::string()));
     summary = parse_flat_json(run.out);

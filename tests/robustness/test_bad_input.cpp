@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "support/run_command.hpp"
+#include "support/mpc_time_limit.hpp"
 
 using namespace hrom::test;
 namespace fs = std::filesystem;
@@ -25,10 +26,6 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kExe = HROM_WALK_EXE;
-// MPC runs whose output is compared or must reach a size: without mpc.max_solve_time
-// (Ipopt's max_cpu_time), so that a slow machine or the sanitizer build does not turn
-// their solves into PD fallbacks, which write no plan and change the walk.
-const std::string kNoSolveTimeLimit = " --set mpc.max_solve_time=600";
 constexpr int kBadInput = 2;
 constexpr int kFailure = 1;
 const std::string kSentinel = "t,base_x\n0,0\n# a CSV of an earlier run: must stay byte-identical\n";
@@ -370,7 +367,7 @@ TEST_CASE("an ipopt.opt in the working folder is not read, and --check writes no
   write_text(with_file / "ipopt.opt", "max_iter 1\nlinear_solver ma97\n");
   const auto walk = [&](const fs::path& dir) {
     const CommandResult r =
-        run_command("cd " + dir.string() + " && " + kExe + " --quiet --controller mpc" + kNoSolveTimeLimit +
+        run_command("cd " + dir.string() + " && " + kExe + " --quiet --controller mpc" + hrom::test::kNoMpcTimeLimitArg +
                     " --duration 0.06 --output w.csv 2>&1");
     INFO(dir << ": exit " << r.exit_code << ": " << r.out);
     CHECK(r.exit_code == 0);
@@ -400,7 +397,7 @@ TEST_CASE("the outputs of one run are committed together: a write error replaces
   // plan of about 36 KB and a walk CSV of about 24 KB (120 KB at --rate 1000).
   const std::string limited = "bash -c 'trap \"\" XFSZ; ulimit -f $0; exec \"$@\"' ";
   const std::string args =
-      "--quiet --controller mpc" + kNoSolveTimeLimit + " --duration 0.1 --plan plan.csv --solves solves.csv";
+      "--quiet --controller mpc" + hrom::test::kNoMpcTimeLimitArg + " --duration 0.1 --plan plan.csv --solves solves.csv";
   std::vector<Row> rows = {
       args_row("the plan does not fit", args, {"cannot write 'plan.csv': writing './.plan.csv.tmp.", "File too large"}, kFailure),
       args_row("the walk CSV does not fit, the plan would", args + " --rate 1000",
@@ -583,7 +580,7 @@ TEST_CASE("an empty config file means all defaults: the same CSV as the built-in
   write_text(dir / "comment.yaml", "# nothing but a comment\n");
   const auto walk = [&](const std::string& config, const std::string& out) {
     const CommandResult r =
-        run_command(kExe + " --quiet" + kNoSolveTimeLimit + " --duration 0.05 " + config + " --output " +
+        run_command(kExe + " --quiet" + hrom::test::kNoMpcTimeLimitArg + " --duration 0.05 " + config + " --output " +
                     (dir / out).string() + " 2>&1");
     INFO(config << " -> " << r.out);
     CHECK(r.exit_code == 0);
