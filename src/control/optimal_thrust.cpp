@@ -109,6 +109,14 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     return collocation::resample_guess(ocp.problem(), first_guess.times, first_guess.states, first_guess.wrenches,
                                        walk.duration);
   };
+  // A solve ends the constructor with PlanNotConverged unless it converged; `what` names it.
+  const auto record = [this](const collocation::Solution& s, const std::string& what) {
+    solves_.push_back(record_of(s, 0.0));
+    if (!s.success())
+      throw PlanNotConverged(what + " did not converge: Ipopt returned " + s.status() + " after " +
+                                 std::to_string(s.iterations()) + " iterations",
+                             failure_report(s));
+  };
   if (options.objective == OcpObjective::min_time) {
     // From the PD guess min_time ends Restoration_Failed: its optimum's wrenches are far
     // from PD's. The tracking plan at t_f = walk.duration is feasible for it (the force
@@ -118,12 +126,7 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     tracking.objective = OcpObjective::tracking;
     const std::unique_ptr<ThrustOcp> start_ocp = ThrustOcp::whole_walk(walk, tracking);
     const collocation::Solution start = start_ocp->solve(guess_for(*start_ocp));
-    solves_.push_back(record_of(start, 0.0));
-    if (!start.success())
-      throw PlanNotConverged("the optimal controller's starting plan (ocp.objective tracking, for min_time) did "
-                             "not converge: Ipopt returned " + start.status() + " after " +
-                             std::to_string(start.iterations()) + " iterations",
-                             failure_report(start));
+    record(start, "the optimal controller's starting plan (ocp.objective tracking, for min_time)");
     // One solve converges from there only to a bound on t_f near walk.duration; a lower
     // one is reached in steps of at most ocp.min_time_step, each started from the last
     // (docs/controllers.md, "What stops min_time").
@@ -133,23 +136,15 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
       const double lo = 1.0 - (1.0 - options.tf_min_ratio) * k / steps;
       ocp_->set_final_time_range(lo * walk.duration, options.tf_max_ratio * walk.duration);
       plan_ = ocp_->solve_from(x);
-      if (k == steps) break;
-      solves_.push_back(record_of(plan_, 0.0));
-      if (!plan_.success())
-        throw PlanNotConverged("min_time's step " + std::to_string(k) + " of " + std::to_string(steps) + " (t_f >= " +
-                               std::to_string(lo * walk.duration) + " s) did not converge: Ipopt returned " +
-                               plan_.status() + " after " + std::to_string(plan_.iterations()) + " iterations",
-                               failure_report(plan_));
+      record(plan_, steps == 1 ? std::string("the optimal controller's plan")
+                               : "the optimal controller's plan, min_time's step " + std::to_string(k) + " of " +
+                                     std::to_string(steps) + " (t_f >= " + std::to_string(lo * walk.duration) + " s),");
       x = plan_.nlp.x;
     }
   } else {
     plan_ = ocp_->solve(guess_for(*ocp_));
+    record(plan_, "the optimal controller's plan");
   }
-  solves_.push_back(record_of(plan_, 0.0));
-  if (!plan_.success())
-    throw PlanNotConverged("the optimal controller's plan did not converge: Ipopt returned " + plan_.status() +
-                           " after " + std::to_string(plan_.iterations()) + " iterations",
-                           failure_report(plan_));
 }
 
 int min_time_steps(const ThrustOcpOptions& o) {
