@@ -115,7 +115,7 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     if (!s.success())
       throw PlanNotConverged(what + " did not converge: Ipopt returned " + s.status() + " after " +
                                  std::to_string(s.iterations()) + " iterations",
-                             failure_report(s));
+                             solves_report(s));
   };
   if (options.objective == OcpObjective::min_time) {
     // From the PD guess min_time ends Restoration_Failed: its optimum's wrenches are far
@@ -153,11 +153,11 @@ int min_time_steps(const ThrustOcpOptions& o) {
   return std::max(1, static_cast<int>(std::ceil((1.0 - o.tf_min_ratio) / o.min_time_step - 1e-9)));
 }
 
-OptimizerReport OptimalThrust::failure_report(const collocation::Solution& failed) const {
+OptimizerReport OptimalThrust::solves_report(const collocation::Solution& last) const {
   OptimizerReport r;
-  r.ipopt_status = failed.status();
+  r.ipopt_status = last.status();
   for (const SolveRecord& s : solves_) r.ipopt_iterations += s.iterations;
-  r.t_f = failed.final_time;
+  r.t_f = last.final_time;
   r.objective = to_string(options_.objective);
   solve_time_stats(solves_, r);
   r.solve_count = static_cast<long>(solves_.size());
@@ -205,15 +205,9 @@ ThrustCommand OptimalThrust::compute(const State& x, double t) {
 }
 
 OptimizerReport OptimalThrust::report() const {
-  OptimizerReport r;
-  r.ipopt_status = plan_.status();
-  for (const SolveRecord& s : solves_) r.ipopt_iterations += s.iterations;
-  r.t_f = plan_.final_time;
-  r.objective = to_string(options_.objective);
+  OptimizerReport r = solves_report(plan_);
   r.plan_distance_m = plan_.states(0, plan_.states.cols() - 1) - plan_.states(0, 0);
   r.active_constraints = active_constraints(*ocp_, plan_);
-  solve_time_stats(solves_, r);
-  r.solve_count = static_cast<long>(solves_.size());
   r.plan_tracking_error_deg = max_dev_ * kRadToDeg;
   r.plan_tracking_rms_deg = n_dev_ ? std::sqrt(sum_dev2_ / n_dev_) * kRadToDeg : 0.0;
   return r;

@@ -139,8 +139,9 @@ class OptimalThrust final : public ThrustController {
   OptimizerReport report() const;
 
  private:
-  /// The report of a run stopped by the solve `failed` (the last of solves_).
-  OptimizerReport failure_report(const collocation::Solution& failed) const;
+  /// The solves' part of the report, `last` the last of solves_: its status and t_f, the
+  /// iterations summed, the solve times; no plan or tracking figures (report() adds them).
+  OptimizerReport solves_report(const collocation::Solution& last) const;
 
   ThrustOcpOptions options_;
   std::unique_ptr<ThrustOcp> ocp_;
