@@ -14,6 +14,11 @@ function(hrom_add_test name)
   add_executable(${name} ${ARGN} $<TARGET_OBJECTS:hrom_test_main>)
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(${name} PRIVATE hrom::hrom Catch2::Catch2 hrom_warnings)
+  # The tests at -O1 in a Release build (last -O wins), the library they test at -O3: the
+  # test programs instantiate much of the library's templates again (AD types, problems,
+  # finite-difference checks) and -O1 compiles them in about two thirds of -O3's time,
+  # while the walks and solves the tests run are the library's own -O3 code.
+  target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O1>)
   # --warn NoTests: a CTest entry whose name matches no test case fails instead of
   # passing empty, so a test case whose name CTest mangles (it splits names at ';')
   # shows as a failure rather than silently running nothing.
@@ -25,3 +30,7 @@ foreach(sub math core collocation gait control sim io e2e viz install robustness
     add_subdirectory(${sub})
   endif()
 endforeach()
+# The libFuzzer targets (HROM_FUZZ=ON); tests/fuzz/run.sh builds and runs them.
+if(HROM_FUZZ)
+  add_subdirectory(fuzz)
+endif()
