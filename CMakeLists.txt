@@ -14,6 +14,7 @@ option(HROM_BUILD_APPS "Build hrom-walk" ON)
 option(HROM_BUILD_BENCHMARKS "Build the benchmark programs (with the apps)" ON)
 option(HROM_WERROR "Treat warnings as errors" OFF)
 option(HROM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(HROM_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang++, with HROM_SANITIZE)" OFF)
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
@@ -74,6 +75,23 @@ target_compile_definitions(hrom PUBLIC
 # before an installed one (io/config.cpp, config_search_order()).
 target_compile_definitions(hrom PRIVATE HROM_BUILD_DIR="${PROJECT_BINARY_DIR}")
 add_subdirectory(src)
+
+if(HROM_FUZZ)
+  if(NOT HROM_SANITIZE OR NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "HROM_FUZZ=ON needs clang++ (CMAKE_CXX_COMPILER_ID is "
+                        "${CMAKE_CXX_COMPILER_ID}) and HROM_SANITIZE=ON (it is ${HROM_SANITIZE})")
+  endif()
+  # Coverage feedback for libFuzzer from the code the config fuzzers reach: the io layer,
+  # sim.dt's stable step, Ipopt's option registry and the adapter's trial solve. Only these
+  # files: instrumenting the whole library would slow every sanitizer test. (Source file
+  # properties apply to the targets of this folder, which is where the libraries are made.)
+  set(_fuzzed src/io/config.cpp src/io/config_schema.cpp src/io/config_schema_ocp.cpp
+      src/io/config_value.cpp src/io/config_rules.cpp src/io/key_suggestion.cpp src/io/format.cpp
+      src/io/output.cpp src/sim/stable_step.cpp src/solvers/ipopt/registry.cpp
+      src/solvers/ipopt/adapter.cpp)
+  list(TRANSFORM _fuzzed PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+  set_source_files_properties(${_fuzzed} PROPERTIES COMPILE_OPTIONS -fsanitize=fuzzer-no-link)
+endif()
 
 if(HROM_BUILD_APPS)
   add_subdirectory(apps)

@@ -1,18 +1,22 @@
 #!/usr/bin/env bash
-# Build the config-parser fuzzers with clang++ (libFuzzer + ASan + UBSan) and run each
-# for SECONDS (default 60) from the seed corpus in tests/fuzz/corpus/. Fails on any
-# finding: a crash, an exception other than hrom::ConfigError, a leak, a sanitizer
-# report, a timeout or running out of memory. The reproducer is left in
-# $FUZZ_DIR/artifacts/ (default build-fuzz/) and its path printed.
+# Build the config-parser fuzzers (libFuzzer + ASan + UBSan, clang++) and run each for
+# SECONDS (default 60) from the seed corpus in tests/fuzz/corpus/. Fails on any finding:
+# a crash, an exception other than hrom::ConfigError, a leak, a sanitizer report, a
+# timeout or running out of memory. The reproducer is left in $FUZZ_BUILD/fuzz/artifacts/
+# and its path printed.
 #
 #   tests/fuzz/run.sh [SECONDS]          build and run both targets
-#   FUZZ_DIR=/tmp/f tests/fuzz/run.sh 5  build somewhere else
+#   FUZZ_BUILD=build-sanitize tests/fuzz/run.sh 5
+#                                        use (and reconfigure) another CMake build folder
 #   tests/fuzz/run.sh --build-only       only build (e.g. to reproduce a finding:
-#                                        build-fuzz/fuzz_config build-fuzz/artifacts/crash-...)
+#                                        build-fuzz/tests/fuzz/fuzz_config build-fuzz/fuzz/artifacts/config-crash-...)
 #
-# The targets are compiled straight from the library sources they need (src/io and the
-# headers), not through CMake, so the main build is untouched. New inputs a run finds
-# go to $FUZZ_DIR/corpus/<target>/, not into the repository's seed corpus.
+# The targets are CMake targets of a build with HROM_FUZZ=ON (tests/fuzz/CMakeLists.txt),
+# linked against the library of that build. FUZZ_BUILD (default build-fuzz) is created
+# with clang++ and the sanitizers when it does not exist; an existing folder must be a
+# clang++ build with HROM_SANITIZE=ON, and gets HROM_FUZZ=ON (CI passes its sanitizer
+# build, which then rebuilds nothing). New inputs a run finds go to
+# $FUZZ_BUILD/fuzz/corpus/<target>/, not into the repository's seed corpus.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 root=$PWD
@@ -24,7 +28,7 @@ case "${1:-}" in
   *[!0-9]* | 0) echo "usage: tests/fuzz/run.sh [SECONDS > 0 | --build-only]" >&2; exit 2 ;;
   *) seconds=$1 ;;
 esac
-out=${FUZZ_DIR:-$root/build-fuzz}
+out=${FUZZ_BUILD:-$root/build-fuzz}
 CXX=${FUZZ_CXX:-clang++}
 
 # clang and its libFuzzer runtime (Debian: clang, libclang-rt-14-dev) when missing.
@@ -45,48 +49,19 @@ if ! have_fuzzer; then
 fi
 
 # ---- build ------------------------------------------------------------------
-# The io layer and what it uses (the ground's stable step for sim.dt; Ipopt's option
-# registry and the adapter's trial solve, for ocp.ipopt and mpc.ipopt); everything else
-# of the library is headers here.
-sources=(src/io/config.cpp src/io/config_schema.cpp src/io/config_schema_ocp.cpp src/io/config_value.cpp src/io/config_rules.cpp
-         src/io/key_suggestion.cpp src/io/format.cpp src/io/output.cpp src/core/instantiate.cpp
-         src/sim/stable_step.cpp src/solvers/ipopt/registry.cpp src/solvers/ipopt/adapter.cpp)
-san=(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
-flags=(-std=c++17 -O1 -g "${san[@]}" -Iinclude -Isrc/io $(pkg-config --cflags eigen3 yaml-cpp ipopt)
-       -DHROM_VERSION=\"fuzz\" -Wall -Wextra -Wno-unused-parameter)
-libs=($(pkg-config --libs yaml-cpp ipopt))
-mkdir -p "$out/obj" "$out/artifacts"
-# Objects built with other flags or another compiler are rebuilt.
-stamp="$CXX ${flags[*]}"
-[ "$(cat "$out/obj/flags" 2>/dev/null)" = "$stamp" ] || { rm -f "$out"/obj/*.o "$out"/obj/*.d; echo "$stamp" >"$out/obj/flags"; }
-jobs=$(nproc 2>/dev/null || echo 2)
-echo "== fuzz: building in $out ($CXX, libFuzzer + ASan + UBSan)"
-pids=()
-compile() {  # src obj [extra flags]: rebuilt when the source or any header it includes is newer
-  local src=$1 obj=$2
-  shift 2
-  if [ -f "$obj" ] && [ -f "$obj.d" ]; then
-    local stale=0 dep
-    for dep in $(sed -e 's/\\$//' -e 's/^[^:]*://' "$obj.d"); do
-      [ "$dep" -nt "$obj" ] && { stale=1; break; }
-    done
-    [ $stale -eq 0 ] && return 0
-  fi
-  "$CXX" "${flags[@]}" "$@" -MMD -MF "$obj.d" -c "$src" -o "$obj"
-}
-objs=()
-for s in "${sources[@]}" tests/fuzz/fuzz_config.cpp tests/fuzz/fuzz_overrides.cpp; do
-  o="$out/obj/$(echo "$s" | tr / _).o"
-  case "$s" in tests/fuzz/*) ;; *) objs+=("$o") ;; esac
-  compile "$s" "$o" -fsanitize=fuzzer-no-link &
-  pids+=($!)
-  if [ ${#pids[@]} -ge "$jobs" ]; then wait "${pids[0]}"; pids=("${pids[@]:1}"); fi
-done
-for p in "${pids[@]}"; do wait "$p"; done
-for t in fuzz_config fuzz_overrides; do
-  "$CXX" -fsanitize=fuzzer "${san[@]}" "$out/obj/tests_fuzz_$t.cpp.o" "${objs[@]}" "${libs[@]}" -o "$out/$t"
-done
-[ $build_only -eq 1 ] && { echo "fuzz: built $out/fuzz_config $out/fuzz_overrides"; exit 0; }
+if [ -f "$out/CMakeCache.txt" ]; then
+  cmake -S "$root" -B "$out" -DHROM_FUZZ=ON >/dev/null
+else
+  # The sanitizer build of .ci/run, with the fuzzers (only they are built here).
+  cmake -S "$root" -B "$out" $(command -v ninja >/dev/null && echo -G Ninja) -DCMAKE_CXX_COMPILER="$CXX" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
+    -DHROM_SANITIZE=ON -DHROM_FUZZ=ON -DHROM_BUILD_BENCHMARKS=OFF >/dev/null
+fi
+echo "== fuzz: building fuzz_config and fuzz_overrides in $out"
+cmake --build "$out" -j"$(nproc 2>/dev/null || echo 2)" --target fuzz_config fuzz_overrides
+bin=$out/tests/fuzz
+mkdir -p "$out/fuzz/artifacts"
+[ $build_only -eq 1 ] && { echo "fuzz: built $bin/fuzz_config $bin/fuzz_overrides"; exit 0; }
 
 # ---- run --------------------------------------------------------------------
 export HROM_FUZZ_CONFIG=$root/config/husky_carbon.yaml
@@ -94,13 +69,13 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detec
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 status=0
 for t in config overrides; do
-  work="$out/corpus/$t"
+  work="$out/fuzz/corpus/$t"
   mkdir -p "$work"
-  log="$out/fuzz_$t.log"
+  log="$out/fuzz/fuzz_$t.log"
   echo "== fuzz: fuzz_$t for $seconds s (log $log)"
   rc=0
-  "$out/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 -detect_leaks=1 \
-    -print_final_stats=1 -dict=tests/fuzz/yaml.dict -artifact_prefix="$out/artifacts/$t-" \
+  "$bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=4096 -detect_leaks=1 \
+    -print_final_stats=1 -dict=tests/fuzz/yaml.dict -artifact_prefix="$out/fuzz/artifacts/$t-" \
     "$work" "tests/fuzz/corpus/$t" >"$log" 2>&1 || rc=$?
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$log" | tail -1 || true)
@@ -108,7 +83,7 @@ for t in config overrides; do
     status=1
     echo "fuzz: fuzz_$t FAILED (exit $rc) after ${runs:-?} runs; the report:" >&2
     grep -E -A40 '^==[0-9]+==|runtime error|deadly signal|uncaught exception|Test unit written' "$log" | head -80 >&2 || tail -40 "$log" >&2
-    ls -1 "$out/artifacts/$t-"* 2>/dev/null | sed 's/^/fuzz: reproducer: /' >&2 || true
+    ls -1 "$out/fuzz/artifacts/$t-"* 2>/dev/null | sed 's/^/fuzz: reproducer: /' >&2 || true
   else
     echo "fuzz: fuzz_$t clean: ${runs:-?} runs in $seconds s, $cov, corpus $(ls "$work" | wc -l) + $(ls "tests/fuzz/corpus/$t" | wc -l) seeds"
   fi
