@@ -3,12 +3,14 @@
 // by the generic dynamics<double>() and by the walk's double fast path (FastDynamics
 // with the stage trig cache), the 36 x 52 Jacobian of f by forward AD and by central
 // finite differences (and their ratio), and the real-time factor of the default 3.5 s
-// PD walk.
+// PD walk, bare and with hrom-walk's CSV rows (formatted in the loop, or on a thread).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <ostream>
+#include <streambuf>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,9 @@
 #include "sim/fast_dynamics.hpp"  // the simulator's private fast path (src/)
 #include "hrom/integrators/rk4.hpp"
 #include "hrom/io/config.hpp"
+#include "hrom/io/csv_writer.hpp"
+#include "hrom/io/output.hpp"
+#include "hrom/io/walk_output.hpp"
 #include "hrom/math/autodiff.hpp"
 #include "hrom/math/finite_differences.hpp"
 #include "hrom/sim/walk.hpp"
@@ -27,6 +32,19 @@ using Clock = std::chrono::steady_clock;
 namespace {
 
 volatile double g_sink = 0.0;  // keeps the optimizer from removing measured work
+
+/// The median of `v` (the upper one of an even count).
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+/// A stream buffer that discards what it is given, as /dev/null does.
+class NullBuffer : public std::streambuf {
+ protected:
+  int_type overflow(int_type c) override { return traits_type::not_eof(c); }
+  std::streamsize xsputn(const char*, std::streamsize n) override { return n; }
+};
 
 /// Median over `batches` of the time per call of `fn` [s], each batch `n` calls.
 double median_time(const std::function<void()>& fn, long n, int batches) {
@@ -131,6 +149,40 @@ int main(int argc, char** argv) {
   }
   std::sort(rtf.begin(), rtf.end());
 
+  // The same walk with hrom-walk's CSV rows (sim.output_rate, 103 numbers at 9 digits)
+  // into a stream that discards them: formatted in the walk's loop, and by CsvRowWriter's
+  // thread beside it. Wall time from the walk's start to the last row formatted, the
+  // three variants interleaved batch by batch.
+  NullBuffer null_buffer;
+  std::ostream null_stream(&null_buffer);
+  const CsvFormatter fmt;
+  const std::size_t columns = walk_csv_columns().size();
+  std::vector<double> t_bare, t_inline, t_thread;
+  for (int b = 0; b < batches; ++b) {
+    std::vector<double> values;
+    std::string line;
+    PdThrust pd0(cfg.model, cfg.pd), pd1(cfg.model, cfg.pd), pd2(cfg.model, cfg.pd);
+    auto t0 = Clock::now();
+    run_walk(cfg, pd0);
+    t_bare.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    t0 = Clock::now();
+    run_walk(cfg, pd1, [&](const WalkSample& s) {
+      walk_csv_values(s, values);
+      fmt.row(line, values.data(), values.size());
+      null_stream << line << '\n';
+    });
+    t_inline.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    t0 = Clock::now();
+    CsvRowWriter rows(null_stream, fmt, columns);
+    run_walk(cfg, pd2, [&](const WalkSample& s) {
+      walk_csv_values(s, values);
+      rows.push(values.data());
+    });
+    rows.finish();
+    t_thread.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+  }
+  const double w_bare = median_of(t_bare), w_inline = median_of(t_inline), w_thread = median_of(t_thread);
+
   std::printf("hrom-bench-core: medians of %d batches, this machine, this run\n", batches);
   std::printf("%-44s %14s\n", "what", "time");
   std::printf("%-44s %11.3f us\n", "dynamics f(x, u_L, T), double", t_dyn * 1e6);
@@ -144,5 +196,10 @@ int main(int argc, char** argv) {
   std::printf("%-44s %11.1f x  (%.3f s wall for %.2f s, dt = %g s, %ld steps)\n",
               "3.5 s PD walk, real-time factor", rtf[rtf.size() / 2], res.wall_time_s, res.duration_s, cfg.sim.dt,
               res.steps);
+  std::printf("%-44s %11.1f x  (%.4f s)\n", "the same, timed here (no CSV)", res.duration_s / w_bare, w_bare);
+  std::printf("%-44s %11.1f x  (%.4f s, %.2f x the walk without CSV)\n", "  CSV rows formatted in the walk's loop",
+              res.duration_s / w_inline, w_inline, w_inline / w_bare);
+  std::printf("%-44s %11.1f x  (%.4f s, %.2f x the walk without CSV)\n", "  CSV rows by CsvRowWriter's thread",
+              res.duration_s / w_thread, w_thread, w_thread / w_bare);
   return 0;
 }

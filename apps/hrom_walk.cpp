@@ -21,6 +21,7 @@
 #include "hrom/io/config.hpp"
 #include "hrom/io/config_reference.hpp"
 #include "hrom/io/controllers.hpp"
+#include "hrom/io/csv_writer.hpp"
 #include "hrom/io/output.hpp"
 #include "hrom/io/walk_output.hpp"
 #include "hrom/sim/walk.hpp"
@@ -261,16 +262,17 @@ int main(int argc, char** argv) {
     const hrom::CsvFormatter fmt;
     os << fmt.header(hrom::walk_csv_columns()) << '\n';
     std::vector<double> values;
-    std::string line;
+    // The rows' text is made on a thread of its own, beside the walk (io/csv_writer.hpp).
+    hrom::CsvRowWriter rows(os, fmt, hrom::walk_csv_columns().size());
     Progress progress(walk_cfg.sim.duration, show_progress);
     if (choice.mpc)
       choice.mpc->on_solve = [&](const hrom::SolveRecord& r) { progress.update(r.t); };
     const hrom::WalkResult r = hrom::run_walk(walk_cfg, controller, [&](const hrom::WalkSample& s) {
       hrom::walk_csv_values(s, values);
-      fmt.row(line, values.data(), values.size());
-      os << line << '\n';
+      rows.push(values.data());
       progress.update(s.t);
     });
+    rows.finish();
     progress.finish();
     std::optional<hrom::OptimizerReport> report;
     if (choice.optimal) report = choice.optimal->report();

@@ -8,6 +8,7 @@ target_sources(hrom PRIVATE
   config_reference.cpp
   controllers.cpp
   key_suggestion.cpp
+  csv_writer.cpp
   format.cpp
   output.cpp
   walk_output.cpp)
