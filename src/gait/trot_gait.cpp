@@ -162,10 +162,16 @@ TrotGait make_gait(const Model& model, const GaitOptions& options, const State& 
     for (int i = 0; i < 4; ++i) {
       if (gait.reachable(i, t)) continue;
       const IkResult r = gait.reach(i, t);
+      // Which key is at fault is not knowable (a long stride, a high swing and tight
+      // leg limits all end here), so the message gives the values that shape the steps.
       std::ostringstream os;
-      os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t
-         << " s needs (phi, gamma, l) = (" << r.q(0) << ", " << r.q(1) << ", " << r.q(2)
-         << "): " << to_string(r.status) << " (legs.* limits)";
+      os << "key 'gait': the legs cannot follow this gait: leg " << kLegNames[i] << " at t = " << t << " s, in its "
+         << (gait.segment(i, t).stance ? "stance" : "swing") << ", needs (phi, gamma, l) = (" << r.q(0) << ", "
+         << r.q(1) << ", " << r.q(2) << "): " << to_string(r.status) << " (legs.* limits); its steps: strides of "
+         << options.velocity * gait.cycle_time() << " m (gait.velocity = " << options.velocity
+         << " m/s over a cycle of 2 (gait.swing_time = " << options.swing_time
+         << " s + gait.pause_time = " << options.pause_time << " s)), gait.step_height = " << options.step_height
+         << " m, gait.lateral_clearance = " << options.lateral_clearance << " m";
       throw OptionError("gait", os.str());
     }
   }

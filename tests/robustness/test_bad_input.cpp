@@ -262,11 +262,14 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
       args_row("control rate above 1/dt", "--set sim.control_rate=20000", {"key 'sim.control_rate'", "20000", "<= 1/sim.dt"}),
       args_row("duration zero", "--set sim.duration=0", {"key 'sim.duration'", "0 is not allowed", "> 0"}),
       // Reach is checked over the whole walk before anything is written; the message
-      // names the gait, the leg, the time and the limit (not the --set key).
+      // names the gait, the leg, the time, the phase and the limit, and the values of
+      // the keys that shape the steps (which one is at fault, it cannot know).
       args_row("gait the legs cannot reach", "--set gait.step_height=0.35",
-               {"key 'gait'", "the legs cannot follow this gait", "leg FR", "below length_min"}),
+               {"key 'gait'", "the legs cannot follow this gait", "leg FR", "in its swing", "below length_min",
+                "gait.step_height = 0.35 m", "gait.lateral_clearance = 0.05 m"}),
       args_row("gait reaching past phi_max", "--set legs.phi_max=0.001 --set gait.velocity=0.5",
-               {"key 'gait'", "the legs cannot follow this gait"}),
+               {"key 'gait'", "the legs cannot follow this gait", "strides of 0.375 m (gait.velocity = 0.5 m/s",
+                "gait.swing_time = 0.3 s + gait.pause_time = 0.075 s"}),
       args_row("alias inside its own anchor", "--set 'body=&a {x: *a}'",
                {"--set body=&a {x: *a}: YAML nested deeper than 32 levels"}),
       args_row("a later --set wins, still bad", "--set body.mass=5 --set body.mass=-5", {"--set body.mass=-5", "-5"}),
