@@ -138,21 +138,14 @@ int main(int argc, char** argv) {
   const double t_fd = median_time([&] { J_fd = central_jacobian(f_z, z, nx); g_sink = J_fd(20, 2); }, 500, batches);
   const double jac_diff = (J_ad - J_fd).cwiseAbs().maxCoeff();
 
-  // The default walk, PD controller, no output: real-time factor, median of `batches`
-  // runs (about 0.03 s each; on a shared machine a single run varies by 30 %).
+  // The default walk, PD controller: real-time factor, median of `batches` runs (about
+  // 0.03 s each; on a shared machine a single run varies by 30 %). Beside it, the same
+  // walk with hrom-walk's CSV rows (sim.output_rate, 103 numbers at 9 digits) into a
+  // stream that discards them: formatted in the walk's loop, and by CsvRowWriter's thread.
+  // Wall time from the walk's start to the last row formatted; the three variants
+  // interleaved batch by batch.
   std::vector<double> rtf;
   WalkResult res;
-  for (int b = 0; b < batches; ++b) {
-    PdThrust pd(cfg.model, cfg.pd);
-    res = run_walk(cfg, pd);
-    rtf.push_back(res.realtime_factor);
-  }
-  std::sort(rtf.begin(), rtf.end());
-
-  // The same walk with hrom-walk's CSV rows (sim.output_rate, 103 numbers at 9 digits)
-  // into a stream that discards them: formatted in the walk's loop, and by CsvRowWriter's
-  // thread beside it. Wall time from the walk's start to the last row formatted, the
-  // three variants interleaved batch by batch.
   NullBuffer null_buffer;
   std::ostream null_stream(&null_buffer);
   const CsvFormatter fmt;
@@ -163,8 +156,9 @@ int main(int argc, char** argv) {
     std::string line;
     PdThrust pd0(cfg.model, cfg.pd), pd1(cfg.model, cfg.pd), pd2(cfg.model, cfg.pd);
     auto t0 = Clock::now();
-    run_walk(cfg, pd0);
+    res = run_walk(cfg, pd0);
     t_bare.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
+    rtf.push_back(res.realtime_factor);
     t0 = Clock::now();
     run_walk(cfg, pd1, [&](const WalkSample& s) {
       walk_csv_values(s, values);
@@ -194,9 +188,8 @@ int main(int argc, char** argv) {
   std::printf("%-44s %11.2f x\n", "ratio FD / AD", t_fd / t_ad);
   std::printf("%-44s %11.2e\n", "max |J_AD - J_FD|", jac_diff);
   std::printf("%-44s %11.1f x  (%.3f s wall for %.2f s, dt = %g s, %ld steps)\n",
-              "3.5 s PD walk, real-time factor", rtf[rtf.size() / 2], res.wall_time_s, res.duration_s, cfg.sim.dt,
+              "3.5 s PD walk, real-time factor", median_of(rtf), res.wall_time_s, res.duration_s, cfg.sim.dt,
               res.steps);
-  std::printf("%-44s %11.1f x  (%.4f s)\n", "the same, timed here (no CSV)", res.duration_s / w_bare, w_bare);
   std::printf("%-44s %11.1f x  (%.4f s, %.2f x the walk without CSV)\n", "  CSV rows formatted in the walk's loop",
               res.duration_s / w_inline, w_inline, w_inline / w_bare);
   std::printf("%-44s %11.1f x  (%.4f s, %.2f x the walk without CSV)\n", "  CSV rows by CsvRowWriter's thread",
