@@ -1,8 +1,9 @@
 /// hrom-bench-collocation: Kelly's (2017) cart-pole swing-up, stated exactly as
-/// in the literature so the figures compare, solved five ways in one run:
+/// in the literature so the figures compare, solved six ways in one run:
 /// exact AD Jacobian + exact Hessian by Dual2 in the directions the dynamics declare
 /// (the default), the same in all directions of a point, the same with the Hessian by
-/// Eigen's nested AutoDiffScalar (the reference second-order AD),
+/// Eigen's nested AutoDiffScalar (the reference second-order AD), the default on
+/// hrom's interior-point solver instead of Ipopt,
 /// AD Jacobian + limited-memory Hessian, and a dense central-difference Jacobian +
 /// limited-memory Hessian (fmincon's default). Also times one Jacobian and one
 /// Hessian evaluation for several N (linear in N).
@@ -19,6 +20,7 @@
 
 #include "hrom/collocation/collocation.hpp"
 #include "hrom/collocation/examples/cart_pole.hpp"
+#include "hrom/solvers/interior_point/solver.hpp"
 
 namespace {
 
@@ -132,6 +134,7 @@ struct Variant {
   std::string name;
   std::unique_ptr<NlpInterface> nlp;  // owns the transcription that `solve` uses
   SolveOptions options;
+  std::unique_ptr<hrom::solvers::InteriorPoint> interior_point;  // the "interior-point" variant's
   std::function<Solution()> solve;
 };
 
@@ -152,6 +155,10 @@ std::unique_ptr<Variant> make_variant(int N, const std::string& name, int mumps_
   v->options.ipopt["tol"] = 1e-8;
   v->options.ipopt["mumps_mem_percent"] = mumps_mem_percent;
   if (name == "limited-memory" || name == "fd-jacobian") v->options.hessian = HessianMode::limited_memory;
+  if (name == "interior-point") {
+    v->interior_point = std::make_unique<hrom::solvers::InteriorPoint>();
+    v->options.interior_point = v->interior_point.get();
+  }
   if (name == "exact-nested") {
     auto tr = std::make_unique<Transcription<CartPoleNested>>(CartPoleNested(problem));
     tr->set_guess(guess);
@@ -267,12 +274,18 @@ void mpc_sized_report(int repeats, bool json) {
     jac_us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     hess_us.push_back(std::chrono::duration<double, std::micro>(t2 - t1).count());
   }
-  std::vector<double> solve_ms, derivative_ms;
-  Solution sol;
+  // Each solve on Ipopt and on hrom's interior-point solver, interleaved.
+  hrom::solvers::InteriorPoint ipm;
+  SolveOptions own;
+  own.interior_point = &ipm;
+  std::vector<double> solve_ms, derivative_ms, own_ms;
+  Solution sol, own_sol;
   for (int r = 0; r < repeats; ++r) {
     sol = solve(tr);
     solve_ms.push_back(1e3 * sol.nlp.total_seconds);
     derivative_ms.push_back(1e3 * sol.nlp.derivative_seconds);
+    own_sol = solve(tr, own);
+    own_ms.push_back(1e3 * own_sol.nlp.total_seconds);
   }
   // MPC-style: the initial state moved a little, warm start from the last solution.
   auto moved = problem;
@@ -281,13 +294,16 @@ void mpc_sized_report(int repeats, bool json) {
   x0_moved(6) = 0.05;
   moved.set_initial_state(x0_moved);
   Transcription<QuadProblem> tr_moved(moved);
-  SolveOptions warm;
+  SolveOptions warm, own_warm = own;
   warm.warm_start = sol.warm_start();
-  std::vector<double> warm_ms;
-  Solution warm_sol;
+  own_warm.warm_start = sol.warm_start();
+  std::vector<double> warm_ms, own_warm_ms;
+  Solution warm_sol, own_warm_sol;
   for (int r = 0; r < repeats; ++r) {
     warm_sol = solve(tr_moved, warm);
     warm_ms.push_back(1e3 * warm_sol.nlp.total_seconds);
+    own_warm_sol = solve(tr_moved, own_warm);
+    own_warm_ms.push_back(1e3 * own_warm_sol.nlp.total_seconds);
   }
   if (json) {
     std::printf(
@@ -300,6 +316,14 @@ void mpc_sized_report(int repeats, bool json) {
         "\"solve_ms\": %.3f, \"derivative_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
         N, sol.iterations(), median(solve_ms), median(derivative_ms), sol.cost,
         sol.status().c_str());
+    for (const auto* run : {&own_warm_sol, &own_sol}) {
+      const bool is_warm = run == &own_warm_sol;
+      std::printf(
+          "{\"problem\": \"%s\", \"N\": %d, \"variant\": \"interior-point\", \"iterations\": %d, "
+          "\"solve_ms\": %.3f, \"cost\": %.6f, \"status\": \"%s\"}\n",
+          is_warm ? "quad-12x4-warm" : "quad-12x4", N, run->iterations(), median(is_warm ? own_warm_ms : own_ms),
+          run->cost, run->status().c_str());
+    }
     return;
   }
   std::printf("\nMPC-sized problem (12 states, 4 inputs, N = 25, fixed t_f, exact Hessian):\n"
@@ -309,6 +333,11 @@ void mpc_sized_report(int repeats, bool json) {
               median(derivative_ms), sol.status().c_str());
   std::printf("  warm re-solve after moving x_0: %d iterations, median %.2f ms, %s\n",
               warm_sol.iterations(), median(warm_ms), warm_sol.status().c_str());
+  std::printf("  on the interior-point solver: cold %d iterations, median %.2f ms (%.2fx Ipopt's), %s;\n"
+              "  warm %d iterations, median %.2f ms (%.2fx), %s; its KKT analysed %d time(s) for all\n",
+              own_sol.iterations(), median(own_ms), median(own_ms) / median(solve_ms), own_sol.status().c_str(),
+              own_warm_sol.iterations(), median(own_warm_ms), median(own_warm_ms) / median(warm_ms),
+              own_warm_sol.status().c_str(), ipm.symbolic_analyses());
 }
 
 int main(int argc, char** argv) {
@@ -328,8 +357,11 @@ int main(int argc, char** argv) {
 
   // The exact Hessian by Dual2 against Eigen's nested AutoDiffScalar, interleaved.
   std::vector<Row> hessian_rows;
+  // And the same exact Hessian on hrom's interior-point solver instead of Ipopt.
+  constexpr std::size_t kGroup = 4;
   for (const int N : {50, 100, 200, 400})
-    for (const Row& r : run_interleaved(N, {"exact", "exact-all-directions", "exact-nested"}, repeats))
+    for (const Row& r :
+         run_interleaved(N, {"exact", "exact-all-directions", "exact-nested", "interior-point"}, repeats))
       hessian_rows.push_back(r);
   std::vector<Row> rows;
   for (const int N : {100, 400}) {
@@ -375,7 +407,8 @@ int main(int argc, char** argv) {
   std::printf("Cart-pole swing-up (Kelly 2017): T = 2 s, |u| <= 20, |x| <= 2, Simpson cost of u^2,\n"
               "Ipopt tol 1e-8, MUMPS, mumps_mem_percent 10 unless stated; times are medians.\n"
               "exact: Hessian by Dual2 in the 4 directions the dynamics declare; exact-all-directions: by\n"
-              "Dual2 in all 6 of a point; exact-nested: by Eigen's nested AutoDiffScalar (in all 6).\n\n");
+              "Dual2 in all 6 of a point; exact-nested: by Eigen's nested AutoDiffScalar (in all 6);\n"
+              "interior-point: exact on hrom's interior-point solver (Eigen's LDL^T) instead of Ipopt.\n\n");
   std::printf("%5s  %-30s %7s %6s %11s %12s %11s %14s  %s\n", "N", "variant", "repeats", "iter",
               "solve [ms]", "derivs [ms]", "ipopt [ms]", "cost", "status");
   auto print_row = [](const Row& r) {
@@ -386,12 +419,21 @@ int main(int argc, char** argv) {
   for (const Row& r : rows) print_row(r);
   std::printf("\nexact against the other two, same run (ratios of medians):\n%6s %-22s %8s %13s %10s %17s\n", "N",
               "exact / ...", "solve", "derivatives", "same iter", "|cost difference|");
-  for (std::size_t i = 0; i + 2 < hessian_rows.size(); i += 3)
+  for (std::size_t i = 0; i + kGroup <= hessian_rows.size(); i += kGroup)
     for (std::size_t o = i + 1; o <= i + 2; ++o) {
       const Row &n = hessian_rows[i], &r = hessian_rows[o];
       std::printf("%6d %-22s %8.3f %13.3f %10s %17.2e\n", n.N, r.variant.c_str(), n.solve_ms / r.solve_ms,
                   n.derivative_ms / r.derivative_ms, n.iterations == r.iterations ? "yes" : "no",
                   std::abs(n.cost - r.cost));
+    }
+  std::printf("\ninterior-point (hrom's solver, the exact Hessian) against Ipopt, same run (ratios of medians;\n"
+              "\"solver\" is the solve's time outside the derivatives):\n%6s %-22s %8s %8s %10s %10s %17s\n",
+              "N", "interior-point / ...", "solve", "solver", "iter", "its iter", "|cost difference|");
+  for (std::size_t i = 0; i + kGroup <= hessian_rows.size(); i += kGroup)
+    for (std::size_t o : {i, i + 2}) {
+      const Row &n = hessian_rows[i + 3], &r = hessian_rows[o];
+      std::printf("%6d %-22s %8.3f %8.3f %10d %10d %17.2e\n", n.N, r.variant.c_str(), n.solve_ms / r.solve_ms,
+                  n.ipopt_ms / r.ipopt_ms, n.iterations, r.iterations, std::abs(n.cost - r.cost));
     }
   if (!skip_fd) {
     double exact = 0.0, fd = 0.0;

@@ -258,6 +258,7 @@ MpcThrust::MpcThrust(const PlannedWalk& walk, const PdThrustOptions& pd, const T
       pd_(walk.model, pd),
       tracker_(walk.model, scaled_feedback(pd, mpc.feedback_scale), ocp.force_budget) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance, mpc_ipopt_options(mpc));
+  ocp_->set_solver(mpc.solver);
   ocp_->set_interval_error_limit(0.0);  // solves against a deadline, and nothing reads the measure
   ocp_->set_threads(mpc.threads);
 }

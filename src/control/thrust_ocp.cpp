@@ -171,12 +171,18 @@ void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double toleran
   for (const auto& [k, v] : extra) solve_options_.ipopt[k] = v;
 }
 
+void ThrustOcp::set_solver(OcpSolver solver) {
+  if (solver == OcpSolver::ipopt) interior_point_.reset();
+  else if (!interior_point_) interior_point_ = std::make_unique<solvers::InteriorPoint>();
+}
+
 collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
   transcription_->set_guess(guess);
   solvers::SolveOptions o = solve_options_;
   o.warm_start = {};
   o.max_wall_seconds = wall_time_limit_;
   o.max_interval_error = interval_error_limit_;
+  o.interior_point = interior_point_.get();
   return collocation::solve(*transcription_, o);
 }
 
@@ -186,6 +192,7 @@ collocation::Solution ThrustOcp::solve_from(const Eigen::VectorXd& y) {
   o.warm_start = {};
   o.max_wall_seconds = wall_time_limit_;
   o.max_interval_error = interval_error_limit_;
+  o.interior_point = interior_point_.get();
   return collocation::solve(*transcription_, o);
 }
 
@@ -194,6 +201,7 @@ collocation::Solution ThrustOcp::solve(const solvers::WarmStart& warm) {
   o.warm_start = warm;
   o.max_wall_seconds = wall_time_limit_;
   o.max_interval_error = interval_error_limit_;
+  o.interior_point = interior_point_.get();
   transcription_->set_start(warm.x);
   return collocation::solve(*transcription_, o);
 }

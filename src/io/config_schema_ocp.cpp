@@ -56,6 +56,18 @@ KeySpec hessian_key(std::string key, Field field) {
   return s;
 }
 
+KeySpec solver_key() {
+  KeySpec s{"mpc.solver", "",
+            "NLP solver of every solve: ipopt (Ipopt with MUMPS) or interior_point (hrom's own, on Eigen's sparse "
+            "LDL^T, its ordering kept across solves; Ipopt's algorithm without a restoration phase)",
+            Kind::choice, Range{}, {"ipopt", "interior_point"}, {}, {}};
+  s.set = [](Config& c, const Value& v) {
+    c.mpc.solver = v.text == "interior_point" ? OcpSolver::interior_point : OcpSolver::ipopt;
+  };
+  s.get = [](const Config& c) { return Value{{}, to_string(c.mpc.solver)}; };
+  return s;
+}
+
 KeySpec plan_start_key() {
   KeySpec s{"mpc.plan_start", "",
             "where each plan after the first starts its wrench: joined (at the feedforward in force, so the command "
@@ -189,6 +201,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            "PD feedback on the deviation from the plan between solves, as a multiple of pd.kp and "
                            "pd.kd (0: the plan's wrench alone)",
                            non_negative(), [](auto& c) -> auto& { return c.mpc.feedback_scale; }));
+  out.push_back(solver_key());
   out.push_back(hessian_key("mpc.hessian", [](auto& c) -> auto& { return c.mpc.hessian; }));
   out.push_back(count_key("mpc.max_iterations", "Ipopt iteration limit per solve", 1e6,
                           [](auto& c) -> auto& { return c.mpc.max_iterations; }));

@@ -4,3 +4,5 @@ target_sources(hrom_collocation PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/adapter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/heap.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/registry.cpp)
+# hrom's own interior-point solver (Eigen's sparse LDL^T, no MUMPS).
+target_sources(hrom_collocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/interior_point/solver.cpp)

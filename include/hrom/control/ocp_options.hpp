@@ -32,6 +32,16 @@ inline const char* to_string(OcpHessian h) {
   return "?";
 }
 
+/// Which NLP solver runs the solves (`mpc.solver`).
+enum class OcpSolver {
+  ipopt,          ///< Ipopt 3.11 with MUMPS (solvers::solve_nlp)
+  /// hrom's interior point (solvers::InteriorPoint): Ipopt's algorithm without its
+  /// restoration phase, on Eigen's sparse LDL^T, its symbolic analysis kept across solves
+  interior_point
+};
+/// The solver's name as the config writes it: "ipopt", "interior_point".
+inline const char* to_string(OcpSolver s) { return s == OcpSolver::ipopt ? "ipopt" : "interior_point"; }
+
 /// What the offline plan optimizes (`ocp.objective`).
 enum class OcpObjective {
   /// The paper's cost J below, with t_f fixed at sim.duration.
@@ -161,6 +171,8 @@ struct MpcOptions {
   /// Scale of the PD feedback on the deviation from the plan between solves, times
   /// pd.kp and pd.kd (0: the plan's wrench alone, the solves being the feedback) [-].
   double feedback_scale = 0.25;
+  /// The NLP solver of every solve (docs/controllers.md, "The solver").
+  OcpSolver solver = OcpSolver::ipopt;
   /// How Ipopt gets the Hessian of each solve.
   OcpHessian hessian = OcpHessian::gauss_newton;
   /// Ipopt's iteration limit per solve.

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "hrom/collocation/collocation.hpp"
+#include "hrom/solvers/interior_point/solver.hpp"
 #include "hrom/control/ocp_options.hpp"
 #include "hrom/control/planned_walk.hpp"
 #include "hrom/control/thrust_ocp_model.hpp"
@@ -155,6 +156,13 @@ class ThrustOcp {
   /// range at this call: configure again after set_final_time_range.
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
                  const std::map<std::string, solvers::IpoptOption>& extra = {});
+  /// The NLP solver of the next solves. OcpSolver::interior_point keeps one
+  /// solvers::InteriorPoint in this object, so that its KKT analysis serves every solve.
+  /// Kept by configure().
+  void set_solver(OcpSolver solver);
+  OcpSolver solver() const { return interior_point_ ? OcpSolver::interior_point : OcpSolver::ipopt; }
+  /// The interior-point solver the solves run on (OcpSolver::interior_point); else null.
+  const solvers::InteriorPoint* interior_point() const { return interior_point_.get(); }
   /// Wall-clock limit of each next solve [s] (solvers::SolveOptions::max_wall_seconds;
   /// 0: none). Kept by configure().
   void set_wall_time_limit(double seconds) { wall_time_limit_ = seconds; }
@@ -194,6 +202,7 @@ class ThrustOcp {
   std::unique_ptr<JointTrajectoryTable> table_;
   std::unique_ptr<ThrustTranscription> transcription_;
   solvers::SolveOptions solve_options_;
+  std::unique_ptr<solvers::InteriorPoint> interior_point_;  // null: Ipopt
   double wall_time_limit_ = 0.0;
   double interval_error_limit_ = solvers::SolveOptions{}.max_interval_error;
 };

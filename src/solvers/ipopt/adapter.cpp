@@ -13,6 +13,7 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "hrom/solvers/interior_point/solver.hpp"
 #include "hrom/solvers/ipopt/registry.hpp"
 #include "hrom/solvers/ipopt/solver.hpp"
 
@@ -339,6 +340,7 @@ std::string status_name(SolveStatus status) {
 }
 
 NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options) {
+  if (options.interior_point != nullptr) return options.interior_point->solve(nlp, options);
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   const WarmStart& warm = options.warm_start;
   const bool warm_starting = warm.x.size() != 0;

@@ -16,6 +16,8 @@
 
 namespace hrom::solvers {
 
+class InteriorPoint;  // hrom/solvers/interior_point/solver.hpp
+
 /// How a solve ended: Ipopt's return statuses (ApplicationReturnStatus), in hrom's
 /// names so that hrom's headers do not need Ipopt's; status_name() gives Ipopt's name.
 enum class SolveStatus {
@@ -77,6 +79,11 @@ struct SolveOptions {
   /// Solution::accuracy_warning()) when its worst interval error (state units, see
   /// interval_errors()) is above this; the NLP solve ignores it. 0 or less: no check.
   double max_interval_error = 1e-3;
+  /// When set, solve_nlp() runs this interior-point solver instead of Ipopt
+  /// (hrom/solvers/interior_point/solver.hpp): it keeps its KKT factorization's symbolic
+  /// analysis from one solve of the same structure to the next, and takes no MUMPS lock.
+  /// Not owned; the caller keeps it alive and uses it from one thread at a time.
+  InteriorPoint* interior_point = nullptr;
 };
 
 /// What an NLP solve returns: the point, its multipliers and bookkeeping.
@@ -105,7 +112,8 @@ struct NlpResult {
   }
 };
 
-/// Solve nlp with Ipopt (thread-safe by the MUMPS lock; see above).
+/// Solve nlp with Ipopt (thread-safe by the MUMPS lock; see above), or with
+/// options.interior_point when it is set.
 /// Throws std::invalid_argument when a warm start has the wrong sizes.
 NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options = {});
 

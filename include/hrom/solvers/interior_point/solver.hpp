@@ -1,0 +1,93 @@
+#pragma once
+/// \file
+/// hrom's own primal-dual interior-point solver for any NlpInterface: the same problem
+/// statement, warm start and result as the Ipopt front end (solvers/ipopt/solver.hpp),
+/// with the Newton systems solved by Eigen's sparse LDL^T. Its one job beside Ipopt:
+/// re-solving the same problem many times (a receding horizon). The KKT matrix's
+/// ordering and symbolic factorization are computed once per sparsity pattern and kept
+/// by the solver object across solves, which Ipopt 3.11 with MUMPS redoes at every solve
+/// (docs/collocation.md, "hrom's interior-point solver").
+///
+/// The algorithm follows the one Ipopt publishes (Waechter and Biegler 2006): barrier
+/// subproblems with a monotone barrier decrease, a primal-dual Newton step on the KKT
+/// system reduced to (dy, dlambda), fraction-to-the-boundary step limits, a filter line
+/// search on (constraint violation, barrier objective), gradient-based scaling of f and of
+/// each constraint row, and Ipopt's convergence tests. It has no restoration phase: a
+/// line search that finds no acceptable step ends the solve (SolveStatus::restoration_failed).
+///
+/// The Newton system is regularized as quasi-definite (a small -delta_c on every
+/// constraint row, +delta_x on the variables when its inertia is wrong), which makes
+/// LDL^T without pivoting exist for any symmetric ordering, and lets the signs of D give
+/// the inertia. One object holds one factorization workspace: do not use it from two
+/// threads at once. It does not touch MUMPS, so it needs no lock.
+#include <memory>
+
+#include "hrom/solvers/ipopt/solver.hpp"
+#include "hrom/solvers/nlp.hpp"
+
+namespace hrom::solvers {
+
+/// Settings of InteriorPoint; the names and defaults follow Ipopt's options of the same
+/// meaning (tol, acceptable_tol, acceptable_iter, constr_viol_tol, ...).
+struct InteriorPointOptions {
+  double tol = 1e-8;                        ///< scaled KKT error of a converged point
+  double acceptable_tol = 1e-6;             ///< the same, for an acceptable point
+  int acceptable_iterations = 15;           ///< acceptable points in a row that end a solve
+  double constr_viol_tol = 1e-4;            ///< unscaled constraint violation, converged
+  double acceptable_constr_viol_tol = 1e-2; ///< unscaled constraint violation, acceptable
+  double compl_inf_tol = 1e-4;              ///< unscaled complementarity, converged
+  double acceptable_compl_inf_tol = 1e-2;   ///< unscaled complementarity, acceptable
+  int max_iterations = 3000;
+  double mu_init = 0.1;       ///< barrier parameter of a cold start
+  double mu_init_warm = 1e-4; ///< barrier parameter of a warm start (SolveOptions::warm_start)
+  /// Cold start: how far inside its bounds a variable or slack starts, relative
+  /// (Ipopt's bound_push and bound_frac).
+  double bound_push = 1e-2;
+  /// Warm start: the same for the variables (Ipopt's warm_start_bound_push)...
+  double warm_bound_push = 1e-9;
+  /// ... and for the constraints' slacks (warm_start_slack_bound_push).
+  double warm_slack_bound_push = 1e-3;
+  /// Largest gradient entry after scaling (Ipopt's nlp_scaling_max_gradient): f and each
+  /// constraint row whose gradient at the start point is larger are scaled down to it.
+  double max_gradient = 100.0;
+};
+
+/// A reusable interior-point solver: construct once, call solve() for every re-solve.
+class InteriorPoint {
+ public:
+  explicit InteriorPoint(const InteriorPointOptions& options = {});
+  ~InteriorPoint();
+  InteriorPoint(InteriorPoint&&) noexcept;
+  InteriorPoint& operator=(InteriorPoint&&) noexcept;
+  InteriorPoint(const InteriorPoint&) = delete;
+  InteriorPoint& operator=(const InteriorPoint&) = delete;
+
+  /// Solves nlp from its start point, or from options.warm_start (sizes n, n, n, m; the
+  /// multipliers in Ipopt's convention, so an Ipopt solution warm starts it and the other
+  /// way round). Uses options.warm_start, options.max_wall_seconds and options.hessian
+  /// (exact or gauss_newton: the NLP's own Hessian either way), and from options.ipopt
+  /// the Ipopt options that mean the same here (tol, acceptable_tol, acceptable_iter,
+  /// constr_viol_tol, acceptable_constr_viol_tol, compl_inf_tol, acceptable_compl_inf_tol,
+  /// max_iter, mu_init, bound_push, warm_start_bound_push, warm_start_slack_bound_push,
+  /// nlp_scaling_max_gradient), put over options(); the others are Ipopt's alone.
+  /// Throws std::invalid_argument for a warm start of the wrong sizes, for
+  /// HessianMode::limited_memory, and for bounds with lower > upper.
+  NlpResult solve(NlpInterface& nlp, const SolveOptions& options = {});
+
+  const InteriorPointOptions& options() const { return options_; }
+  void set_options(const InteriorPointOptions& options) { options_ = options; }
+  /// How many symbolic analyses (orderings) of a KKT pattern this object has made: one
+  /// per distinct NLP structure it has solved.
+  int symbolic_analyses() const;
+  /// Numeric LDL^T factorizations over the object's life (inertia corrections included).
+  long factorizations() const;
+
+  /// The KKT pattern, its ordering and the factorization (defined in solver.cpp).
+  struct Workspace;
+
+ private:
+  InteriorPointOptions options_;
+  std::unique_ptr<Workspace> ws_;
+};
+
+}  // namespace hrom::solvers

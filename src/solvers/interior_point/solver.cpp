@@ -1,0 +1,898 @@
+/// hrom's interior-point solver (see the header for the algorithm). The NLP
+///   min f(y)  s.t.  y_l <= y <= y_u,  c_l <= c(y) <= c_u
+/// is solved as  min f(y)  s.t.  c_E(y) = c_l,  c_I(y) - s = 0,  s_l <= s <= s_u  with a
+/// slack s for every inequality row. Each Newton step solves the reduced system
+///   [ W + Sigma_y + delta_x I    J^T ] [ dy      ]   [ -g~_y ]
+///   [ J                          -D  ] [ dlambda ] = [ -r~   ]
+/// with Sigma the barrier's diagonal, D = 1 / Sigma_s + delta_c on inequality rows and
+/// delta_c on equality rows (docs/collocation.md, "hrom's interior-point solver").
+#include "hrom/solvers/interior_point/solver.hpp"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+namespace hrom::solvers {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+constexpr double kInfiniteBound = 1e19;  // as Ipopt: |bound| >= 1e19 is no bound
+
+/// Accumulates the wall time of a scope into a counter.
+class ScopedTimer {
+ public:
+  explicit ScopedTimer(double& counter) : counter_(counter), start_(Clock::now()) {}
+  ~ScopedTimer() { counter_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+  ScopedTimer(const ScopedTimer&) = delete;
+  ScopedTimer& operator=(const ScopedTimer&) = delete;
+
+ private:
+  double& counter_;
+  Clock::time_point start_;
+};
+
+bool finite_vector(const Eigen::VectorXd& v) { return v.allFinite(); }
+
+/// One bounded scalar of the barrier problem: a variable or a slack, with which bounds
+/// are finite.
+struct BoundSet {
+  Eigen::VectorXd lower, upper;  // the bounds (only the finite ones are read)
+  std::vector<char> has_lower, has_upper;
+  int count() const {
+    int c = 0;
+    for (std::size_t i = 0; i < has_lower.size(); ++i) c += has_lower[i] + has_upper[i];
+    return c;
+  }
+};
+
+/// Moves x inside its bounds by Ipopt's rule: at least min(push max(1, |b|), frac (u - l))
+/// from each finite bound.
+void push_inside(const BoundSet& b, double push, double frac, Eigen::VectorXd& x) {
+  for (Eigen::Index i = 0; i < x.size(); ++i) {
+    const bool lo = b.has_lower[i], up = b.has_upper[i];
+    const double l = b.lower(i), u = b.upper(i);
+    if (lo && up) {
+      const double pl = std::min(push * std::max(1.0, std::abs(l)), frac * (u - l));
+      const double pu = std::min(push * std::max(1.0, std::abs(u)), frac * (u - l));
+      x(i) = std::clamp(x(i), l + pl, u - pu);
+    } else if (lo) {
+      x(i) = std::max(x(i), l + push * std::max(1.0, std::abs(l)));
+    } else if (up) {
+      x(i) = std::min(x(i), u - push * std::max(1.0, std::abs(u)));
+    }
+  }
+}
+
+}  // namespace
+
+/// The KKT matrix of the reduced system, where each Hessian and Jacobian entry lands in
+/// its value array, and the LDL^T with its symbolic analysis: kept while the NLP's
+/// structure stays the same. The matrix is stored already in its fill-reducing order
+/// (AMD, computed once), as an upper triangle, so that each factorization reads it in
+/// place: Eigen's SimplicialLDLT otherwise copies a permuted matrix at every call.
+struct InteriorPoint::Workspace {
+  int n = -1, m = -1;
+  IndexVec jac_rows, jac_cols, hess_rows, hess_cols;
+  Eigen::SparseMatrix<double> K;    // P (KKT) P^T, upper triangle
+  Eigen::VectorXi perm;             // position in K of the KKT's row i
+  std::vector<int> hess_slot, jac_slot, diag_slot;  // into K.valuePtr(), by the KKT's indices
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
+  int analyses = 0;
+  long factorizations = 0;
+  double delta_x_last = 0.0;  // the last inertia correction that was needed (0: none yet)
+  int zero_failures = 0;      // steps in a row whose factorization without delta_x failed
+
+  /// Whether nlp has the structure this workspace was built for (compared entry by entry).
+  bool matches(const NlpInterface& nlp) const {
+    if (nlp.num_variables() != n || nlp.num_constraints() != m ||
+        nlp.jacobian_nonzeros() != jac_rows.size() || nlp.hessian_nonzeros() != hess_rows.size())
+      return false;
+    IndexVec jr, jc, hr, hc;
+    nlp.jacobian_structure(jr, jc);
+    nlp.hessian_structure(hr, hc);
+    return jr == jac_rows && jc == jac_cols && hr == hess_rows && hc == hess_cols;
+  }
+
+  void build(const NlpInterface& nlp) {
+    n = nlp.num_variables();
+    m = nlp.num_constraints();
+    nlp.jacobian_structure(jac_rows, jac_cols);
+    nlp.hessian_structure(hess_rows, hess_cols);
+    const int dim = n + m;
+    // The KKT's entries (row, column) in its own indices, lower triangle.
+    std::vector<std::pair<int, int>> entries;
+    entries.reserve(hess_rows.size() + jac_rows.size() + dim);
+    for (Eigen::Index k = 0; k < hess_rows.size(); ++k) {
+      const int r = hess_rows(k), c = hess_cols(k);
+      if (r < 0 || c < 0 || r >= n || c >= n)
+        throw std::invalid_argument("InteriorPoint: a Hessian entry lies outside the n x n matrix");
+      entries.emplace_back(std::max(r, c), std::min(r, c));
+    }
+    for (Eigen::Index k = 0; k < jac_rows.size(); ++k) {
+      const int r = jac_rows(k), c = jac_cols(k);
+      if (r < 0 || c < 0 || r >= m || c >= n)
+        throw std::invalid_argument("InteriorPoint: a Jacobian entry lies outside the m x n matrix");
+      entries.emplace_back(n + r, c);
+    }
+    for (int i = 0; i < dim; ++i) entries.emplace_back(i, i);
+    // AMD on the symmetric pattern.
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(2 * entries.size());
+    for (const auto& [r, c] : entries) {
+      t.emplace_back(r, c, 1.0);
+      if (r != c) t.emplace_back(c, r, 1.0);
+    }
+    Eigen::SparseMatrix<double> pattern(dim, dim);
+    pattern.setFromTriplets(t.begin(), t.end());
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+    Eigen::AMDOrdering<int>()(pattern, inverse);
+    if (inverse.size() == dim) {
+      const Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p = inverse.inverse();
+      perm = p.indices();
+    } else {
+      perm = Eigen::VectorXi::LinSpaced(dim, 0, dim - 1);
+    }
+    // The permuted matrix, upper triangle.
+    t.clear();
+    for (const auto& [r, c] : entries) {
+      const int pr = perm(r), pc = perm(c);
+      t.emplace_back(std::min(pr, pc), std::max(pr, pc), 1.0);
+    }
+    K.resize(dim, dim);
+    K.setFromTriplets(t.begin(), t.end());
+    K.makeCompressed();
+    auto slot = [&](int r, int c) {  // the KKT's (r, c), either triangle
+      const int pr = perm(r), pc = perm(c), row = std::min(pr, pc), col = std::max(pr, pc);
+      const int* inner = K.innerIndexPtr();
+      const int* begin = inner + K.outerIndexPtr()[col];
+      const int* end = inner + K.outerIndexPtr()[col + 1];
+      return static_cast<int>(std::lower_bound(begin, end, row) - inner);
+    };
+    hess_slot.resize(hess_rows.size());
+    for (Eigen::Index k = 0; k < hess_rows.size(); ++k) hess_slot[k] = slot(hess_rows(k), hess_cols(k));
+    jac_slot.resize(jac_rows.size());
+    for (Eigen::Index k = 0; k < jac_rows.size(); ++k) jac_slot[k] = slot(n + jac_rows(k), jac_cols(k));
+    diag_slot.resize(dim);
+    for (int i = 0; i < dim; ++i) diag_slot[i] = slot(i, i);
+    ldlt.analyzePattern(K);
+    ++analyses;
+    delta_x_last = 0.0;
+    zero_failures = 0;
+  }
+};
+
+InteriorPoint::InteriorPoint(const InteriorPointOptions& options)
+    : options_(options), ws_(std::make_unique<Workspace>()) {}
+InteriorPoint::~InteriorPoint() = default;
+InteriorPoint::InteriorPoint(InteriorPoint&&) noexcept = default;
+InteriorPoint& InteriorPoint::operator=(InteriorPoint&&) noexcept = default;
+int InteriorPoint::symbolic_analyses() const { return ws_->analyses; }
+long InteriorPoint::factorizations() const { return ws_->factorizations; }
+
+namespace {
+
+/// The state of one solve: the scaled problem's iterate, its evaluations and the
+/// algorithm's parameters. Unscaled (the NLP's own) quantities carry no suffix in the
+/// NLP calls; everything stored here is scaled.
+class Solve {
+ public:
+  Solve(NlpInterface& nlp, const InteriorPointOptions& opt, const SolveOptions& so,
+        InteriorPoint::Workspace& ws, NlpResult& result)
+      : nlp_(nlp), opt_(opt), so_(so), ws_(ws), res_(result), n_(nlp.num_variables()),
+        m_(nlp.num_constraints()) {}
+
+  void run();
+
+ private:
+  // ---- problem data ----
+  NlpInterface& nlp_;
+  const InteriorPointOptions& opt_;
+  const SolveOptions& so_;
+  InteriorPoint::Workspace& ws_;
+  NlpResult& res_;
+  const int n_, m_;
+  Clock::time_point start_ = Clock::now();
+
+  std::vector<char> fixed_;       // variable held at y_l = y_u
+  std::vector<char> equality_;    // row with c_l = c_u
+  std::vector<char> inactive_;    // row with no finite bound: ignored
+  BoundSet ybounds_, sbounds_;    // of y (n) and of the slacks (m; only inequality rows)
+  double obj_scale_ = 1.0;
+  Eigen::VectorXd row_scale_;     // m
+  Eigen::VectorXd c_target_;      // m, scaled c_l on equality rows
+
+  // ---- iterate (scaled) ----
+  Eigen::VectorXd y_, s_, lam_, zyl_, zyu_, zsl_, zsu_;
+  double f_ = 0.0;                // scaled f(y)
+  Eigen::VectorXd c_, grad_, jac_;  // scaled c(y) (m), grad f (n), Jacobian values
+  double mu_ = 0.1;
+  std::vector<std::pair<double, double>> filter_;
+  double theta_max_ = 0.0, theta_min_ = 0.0;
+
+  // ---- evaluations (scaled) ----
+  bool eval_values(const Eigen::VectorXd& y, double& f, Eigen::VectorXd& c) {
+    ScopedTimer t(res_.function_seconds);
+    f = obj_scale_ * nlp_.objective(y);
+    nlp_.constraints(y, c);
+    c.array() *= row_scale_.array();
+    return std::isfinite(f) && finite_vector(c);
+  }
+  bool eval_first_order() {
+    ScopedTimer t(res_.derivative_seconds);
+    nlp_.objective_gradient(y_, grad_);
+    grad_ *= obj_scale_;
+    nlp_.jacobian_values(y_, jac_);
+    for (Eigen::Index k = 0; k < jac_.size(); ++k) jac_(k) *= row_scale_(ws_.jac_rows(k));
+    return finite_vector(grad_) && finite_vector(jac_);
+  }
+  bool eval_hessian(Eigen::VectorXd& h) {
+    ScopedTimer t(res_.derivative_seconds);
+    const Eigen::VectorXd lambda = row_scale_.cwiseProduct(lam_);
+    nlp_.hessian_values(y_, obj_scale_, lambda, h);
+    return finite_vector(h);
+  }
+
+  // ---- residuals ----
+  /// J^T v for the scaled Jacobian (n), fixed variables' entries left out.
+  Eigen::VectorXd jac_transpose_times(const Eigen::VectorXd& v) const {
+    Eigen::VectorXd out = Eigen::VectorXd::Zero(n_);
+    for (Eigen::Index k = 0; k < jac_.size(); ++k) {
+      const int r = ws_.jac_rows(k), c = ws_.jac_cols(k);
+      if (!inactive_[r]) out(c) += jac_(k) * v(r);
+    }
+    for (int i = 0; i < n_; ++i)
+      if (fixed_[i]) out(i) = 0.0;
+    return out;
+  }
+  /// Primal residual: c - s on inequality rows, c - c_l on equality rows, 0 on inactive.
+  Eigen::VectorXd primal_residual(const Eigen::VectorXd& c, const Eigen::VectorXd& s) const {
+    Eigen::VectorXd r(m_);
+    for (int i = 0; i < m_; ++i)
+      r(i) = inactive_[i] ? 0.0 : equality_[i] ? c(i) - c_target_(i) : c(i) - s(i);
+    return r;
+  }
+  double barrier_objective(double f, const Eigen::VectorXd& y, const Eigen::VectorXd& s) const {
+    double phi = f;
+    for (int i = 0; i < n_; ++i) {
+      if (ybounds_.has_lower[i]) phi -= mu_ * std::log(y(i) - ybounds_.lower(i));
+      if (ybounds_.has_upper[i]) phi -= mu_ * std::log(ybounds_.upper(i) - y(i));
+    }
+    for (int i = 0; i < m_; ++i) {
+      if (sbounds_.has_lower[i]) phi -= mu_ * std::log(s(i) - sbounds_.lower(i));
+      if (sbounds_.has_upper[i]) phi -= mu_ * std::log(sbounds_.upper(i) - s(i));
+    }
+    return phi;
+  }
+
+  struct Errors {
+    double dual = 0.0, primal = 0.0, compl0 = 0.0, compl_mu = 0.0, sd = 1.0, sc = 1.0;
+    double primal_unscaled = 0.0, dual_unscaled = 0.0, compl_unscaled = 0.0;
+    double e0() const { return std::max({dual / sd, primal, compl0 / sc}); }
+    double emu() const { return std::max({dual / sd, primal, compl_mu / sc}); }
+  };
+  Errors errors() const;
+
+  // ---- steps ----
+  void classify();
+  void scale_at_start(const Eigen::VectorXd& y0);
+  /// Sets the start iterate; false when f or c is not finite there.
+  bool start_point();
+  bool least_square_multipliers();
+  /// Writes the KKT values for W (h, or zero when nullptr), Sigma + delta_x and D.
+  void fill_kkt(const Eigen::VectorXd* h, const Eigen::VectorXd& sigma_y, double delta_x,
+                const Eigen::VectorXd& d);
+  /// Factorizes and checks the inertia (n positive, m negative pivots).
+  bool factorize_with_inertia(int want_negative);
+  /// Solves K v = b with up to three steps of iterative refinement.
+  Eigen::VectorXd kkt_solve(const Eigen::VectorXd& b);
+  bool step(const Eigen::VectorXd& h, bool& tiny_step);
+};
+
+/// Ipopt's bound_relax_factor: every finite inequality bound moved out by 1e-8 max(1, |b|),
+/// so that an iterate can reach a bound without the barrier's log going infinite.
+void relax(BoundSet& b, int i) {
+  constexpr double kRelax = 1e-8;
+  if (b.has_lower[i]) b.lower(i) -= kRelax * std::max(1.0, std::abs(b.lower(i)));
+  if (b.has_upper[i]) b.upper(i) += kRelax * std::max(1.0, std::abs(b.upper(i)));
+}
+
+void Solve::classify() {
+  Eigen::VectorXd yl(n_), yu(n_), cl(m_), cu(m_);
+  nlp_.bounds(yl, yu, cl, cu);
+  fixed_.assign(n_, 0);
+  ybounds_.lower = yl;
+  ybounds_.upper = yu;
+  ybounds_.has_lower.assign(n_, 0);
+  ybounds_.has_upper.assign(n_, 0);
+  for (int i = 0; i < n_; ++i) {
+    if (yl(i) > yu(i)) {
+      std::ostringstream s;
+      s << "InteriorPoint: variable " << i << " has lower bound " << yl(i) << " above its upper bound " << yu(i);
+      throw std::invalid_argument(s.str());
+    }
+    if (yl(i) == yu(i)) {
+      fixed_[i] = 1;
+      continue;
+    }
+    ybounds_.has_lower[i] = yl(i) > -kInfiniteBound;
+    ybounds_.has_upper[i] = yu(i) < kInfiniteBound;
+    relax(ybounds_, i);
+  }
+  equality_.assign(m_, 0);
+  inactive_.assign(m_, 0);
+  sbounds_.lower = cl;
+  sbounds_.upper = cu;
+  sbounds_.has_lower.assign(m_, 0);
+  sbounds_.has_upper.assign(m_, 0);
+  for (int i = 0; i < m_; ++i) {
+    if (cl(i) > cu(i)) {
+      std::ostringstream s;
+      s << "InteriorPoint: constraint " << i << " has lower bound " << cl(i) << " above its upper bound " << cu(i);
+      throw std::invalid_argument(s.str());
+    }
+    if (cl(i) == cu(i)) {
+      equality_[i] = 1;
+      continue;
+    }
+    sbounds_.has_lower[i] = cl(i) > -kInfiniteBound;
+    sbounds_.has_upper[i] = cu(i) < kInfiniteBound;
+    inactive_[i] = !sbounds_.has_lower[i] && !sbounds_.has_upper[i];
+    relax(sbounds_, i);
+  }
+}
+
+void Solve::scale_at_start(const Eigen::VectorXd& y0) {
+  // Ipopt's gradient-based scaling: f and each row of c scaled down so that its largest
+  // gradient entry at the start point is at most max_gradient.
+  Eigen::VectorXd g(n_), jv(ws_.jac_rows.size());
+  {
+    ScopedTimer t(res_.derivative_seconds);
+    nlp_.objective_gradient(y0, g);
+    nlp_.jacobian_values(y0, jv);
+  }
+  double gmax = 0.0;
+  for (int i = 0; i < n_; ++i)
+    if (!fixed_[i]) gmax = std::max(gmax, std::abs(g(i)));
+  const double big = opt_.max_gradient;
+  obj_scale_ = std::isfinite(gmax) && gmax > big ? big / gmax : 1.0;
+  Eigen::VectorXd rmax = Eigen::VectorXd::Zero(m_);
+  for (Eigen::Index k = 0; k < jv.size(); ++k)
+    if (!fixed_[ws_.jac_cols(k)]) rmax(ws_.jac_rows(k)) = std::max(rmax(ws_.jac_rows(k)), std::abs(jv(k)));
+  row_scale_ = Eigen::VectorXd::Ones(m_);
+  for (int i = 0; i < m_; ++i)
+    if (std::isfinite(rmax(i)) && rmax(i) > big) row_scale_(i) = big / rmax(i);
+  for (int i = 0; i < m_; ++i) {
+    sbounds_.lower(i) *= row_scale_(i);
+    sbounds_.upper(i) *= row_scale_(i);
+  }
+  c_target_ = sbounds_.lower;
+}
+
+bool Solve::start_point() {
+  const WarmStart& warm = so_.warm_start;
+  const bool warm_starting = warm.x.size() != 0;
+  y_ = warm_starting ? warm.x : nlp_.start_point();
+  lam_ = Eigen::VectorXd::Zero(m_);
+  zyl_ = Eigen::VectorXd::Zero(n_);
+  zyu_ = Eigen::VectorXd::Zero(n_);
+  zsl_ = Eigen::VectorXd::Zero(m_);
+  zsu_ = Eigen::VectorXd::Zero(m_);
+  c_ = Eigen::VectorXd::Zero(m_);
+  grad_ = Eigen::VectorXd::Zero(n_);
+  jac_ = Eigen::VectorXd::Zero(ws_.jac_rows.size());
+  for (int i = 0; i < n_; ++i)
+    if (fixed_[i]) y_(i) = ybounds_.lower(i);
+  const double push = warm_starting ? opt_.warm_bound_push : opt_.bound_push;
+  push_inside(ybounds_, push, push, y_);
+  scale_at_start(y_);
+  if (!eval_values(y_, f_, c_)) return false;
+  s_ = c_;
+  const double spush = warm_starting ? opt_.warm_slack_bound_push : opt_.bound_push;
+  push_inside(sbounds_, spush, spush, s_);
+  for (int i = 0; i < m_; ++i)
+    if (equality_[i] || inactive_[i]) s_(i) = 0.0;
+  mu_ = warm_starting ? opt_.mu_init_warm : opt_.mu_init;
+  if (warm_starting) {
+    // Ipopt's (unscaled) multipliers into the scaled problem's; each bound multiplier at
+    // least mu / distance, so that the start is no less central than the barrier asks.
+    for (int i = 0; i < m_; ++i)
+      if (!inactive_[i]) lam_(i) = obj_scale_ * warm.lambda(i) / row_scale_(i);
+    for (int i = 0; i < n_; ++i) {
+      if (ybounds_.has_lower[i])
+        zyl_(i) = std::max(obj_scale_ * warm.z_lower(i), mu_ / (y_(i) - ybounds_.lower(i)));
+      if (ybounds_.has_upper[i])
+        zyu_(i) = std::max(obj_scale_ * warm.z_upper(i), mu_ / (ybounds_.upper(i) - y_(i)));
+    }
+    for (int i = 0; i < m_; ++i) {
+      if (sbounds_.has_lower[i]) zsl_(i) = std::max(-lam_(i), mu_ / (s_(i) - sbounds_.lower(i)));
+      if (sbounds_.has_upper[i]) zsu_(i) = std::max(lam_(i), mu_ / (sbounds_.upper(i) - s_(i)));
+    }
+  } else {
+    for (int i = 0; i < n_; ++i) {
+      if (ybounds_.has_lower[i]) zyl_(i) = 1.0;
+      if (ybounds_.has_upper[i]) zyu_(i) = 1.0;
+    }
+    for (int i = 0; i < m_; ++i) {
+      if (sbounds_.has_lower[i]) zsl_(i) = 1.0;
+      if (sbounds_.has_upper[i]) zsu_(i) = 1.0;
+    }
+  }
+  return true;
+}
+
+void Solve::fill_kkt(const Eigen::VectorXd* h, const Eigen::VectorXd& sigma_y, double delta_x,
+                     const Eigen::VectorXd& d) {
+  double* v = ws_.K.valuePtr();
+  std::fill(v, v + ws_.K.nonZeros(), 0.0);
+  if (h != nullptr)
+    for (std::size_t k = 0; k < ws_.hess_slot.size(); ++k) {
+      const int r = ws_.hess_rows(k), c = ws_.hess_cols(k);
+      if (!fixed_[r] && !fixed_[c]) v[ws_.hess_slot[k]] += (*h)(k);
+    }
+  for (std::size_t k = 0; k < ws_.jac_slot.size(); ++k)
+    if (!fixed_[ws_.jac_cols(k)] && !inactive_[ws_.jac_rows(k)]) v[ws_.jac_slot[k]] += jac_(k);
+  for (int i = 0; i < n_; ++i) v[ws_.diag_slot[i]] += fixed_[i] ? 1.0 : sigma_y(i) + delta_x;
+  for (int i = 0; i < m_; ++i) v[ws_.diag_slot[n_ + i]] = -d(i);
+}
+
+bool Solve::factorize_with_inertia(int want_negative) {
+  ws_.ldlt.factorize(ws_.K);
+  ++ws_.factorizations;
+  if (ws_.ldlt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd& D = ws_.ldlt.vectorD();
+  if (!D.allFinite()) return false;
+  return (D.array() < 0.0).count() == want_negative;
+}
+
+Eigen::VectorXd Solve::kkt_solve(const Eigen::VectorXd& b) {
+  const Eigen::Index dim = b.size();
+  Eigen::VectorXd bp(dim);
+  for (Eigen::Index i = 0; i < dim; ++i) bp(ws_.perm(i)) = b(i);
+  Eigen::VectorXd xp = ws_.ldlt.solve(bp);
+  const double scale = 1.0 + b.lpNorm<Eigen::Infinity>();
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::VectorXd r = bp - ws_.K.selfadjointView<Eigen::Upper>() * xp;
+    if (!(r.lpNorm<Eigen::Infinity>() > 1e-12 * scale)) break;
+    xp += ws_.ldlt.solve(r);
+  }
+  Eigen::VectorXd x(dim);
+  for (Eigen::Index i = 0; i < dim; ++i) x(i) = xp(ws_.perm(i));
+  return x;
+}
+
+bool Solve::least_square_multipliers() {
+  // Ipopt's least-squares estimate of the constraint multipliers at a cold start:
+  //   [ I  J^T ] [ w      ]   [ -(grad f - z_l + z_u) ]
+  //   [ J  -D  ] [ lambda ] = [ r_s                   ]
+  // with D = 1 on inequality rows (their slacks' identity block, eliminated) and a tiny
+  // regularization on equality rows. Kept only when it is not huge (Ipopt: 1e3).
+  Eigen::VectorXd d(m_), b = Eigen::VectorXd::Zero(n_ + m_);
+  for (int i = 0; i < m_; ++i) d(i) = equality_[i] ? 1e-8 : 1.0;
+  fill_kkt(nullptr, Eigen::VectorXd::Ones(n_), 0.0, d);
+  if (!factorize_with_inertia(m_)) return false;
+  for (int i = 0; i < n_; ++i)
+    if (!fixed_[i]) b(i) = -(grad_(i) - zyl_(i) + zyu_(i));
+  for (int i = 0; i < m_; ++i)
+    if (!equality_[i] && !inactive_[i]) b(n_ + i) = -(zsu_(i) - zsl_(i));
+  const Eigen::VectorXd x = kkt_solve(b);
+  const Eigen::VectorXd lambda = x.tail(m_);
+  if (!lambda.allFinite() || lambda.lpNorm<Eigen::Infinity>() > 1e3) return false;
+  lam_ = lambda;
+  for (int i = 0; i < m_; ++i)
+    if (inactive_[i]) lam_(i) = 0.0;
+  return true;
+}
+
+Solve::Errors Solve::errors() const {
+  Errors e;
+  const Eigen::VectorXd jtl = jac_transpose_times(lam_);
+  for (int i = 0; i < n_; ++i)
+    if (!fixed_[i]) e.dual = std::max(e.dual, std::abs(grad_(i) + jtl(i) - zyl_(i) + zyu_(i)));
+  for (int i = 0; i < m_; ++i)
+    if (!equality_[i] && !inactive_[i]) e.dual = std::max(e.dual, std::abs(-lam_(i) - zsl_(i) + zsu_(i)));
+  const Eigen::VectorXd r = primal_residual(c_, s_);
+  e.primal = r.lpNorm<Eigen::Infinity>();
+  double z_sum = 0.0;
+  int z_count = 0;
+  auto compl_term = [&](double dist, double z) {
+    e.compl0 = std::max(e.compl0, dist * z);
+    e.compl_mu = std::max(e.compl_mu, std::abs(dist * z - mu_));
+    z_sum += z;
+    ++z_count;
+  };
+  for (int i = 0; i < n_; ++i) {
+    if (ybounds_.has_lower[i]) compl_term(y_(i) - ybounds_.lower(i), zyl_(i));
+    if (ybounds_.has_upper[i]) compl_term(ybounds_.upper(i) - y_(i), zyu_(i));
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (sbounds_.has_lower[i]) compl_term(s_(i) - sbounds_.lower(i), zsl_(i));
+    if (sbounds_.has_upper[i]) compl_term(sbounds_.upper(i) - s_(i), zsu_(i));
+  }
+  constexpr double s_max = 100.0;  // Ipopt's s_max
+  const double lam_sum = lam_.lpNorm<1>();
+  e.sd = std::max(s_max, (lam_sum + z_sum) / std::max(1, m_ + z_count)) / s_max;
+  e.sc = std::max(s_max, z_sum / std::max(1, z_count)) / s_max;
+  // Unscaled: the NLP's own units (Ipopt's constr_viol_tol, compl_inf_tol).
+  for (int i = 0; i < m_; ++i) e.primal_unscaled = std::max(e.primal_unscaled, std::abs(r(i)) / row_scale_(i));
+  e.dual_unscaled = e.dual / obj_scale_;
+  e.compl_unscaled = e.compl0 / obj_scale_;
+  return e;
+}
+
+bool Solve::step(const Eigen::VectorXd& h, bool& tiny_step) {
+  // Barrier diagonal and the reduced system's right-hand side.
+  Eigen::VectorXd sigma_y = Eigen::VectorXd::Zero(n_), gy = grad_ + jac_transpose_times(lam_);
+  for (int i = 0; i < n_; ++i) {
+    if (fixed_[i]) {
+      gy(i) = 0.0;
+      continue;
+    }
+    if (ybounds_.has_lower[i]) {
+      const double dist = y_(i) - ybounds_.lower(i);
+      sigma_y(i) += zyl_(i) / dist;
+      gy(i) -= mu_ / dist;
+    }
+    if (ybounds_.has_upper[i]) {
+      const double dist = ybounds_.upper(i) - y_(i);
+      sigma_y(i) += zyu_(i) / dist;
+      gy(i) += mu_ / dist;
+    }
+  }
+  Eigen::VectorXd sigma_s = Eigen::VectorXd::Zero(m_), gs = Eigen::VectorXd::Zero(m_);
+  const double delta_c = 1e-8 * std::pow(mu_, 0.25);
+  Eigen::VectorXd d(m_);
+  for (int i = 0; i < m_; ++i) {
+    if (inactive_[i]) {
+      d(i) = 1.0;
+      continue;
+    }
+    if (equality_[i]) {
+      d(i) = delta_c;
+      continue;
+    }
+    gs(i) = -lam_(i);
+    if (sbounds_.has_lower[i]) {
+      const double dist = s_(i) - sbounds_.lower(i);
+      sigma_s(i) += zsl_(i) / dist;
+      gs(i) -= mu_ / dist;
+    }
+    if (sbounds_.has_upper[i]) {
+      const double dist = sbounds_.upper(i) - s_(i);
+      sigma_s(i) += zsu_(i) / dist;
+      gs(i) += mu_ / dist;
+    }
+    d(i) = 1.0 / sigma_s(i) + delta_c;
+  }
+
+  // Inertia correction as Ipopt's: first without delta_x, then from a third of the last
+  // delta_x that worked (or 1e-4 the first time), growing 8x (100x the first time). One
+  // difference, because the LDL^T does not pivot: a Gauss-Newton Hessian leaves
+  // variables without curvature, so that every step fails without delta_x. Once that has
+  // happened kZeroTries times in a row, the first try is skipped (it would cost a failed
+  // factorization at every step) and delta_x stays at least kMinDeltaX: smaller ones
+  // gave steps too inaccurate for the line search. Under Gauss-Newton both are kept
+  // across solves of the same structure (Solve::run resets them otherwise, so that a
+  // solve does not depend on the ones before).
+  constexpr double kMinDeltaX = 1e-6;
+  constexpr int kZeroTries = 3;
+  double& last = ws_.delta_x_last;
+  const bool try_zero = so_.hessian != HessianMode::gauss_newton || ws_.zero_failures < kZeroTries;
+  double delta_x = try_zero ? 0.0 : std::max(kMinDeltaX, last / 3.0);
+  fill_kkt(&h, sigma_y, delta_x, d);
+  bool ok = factorize_with_inertia(m_);
+  if (try_zero) ws_.zero_failures = ok ? 0 : ws_.zero_failures + 1;
+  if (!ok) {
+    const double grow = last == 0.0 ? 100.0 : 8.0;
+    delta_x = delta_x > 0.0 ? delta_x * grow : last == 0.0 ? 1e-4 : std::max(1e-20, last / 3.0);
+    for (;;) {
+      fill_kkt(&h, sigma_y, delta_x, d);
+      if (factorize_with_inertia(m_)) break;
+      delta_x *= grow;
+      if (delta_x > 1e40) return false;
+    }
+  }
+  if (delta_x > 0.0) last = delta_x;
+
+  const double tau = std::max(0.99, 1.0 - mu_);
+  /// A Newton direction for the primal residual `r` (m): Ipopt's step when r is the
+  /// iterate's, its second-order correction when r is the corrected one. The dual and
+  /// complementarity parts of the right-hand side stay the iterate's.
+  struct Direction {
+    Eigen::VectorXd dy, dlam, ds, dzyl, dzyu, dzsl, dzsu;
+    double alpha_max = 1.0, alpha_z = 1.0;  // fraction-to-the-boundary limits
+  };
+  auto direction = [&](const Eigen::VectorXd& r, Direction& dir) {
+    Eigen::VectorXd b(n_ + m_);
+    b.head(n_) = -gy;
+    for (int i = 0; i < m_; ++i)
+      b(n_ + i) = inactive_[i] ? 0.0 : equality_[i] ? -r(i) : -(r(i) + gs(i) / sigma_s(i));
+    const Eigen::VectorXd sol = kkt_solve(b);
+    if (!sol.allFinite()) return false;
+    dir.dy = sol.head(n_);
+    dir.dlam = sol.tail(m_);
+    dir.ds = Eigen::VectorXd::Zero(m_);
+    for (int i = 0; i < m_; ++i)
+      if (!equality_[i] && !inactive_[i]) dir.ds(i) = (dir.dlam(i) - gs(i)) / sigma_s(i);
+    // dz_l = mu / dist - z_l - Sigma_l dx, dz_u = mu / dist - z_u + Sigma_u dx: for either
+    // bound, mu / dist - z + (z / dist) times the step toward it.
+    dir.dzyl = dir.dzyu = Eigen::VectorXd::Zero(n_);
+    dir.dzsl = dir.dzsu = Eigen::VectorXd::Zero(m_);
+    dir.alpha_max = dir.alpha_z = 1.0;
+    auto bound = [&](double dist, double z, double dx_toward, double& dz) {
+      dz = mu_ / dist - z + z / dist * dx_toward;
+      if (dx_toward > 0.0) dir.alpha_max = std::min(dir.alpha_max, tau * dist / dx_toward);
+      if (dz < 0.0) dir.alpha_z = std::min(dir.alpha_z, -tau * z / dz);
+    };
+    for (int i = 0; i < n_; ++i) {
+      if (ybounds_.has_lower[i]) bound(y_(i) - ybounds_.lower(i), zyl_(i), -dir.dy(i), dir.dzyl(i));
+      if (ybounds_.has_upper[i]) bound(ybounds_.upper(i) - y_(i), zyu_(i), dir.dy(i), dir.dzyu(i));
+    }
+    for (int i = 0; i < m_; ++i) {
+      if (sbounds_.has_lower[i]) bound(s_(i) - sbounds_.lower(i), zsl_(i), -dir.ds(i), dir.dzsl(i));
+      if (sbounds_.has_upper[i]) bound(sbounds_.upper(i) - s_(i), zsu_(i), dir.ds(i), dir.dzsu(i));
+    }
+    return true;
+  };
+  const Eigen::VectorXd r0 = primal_residual(c_, s_);
+  Direction dir;
+  if (!direction(r0, dir)) return false;
+
+  // Filter line search (Waechter and Biegler 2006, with Ipopt's constants).
+  const double theta = r0.lpNorm<1>();
+  const double phi = barrier_objective(f_, y_, s_);
+  double dphi = grad_.dot(dir.dy);
+  for (int i = 0; i < n_; ++i) {
+    if (fixed_[i]) continue;
+    if (ybounds_.has_lower[i]) dphi -= mu_ * dir.dy(i) / (y_(i) - ybounds_.lower(i));
+    if (ybounds_.has_upper[i]) dphi += mu_ * dir.dy(i) / (ybounds_.upper(i) - y_(i));
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (sbounds_.has_lower[i]) dphi -= mu_ * dir.ds(i) / (s_(i) - sbounds_.lower(i));
+    if (sbounds_.has_upper[i]) dphi += mu_ * dir.ds(i) / (sbounds_.upper(i) - s_(i));
+  }
+  constexpr double gamma_theta = 1e-5, gamma_phi = 1e-8, delta = 1.0, s_theta = 1.1, s_phi = 2.3,
+                   eta_phi = 1e-8, gamma_alpha = 0.05, kappa_soc = 0.99;
+  constexpr int max_soc = 4;
+  double alpha_min = gamma_theta;
+  if (dphi < 0.0) {
+    alpha_min = std::min(gamma_theta, -gamma_phi * theta / dphi);
+    if (theta <= theta_min_) alpha_min = std::min(alpha_min, delta * std::pow(theta, s_theta) / std::pow(-dphi, s_phi));
+  }
+  alpha_min *= gamma_alpha;
+
+  // A step that is tiny beside the iterate is taken whole (Ipopt's tiny-step rule).
+  double rel = 0.0;
+  for (int i = 0; i < n_; ++i) rel = std::max(rel, std::abs(dir.dy(i)) / (1.0 + std::abs(y_(i))));
+  for (int i = 0; i < m_; ++i) rel = std::max(rel, std::abs(dir.ds(i)) / (1.0 + std::abs(s_(i))));
+  tiny_step = rel < 10.0 * std::numeric_limits<double>::epsilon();
+
+  // Whether a trial point (its theta and phi) is acceptable after a step of `alpha` along
+  // the direction; `augment` says whether it must then enter the filter (not an f-type step).
+  auto acceptable = [&](double theta_t, double phi_t, double alpha, bool& augment) {
+    if (theta_t > theta_max_ || !std::isfinite(phi_t)) return false;
+    for (const auto& [ft, fp] : filter_)
+      if (theta_t >= ft && phi_t >= fp) return false;
+    const bool switching = dphi < 0.0 && alpha * std::pow(-dphi, s_phi) > delta * std::pow(theta, s_theta);
+    const bool f_type = theta <= theta_min_ && switching;
+    const bool ok = f_type ? phi_t <= phi + eta_phi * alpha * dphi  // Armijo on the barrier objective
+                           : theta_t <= (1.0 - gamma_theta) * theta || phi_t <= phi - gamma_phi * theta;
+    augment = ok && !f_type;
+    return ok;
+  };
+
+  Eigen::VectorXd y_t(n_), s_t(m_), c_t(m_);
+  double f_t = 0.0, alpha = dir.alpha_max;
+  bool augment = false;
+  for (bool first = true;; first = false) {
+    y_t = y_ + alpha * dir.dy;
+    s_t = s_ + alpha * dir.ds;
+    if (eval_values(y_t, f_t, c_t)) {
+      if (tiny_step) break;
+      const Eigen::VectorXd r_t = primal_residual(c_t, s_t);
+      const double theta_t = r_t.lpNorm<1>();
+      if (acceptable(theta_t, barrier_objective(f_t, y_t, s_t), alpha, augment)) break;
+      if (first && theta_t >= theta) {
+        // Second-order corrections: the same matrix, the primal residual replaced by
+        // r_soc = alpha_soc r_soc + r(trial), as long as each lowers theta by kappa_soc.
+        Eigen::VectorXd r_soc = alpha * r0 + r_t;
+        double alpha_soc = alpha, theta_soc_old = theta_t;
+        bool accepted = false;
+        Direction soc;
+        for (int k = 0; k < max_soc; ++k) {
+          if (!direction(r_soc, soc)) break;
+          alpha_soc = soc.alpha_max;
+          y_t = y_ + alpha_soc * soc.dy;
+          s_t = s_ + alpha_soc * soc.ds;
+          if (!eval_values(y_t, f_t, c_t)) break;
+          const Eigen::VectorXd r_s = primal_residual(c_t, s_t);
+          const double theta_soc = r_s.lpNorm<1>();
+          if (acceptable(theta_soc, barrier_objective(f_t, y_t, s_t), alpha, augment)) {
+            accepted = true;
+            break;
+          }
+          if (theta_soc > kappa_soc * theta_soc_old) break;
+          theta_soc_old = theta_soc;
+          r_soc = alpha_soc * r_soc + r_s;
+        }
+        if (accepted) {
+          dir = std::move(soc);
+          alpha = alpha_soc;
+          break;
+        }
+      }
+    }
+    alpha *= 0.5;
+    if (alpha < alpha_min) return false;
+  }
+  if (augment) filter_.emplace_back((1.0 - gamma_theta) * theta, phi - gamma_phi * theta);
+
+  // Take the step: primal and lambda by alpha, the bound multipliers by alpha_z, then
+  // Ipopt's safeguard that keeps each z within a factor kappa_sigma of mu / distance.
+  y_ = y_t;
+  s_ = s_t;
+  f_ = f_t;
+  c_ = c_t;
+  lam_ += alpha * dir.dlam;
+  constexpr double kappa_sigma = 1e10;
+  const double alpha_z = dir.alpha_z;
+  auto update_z = [&](double& z, double dz, double dist) {
+    z += alpha_z * dz;
+    z = std::clamp(z, mu_ / (kappa_sigma * dist), kappa_sigma * mu_ / dist);
+  };
+  for (int i = 0; i < n_; ++i) {
+    if (ybounds_.has_lower[i]) update_z(zyl_(i), dir.dzyl(i), y_(i) - ybounds_.lower(i));
+    if (ybounds_.has_upper[i]) update_z(zyu_(i), dir.dzyu(i), ybounds_.upper(i) - y_(i));
+  }
+  for (int i = 0; i < m_; ++i) {
+    if (sbounds_.has_lower[i]) update_z(zsl_(i), dir.dzsl(i), s_(i) - sbounds_.lower(i));
+    if (sbounds_.has_upper[i]) update_z(zsu_(i), dir.dzsu(i), sbounds_.upper(i) - s_(i));
+  }
+  return true;
+}
+
+void Solve::run() {
+  res_.status = SolveStatus::internal_error;
+  if (so_.hessian != HessianMode::gauss_newton) {
+    ws_.delta_x_last = 0.0;
+    ws_.zero_failures = 0;
+  }
+  classify();
+  const bool warm_starting = so_.warm_start.x.size() != 0;
+  const Clock::time_point deadline =
+      so_.max_wall_seconds > 0.0
+          ? start_ + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(so_.max_wall_seconds))
+          : Clock::time_point::max();
+  auto finish = [&](SolveStatus status) {
+    res_.status = status;
+    res_.x = y_;
+    res_.objective = f_ / obj_scale_;
+    res_.lambda = Eigen::VectorXd::Zero(m_);
+    for (int i = 0; i < m_; ++i)
+      if (!inactive_[i]) res_.lambda(i) = row_scale_(i) * lam_(i) / obj_scale_;
+    res_.z_lower = zyl_ / obj_scale_;
+    res_.z_upper = zyu_ / obj_scale_;
+    // A fixed variable's multiplier is what its dual residual leaves (Ipopt reports it as
+    // a bound multiplier too): z_l - z_u = grad f + J^T lambda.
+    Eigen::VectorXd r = grad_;
+    for (Eigen::Index k = 0; k < jac_.size(); ++k)
+      if (!inactive_[ws_.jac_rows(k)]) r(ws_.jac_cols(k)) += jac_(k) * lam_(ws_.jac_rows(k));
+    for (int i = 0; i < n_; ++i) {
+      if (!fixed_[i]) continue;
+      res_.z_lower(i) = std::max(r(i), 0.0) / obj_scale_;
+      res_.z_upper(i) = std::max(-r(i), 0.0) / obj_scale_;
+    }
+  };
+  if (!start_point()) return finish(SolveStatus::invalid_number);
+  if (!eval_first_order()) return finish(SolveStatus::invalid_number);
+  if (!warm_starting) least_square_multipliers();
+  const double theta0 = primal_residual(c_, s_).lpNorm<1>();
+  theta_max_ = 1e4 * std::max(1.0, theta0);
+  theta_min_ = 1e-4 * std::max(1.0, theta0);
+  Eigen::VectorXd h(ws_.hess_rows.size());
+  int acceptable_count = 0;
+  for (int iter = 0;; ++iter) {
+    const Errors e = errors();
+    if (e.e0() <= opt_.tol && e.primal_unscaled <= opt_.constr_viol_tol && e.dual_unscaled <= 1.0 &&
+        e.compl_unscaled <= opt_.compl_inf_tol)
+      return finish(SolveStatus::succeeded);
+    const bool acceptable = e.e0() <= opt_.acceptable_tol &&
+                            e.primal_unscaled <= opt_.acceptable_constr_viol_tol &&
+                            e.compl_unscaled <= opt_.acceptable_compl_inf_tol;
+    acceptable_count = acceptable ? acceptable_count + 1 : 0;
+    if (acceptable && acceptable_count >= opt_.acceptable_iterations) return finish(SolveStatus::acceptable);
+    if (iter >= opt_.max_iterations) return finish(SolveStatus::max_iterations);
+    if (Clock::now() >= deadline) {
+      res_.deadline_reached = true;
+      return finish(SolveStatus::user_stop);
+    }
+    // Monotone barrier decrease (Ipopt's kappa_eps 10, kappa_mu 0.2, theta_mu 1.5), as
+    // many times as the barrier problem is already solved well enough.
+    const double mu_min = opt_.tol / 10.0;
+    Errors em = e;
+    while (em.emu() <= 10.0 * mu_ && mu_ > mu_min) {
+      mu_ = std::max(mu_min, std::min(0.2 * mu_, std::pow(mu_, 1.5)));
+      filter_.clear();
+      em = errors();
+    }
+    if (!eval_hessian(h)) return finish(SolveStatus::invalid_number);
+    bool tiny = false;
+    if (!step(h, tiny)) return finish(SolveStatus::restoration_failed);
+    res_.iterations = iter + 1;
+    if (!eval_first_order()) return finish(SolveStatus::invalid_number);
+  }
+}
+
+/// The settings with the Ipopt options of the same meaning in `ipopt` put over them, so
+/// that a caller's option map (a config's `mpc.ipopt`, ThrustOcp::configure) means the
+/// same to both solvers. Other names are Ipopt's alone and are not read. A warm start's
+/// barrier is Ipopt's mu_init when given, as the Ipopt front end's is.
+InteriorPointOptions with_ipopt_options(InteriorPointOptions o, const IpoptOptions& ipopt, bool warm) {
+  auto number = [&](const char* name, double& field) {
+    const auto it = ipopt.find(name);
+    if (it == ipopt.end()) return false;
+    if (const double* d = std::get_if<double>(&it->second)) field = *d;
+    else if (const int* i = std::get_if<int>(&it->second)) field = *i;
+    else throw std::invalid_argument(std::string("InteriorPoint: option ") + name + " must be a number");
+    return true;
+  };
+  auto integer = [&](const char* name, int& field) {
+    const auto it = ipopt.find(name);
+    if (it == ipopt.end()) return;
+    const int* i = std::get_if<int>(&it->second);
+    if (i == nullptr) throw std::invalid_argument(std::string("InteriorPoint: option ") + name + " must be an integer");
+    field = *i;
+  };
+  number("tol", o.tol);
+  number("acceptable_tol", o.acceptable_tol);
+  integer("acceptable_iter", o.acceptable_iterations);
+  number("constr_viol_tol", o.constr_viol_tol);
+  number("acceptable_constr_viol_tol", o.acceptable_constr_viol_tol);
+  number("compl_inf_tol", o.compl_inf_tol);
+  number("acceptable_compl_inf_tol", o.acceptable_compl_inf_tol);
+  integer("max_iter", o.max_iterations);
+  double mu = 0.0;
+  if (number("mu_init", mu)) (warm ? o.mu_init_warm : o.mu_init) = mu;
+  number("bound_push", o.bound_push);
+  number("warm_start_bound_push", o.warm_bound_push);
+  number("warm_start_slack_bound_push", o.warm_slack_bound_push);
+  number("nlp_scaling_max_gradient", o.max_gradient);
+  return o;
+}
+
+}  // namespace
+
+NlpResult InteriorPoint::solve(NlpInterface& nlp, const SolveOptions& options) {
+  const int n = nlp.num_variables(), m = nlp.num_constraints();
+  const WarmStart& warm = options.warm_start;
+  if (warm.x.size() != 0 && (warm.x.size() != n || warm.z_lower.size() != n ||
+                             warm.z_upper.size() != n || warm.lambda.size() != m)) {
+    std::ostringstream s;
+    s << "InteriorPoint: warm start sizes x " << warm.x.size() << ", z_lower " << warm.z_lower.size()
+      << ", z_upper " << warm.z_upper.size() << ", lambda " << warm.lambda.size()
+      << " do not match the NLP (n = " << n << ", m = " << m << ")";
+    throw std::invalid_argument(s.str());
+  }
+  if (options.hessian == HessianMode::limited_memory)
+    throw std::invalid_argument("InteriorPoint: HessianMode::limited_memory is not supported (exact or gauss_newton)");
+  if (!ws_->matches(nlp)) ws_->build(nlp);
+  const InteriorPointOptions settings = with_ipopt_options(options_, options.ipopt, warm.x.size() != 0);
+  NlpResult result;
+  const auto start = Clock::now();
+  Solve(nlp, settings, options, *ws_, result).run();
+  result.status_name = status_name(result.status);
+  result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  return result;
+}
+
+}  // namespace hrom::solvers
