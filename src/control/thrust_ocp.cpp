@@ -176,34 +176,49 @@ void ThrustOcp::set_solver(OcpSolver solver) {
   else if (!interior_point_) interior_point_ = std::make_unique<solvers::InteriorPoint>();
 }
 
+collocation::Solution ThrustOcp::run(solvers::SolveOptions o) {
+  o.max_wall_seconds = wall_time_limit_;
+  o.max_interval_error = interval_error_limit_;
+  o.interior_point = interior_point_.get();
+  collocation::Solution s = collocation::solve(*transcription_, o);
+  if (!interior_point_ || s.nlp.status != solvers::SolveStatus::restoration_failed) return s;
+  // hrom's interior point has no restoration phase: where its line search finds no
+  // acceptable step, Ipopt (which has one) solves again from the same start, within what
+  // is left of the wall-clock limit. The result carries both solves' time and iterations.
+  const solvers::NlpResult first = s.nlp;
+  if (o.max_wall_seconds > 0.0) {
+    o.max_wall_seconds -= first.total_seconds;
+    if (o.max_wall_seconds <= 0.0) return s;
+  }
+  o.interior_point = nullptr;
+  collocation::Solution r = collocation::solve(*transcription_, o);
+  r.nlp.iterations += first.iterations;
+  r.nlp.total_seconds += first.total_seconds;
+  r.nlp.function_seconds += first.function_seconds;
+  r.nlp.derivative_seconds += first.derivative_seconds;
+  ++ipopt_rescues_;
+  return r;
+}
+
 collocation::Solution ThrustOcp::solve(const collocation::Guess& guess) {
   transcription_->set_guess(guess);
   solvers::SolveOptions o = solve_options_;
   o.warm_start = {};
-  o.max_wall_seconds = wall_time_limit_;
-  o.max_interval_error = interval_error_limit_;
-  o.interior_point = interior_point_.get();
-  return collocation::solve(*transcription_, o);
+  return run(o);
 }
 
 collocation::Solution ThrustOcp::solve_from(const Eigen::VectorXd& y) {
   transcription_->set_start(y);
   solvers::SolveOptions o = solve_options_;
   o.warm_start = {};
-  o.max_wall_seconds = wall_time_limit_;
-  o.max_interval_error = interval_error_limit_;
-  o.interior_point = interior_point_.get();
-  return collocation::solve(*transcription_, o);
+  return run(o);
 }
 
 collocation::Solution ThrustOcp::solve(const solvers::WarmStart& warm) {
   solvers::SolveOptions o = solve_options_;
   o.warm_start = warm;
-  o.max_wall_seconds = wall_time_limit_;
-  o.max_interval_error = interval_error_limit_;
-  o.interior_point = interior_point_.get();
   transcription_->set_start(warm.x);
-  return collocation::solve(*transcription_, o);
+  return run(o);
 }
 
 }  // namespace hrom

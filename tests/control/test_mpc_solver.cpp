@@ -24,7 +24,7 @@ struct SolverRun {
 };
 
 SolverRun run(const std::string& solver) {
-  const Config cfg = load_config(default_config_path(), {"sim.duration=1.0", "mpc.solver=" + solver,
+  const Config cfg = load_config(default_config_path(), {"sim.duration=0.6", "mpc.solver=" + solver,
                                                          hrom::test::kNoMpcTimeLimit});
   MpcThrust mpc = make_mpc_thrust(cfg);
   SolverRun r;

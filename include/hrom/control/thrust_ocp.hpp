@@ -157,12 +157,16 @@ class ThrustOcp {
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
                  const std::map<std::string, solvers::IpoptOption>& extra = {});
   /// The NLP solver of the next solves. OcpSolver::interior_point keeps one
-  /// solvers::InteriorPoint in this object, so that its KKT analysis serves every solve.
-  /// Kept by configure().
+  /// solvers::InteriorPoint in this object, so that its KKT analysis serves every solve;
+  /// a solve whose line search it cannot finish (it has no restoration phase) is solved
+  /// again by Ipopt from the same start (ipopt_rescues()). Kept by configure().
   void set_solver(OcpSolver solver);
+  /// The NLP solver of the next solves (set_solver).
   OcpSolver solver() const { return interior_point_ ? OcpSolver::interior_point : OcpSolver::ipopt; }
   /// The interior-point solver the solves run on (OcpSolver::interior_point); else null.
   const solvers::InteriorPoint* interior_point() const { return interior_point_.get(); }
+  /// Solves the interior point handed to Ipopt so far (see set_solver).
+  long ipopt_rescues() const { return ipopt_rescues_; }
   /// Wall-clock limit of each next solve [s] (solvers::SolveOptions::max_wall_seconds;
   /// 0: none). Kept by configure().
   void set_wall_time_limit(double seconds) { wall_time_limit_ = seconds; }
@@ -195,6 +199,8 @@ class ThrustOcp {
  private:
   ThrustOcp(const PlannedWalk& walk, const ThrustOcpOptions& options, int intervals, double tf_lo, double tf_hi,
             bool free_time_scale);
+  /// One solve with `o` plus the limits and solver set on this object.
+  collocation::Solution run(solvers::SolveOptions o);
 
   PlannedWalk walk_;
   double gait_duration_ = 0.0;
@@ -203,6 +209,7 @@ class ThrustOcp {
   std::unique_ptr<ThrustTranscription> transcription_;
   solvers::SolveOptions solve_options_;
   std::unique_ptr<solvers::InteriorPoint> interior_point_;  // null: Ipopt
+  long ipopt_rescues_ = 0;
   double wall_time_limit_ = 0.0;
   double interval_error_limit_ = solvers::SolveOptions{}.max_interval_error;
 };

@@ -7,6 +7,7 @@
 /// with Sigma the barrier's diagonal, D = 1 / Sigma_s + delta_c on inequality rows and
 /// delta_c on equality rows (docs/collocation.md, "hrom's interior-point solver").
 #include "hrom/solvers/interior_point/solver.hpp"
+#include "../solve_support.hpp"
 
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -26,21 +27,9 @@ namespace hrom::solvers {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::ScopedTimer;
 constexpr double kInfiniteBound = 1e19;  // as Ipopt: |bound| >= 1e19 is no bound
-
-/// Accumulates the wall time of a scope into a counter.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& counter) : counter_(counter), start_(Clock::now()) {}
-  ~ScopedTimer() { counter_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double& counter_;
-  Clock::time_point start_;
-};
 
 bool finite_vector(const Eigen::VectorXd& v) { return v.allFinite(); }
 
@@ -812,7 +801,10 @@ void Solve::run() {
     acceptable_count = acceptable ? acceptable_count + 1 : 0;
     if (acceptable && acceptable_count >= opt_.acceptable_iterations) return finish(SolveStatus::acceptable);
     if (iter >= opt_.max_iterations) return finish(SolveStatus::max_iterations);
-    if (Clock::now() >= deadline) {
+    const Clock::time_point now = Clock::now();
+    if (std::chrono::duration<double>(now - start_).count() >= opt_.max_seconds)
+      return finish(SolveStatus::max_cpu_time);
+    if (now >= deadline) {
       res_.deadline_reached = true;
       return finish(SolveStatus::user_stop);
     }
@@ -861,6 +853,7 @@ InteriorPointOptions with_ipopt_options(InteriorPointOptions o, const IpoptOptio
   number("compl_inf_tol", o.compl_inf_tol);
   number("acceptable_compl_inf_tol", o.acceptable_compl_inf_tol);
   integer("max_iter", o.max_iterations);
+  number("max_cpu_time", o.max_seconds);
   double mu = 0.0;
   if (number("mu_init", mu)) (warm ? o.mu_init_warm : o.mu_init) = mu;
   number("bound_push", o.bound_push);
@@ -875,14 +868,7 @@ InteriorPointOptions with_ipopt_options(InteriorPointOptions o, const IpoptOptio
 NlpResult InteriorPoint::solve(NlpInterface& nlp, const SolveOptions& options) {
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   const WarmStart& warm = options.warm_start;
-  if (warm.x.size() != 0 && (warm.x.size() != n || warm.z_lower.size() != n ||
-                             warm.z_upper.size() != n || warm.lambda.size() != m)) {
-    std::ostringstream s;
-    s << "InteriorPoint: warm start sizes x " << warm.x.size() << ", z_lower " << warm.z_lower.size()
-      << ", z_upper " << warm.z_upper.size() << ", lambda " << warm.lambda.size()
-      << " do not match the NLP (n = " << n << ", m = " << m << ")";
-    throw std::invalid_argument(s.str());
-  }
+  detail::check_warm_start_sizes(warm, n, m, "InteriorPoint");
   if (options.hessian == HessianMode::limited_memory)
     throw std::invalid_argument("InteriorPoint: HessianMode::limited_memory is not supported (exact or gauss_newton)");
   if (!ws_->matches(nlp)) ws_->build(nlp);

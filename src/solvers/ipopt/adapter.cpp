@@ -16,12 +16,14 @@
 #include "hrom/solvers/interior_point/solver.hpp"
 #include "hrom/solvers/ipopt/registry.hpp"
 #include "hrom/solvers/ipopt/solver.hpp"
+#include "../solve_support.hpp"
 
 namespace hrom::solvers {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
+using detail::Clock;
+using detail::ScopedTimer;
 
 /// Ipopt treats |bound| >= 1e19 as infinite; clamp infinities to a finite value
 /// beyond that so no inf reaches its arithmetic.
@@ -29,19 +31,6 @@ double ipopt_bound(double b) {
   constexpr double kBig = 1e20;
   return b > kBig ? kBig : (b < -kBig ? -kBig : b);
 }
-
-/// Accumulates the wall time of a scope into a counter.
-class ScopedTimer {
- public:
-  explicit ScopedTimer(double& counter) : counter_(counter), start_(Clock::now()) {}
-  ~ScopedTimer() { counter_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
-  ScopedTimer(const ScopedTimer&) = delete;
-  ScopedTimer& operator=(const ScopedTimer&) = delete;
-
- private:
-  double& counter_;
-  Clock::time_point start_;
-};
 
 class TnlpAdapter final : public Ipopt::TNLP {
  public:
@@ -344,14 +333,7 @@ NlpResult solve_nlp(NlpInterface& nlp, const SolveOptions& options) {
   const int n = nlp.num_variables(), m = nlp.num_constraints();
   const WarmStart& warm = options.warm_start;
   const bool warm_starting = warm.x.size() != 0;
-  if (warm_starting && (warm.x.size() != n || warm.z_lower.size() != n ||
-                        warm.z_upper.size() != n || warm.lambda.size() != m)) {
-    std::ostringstream s;
-    s << "collocation: warm start sizes x " << warm.x.size() << ", z_lower " << warm.z_lower.size()
-      << ", z_upper " << warm.z_upper.size() << ", lambda " << warm.lambda.size()
-      << " do not match the NLP (n = " << n << ", m = " << m << ")";
-    throw std::invalid_argument(s.str());
-  }
+  detail::check_warm_start_sizes(warm, n, m, "collocation");
 
   std::lock_guard<std::mutex> guard(mumps_lock());
   NlpResult result;

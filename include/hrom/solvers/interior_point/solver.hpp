@@ -37,7 +37,7 @@ struct InteriorPointOptions {
   double acceptable_constr_viol_tol = 1e-2; ///< unscaled constraint violation, acceptable
   double compl_inf_tol = 1e-4;              ///< unscaled complementarity, converged
   double acceptable_compl_inf_tol = 1e-2;   ///< unscaled complementarity, acceptable
-  int max_iterations = 3000;
+  int max_iterations = 3000;                ///< iteration limit (Ipopt's max_iter)
   double mu_init = 0.1;       ///< barrier parameter of a cold start
   double mu_init_warm = 1e-4; ///< barrier parameter of a warm start (SolveOptions::warm_start)
   /// Cold start: how far inside its bounds a variable or slack starts, relative
@@ -50,14 +50,21 @@ struct InteriorPointOptions {
   /// Largest gradient entry after scaling (Ipopt's nlp_scaling_max_gradient): f and each
   /// constraint row whose gradient at the start point is larger are scaled down to it.
   double max_gradient = 100.0;
+  /// Time limit of a solve [s] (Ipopt's max_cpu_time; here the solve's wall time, which
+  /// is what a controller's period bounds): reached, the solve ends
+  /// SolveStatus::max_cpu_time. SolveOptions::max_wall_seconds is the other limit.
+  double max_seconds = 1e6;
 };
 
 /// A reusable interior-point solver: construct once, call solve() for every re-solve.
 class InteriorPoint {
  public:
+  /// A solver with these settings and no KKT analysis yet.
   explicit InteriorPoint(const InteriorPointOptions& options = {});
   ~InteriorPoint();
+  /// Moves the settings and the KKT workspace (its analysis included).
   InteriorPoint(InteriorPoint&&) noexcept;
+  /// Moves the settings and the KKT workspace (its analysis included).
   InteriorPoint& operator=(InteriorPoint&&) noexcept;
   InteriorPoint(const InteriorPoint&) = delete;
   InteriorPoint& operator=(const InteriorPoint&) = delete;
@@ -68,13 +75,16 @@ class InteriorPoint {
   /// (exact or gauss_newton: the NLP's own Hessian either way), and from options.ipopt
   /// the Ipopt options that mean the same here (tol, acceptable_tol, acceptable_iter,
   /// constr_viol_tol, acceptable_constr_viol_tol, compl_inf_tol, acceptable_compl_inf_tol,
-  /// max_iter, mu_init, bound_push, warm_start_bound_push, warm_start_slack_bound_push,
-  /// nlp_scaling_max_gradient), put over options(); the others are Ipopt's alone.
+  /// max_iter, max_cpu_time, mu_init, bound_push, warm_start_bound_push,
+  /// warm_start_slack_bound_push, nlp_scaling_max_gradient), put over options(); the
+  /// others are Ipopt's alone.
   /// Throws std::invalid_argument for a warm start of the wrong sizes, for
   /// HessianMode::limited_memory, and for bounds with lower > upper.
   NlpResult solve(NlpInterface& nlp, const SolveOptions& options = {});
 
+  /// The settings the next solves start from (before SolveOptions::ipopt).
   const InteriorPointOptions& options() const { return options_; }
+  /// Replaces the settings; the KKT analysis is kept.
   void set_options(const InteriorPointOptions& options) { options_ = options; }
   /// How many symbolic analyses (orderings) of a KKT pattern this object has made: one
   /// per distinct NLP structure it has solved.
