@@ -114,6 +114,7 @@ const std::vector<BadInput> kBadInputs = {
   {"mpc: {ipopt: {mu_init: [1, 2]}}", {}, "mpc.ipopt.mu_init", "[1, 2] is not allowed: must be a number > 0 (Ipopt's mu_init)"},
   {"mpc: {ipopt: {mu_init: .nan}}", {}, "mpc.ipopt.mu_init", ".nan is not allowed: must be a number > 0"},
   {"mpc:\n  ipopt:\n    print_level: 1\n    print_level: 2\n", {}, "mpc.ipopt.print_level", "<string>: key 'mpc.ipopt.print_level' is given twice"},
+  {"", {"mpc.solver=mumps"}, "mpc.solver", "'mumps' is not allowed: must be one of ipopt, interior_point"},
   // a choice or a number
   {"", {"mpc.latency=soon"}, "mpc.latency", "'soon' is not allowed: must be one of none, measured, or a number [s]"},
   {"", {"mpc.latency=-0.01"}, "mpc.latency", "-0.01 is not allowed: must be >= 0 [s]"},

@@ -174,6 +174,14 @@ TEST_CASE("mpc.latency takes none, measured or seconds, and round-trips") {
   CHECK(config_value_text(m, "mpc.latency") == "measured");
 }
 
+TEST_CASE("mpc.solver takes ipopt or interior_point, and round-trips") {
+  CHECK(load_config_from_string("").mpc.solver == OcpSolver::ipopt);
+  const Config c = load_config_from_string("", {"mpc.solver=interior_point"});
+  CHECK(c.mpc.solver == OcpSolver::interior_point);
+  CHECK(load_config_from_string(config_to_yaml(c)).mpc.solver == OcpSolver::interior_point);
+  CHECK(config_value_text(c, "mpc.solver") == "interior_point");
+}
+
 TEST_CASE("a section can be overridden as a map, and dotted keys work inside a file") {
   const Config c = load_config_from_string("ground.damping: 100\n", {"ground={stiffness: 7000, mu_static: 0.7}"});
   CHECK(c.model.ground.damping == 100.0);

@@ -31,18 +31,10 @@ using detail::Clock;
 using detail::ScopedTimer;
 constexpr double kInfiniteBound = 1e19;  // as Ipopt: |bound| >= 1e19 is no bound
 
-bool finite_vector(const Eigen::VectorXd& v) { return v.allFinite(); }
-
-/// One bounded scalar of the barrier problem: a variable or a slack, with which bounds
-/// are finite.
+/// The bounds of the barrier problem's variables y or slacks s, and which are finite.
 struct BoundSet {
-  Eigen::VectorXd lower, upper;  // the bounds (only the finite ones are read)
+  Eigen::VectorXd lower, upper;  // only the finite ones are read
   std::vector<char> has_lower, has_upper;
-  int count() const {
-    int c = 0;
-    for (std::size_t i = 0; i < has_lower.size(); ++i) c += has_lower[i] + has_upper[i];
-    return c;
-  }
 };
 
 /// Moves x inside its bounds by Ipopt's rule: at least min(push max(1, |b|), frac (u - l))
@@ -171,9 +163,9 @@ long InteriorPoint::factorizations() const { return ws_->factorizations; }
 
 namespace {
 
-/// The state of one solve: the scaled problem's iterate, its evaluations and the
-/// algorithm's parameters. Unscaled (the NLP's own) quantities carry no suffix in the
-/// NLP calls; everything stored here is scaled.
+/// The state of one solve: the iterate, its evaluations and the algorithm's parameters.
+/// Everything stored here belongs to the scaled problem (obj_scale_ f, row_scale_ c);
+/// the NLP is called at its own y, and finish() turns the multipliers back.
 class Solve {
  public:
   Solve(NlpInterface& nlp, const InteriorPointOptions& opt, const SolveOptions& so,
@@ -215,7 +207,7 @@ class Solve {
     f = obj_scale_ * nlp_.objective(y);
     nlp_.constraints(y, c);
     c.array() *= row_scale_.array();
-    return std::isfinite(f) && finite_vector(c);
+    return std::isfinite(f) && c.allFinite();
   }
   bool eval_first_order() {
     ScopedTimer t(res_.derivative_seconds);
@@ -223,13 +215,13 @@ class Solve {
     grad_ *= obj_scale_;
     nlp_.jacobian_values(y_, jac_);
     for (Eigen::Index k = 0; k < jac_.size(); ++k) jac_(k) *= row_scale_(ws_.jac_rows(k));
-    return finite_vector(grad_) && finite_vector(jac_);
+    return grad_.allFinite() && jac_.allFinite();
   }
   bool eval_hessian(Eigen::VectorXd& h) {
     ScopedTimer t(res_.derivative_seconds);
     const Eigen::VectorXd lambda = row_scale_.cwiseProduct(lam_);
     nlp_.hessian_values(y_, obj_scale_, lambda, h);
-    return finite_vector(h);
+    return h.allFinite();
   }
 
   // ---- residuals ----
@@ -251,6 +243,8 @@ class Solve {
       r(i) = inactive_[i] ? 0.0 : equality_[i] ? c(i) - c_target_(i) : c(i) - s(i);
     return r;
   }
+  /// The barrier problem's objective f - mu sum log(distance to each finite bound), at
+  /// (y, s) with scaled f; NaN outside the bounds.
   double barrier_objective(double f, const Eigen::VectorXd& y, const Eigen::VectorXd& s) const {
     double phi = f;
     for (int i = 0; i < n_; ++i) {
@@ -270,13 +264,19 @@ class Solve {
     double e0() const { return std::max({dual / sd, primal, compl0 / sc}); }
     double emu() const { return std::max({dual / sd, primal, compl_mu / sc}); }
   };
+  /// The optimality errors at the iterate: scaled (for tol) and unscaled (for the
+  /// constraint-violation and complementarity tolerances), Ipopt's s_d and s_c included.
   Errors errors() const;
 
   // ---- steps ----
+  /// Reads the bounds: fixed variables, equality, inequality and inactive rows; relaxes
+  /// the inequality bounds. Throws std::invalid_argument for lower > upper.
   void classify();
+  /// Ipopt's gradient-based scaling of f and of each row of c at y0 (the start point).
   void scale_at_start(const Eigen::VectorXd& y0);
   /// Sets the start iterate; false when f or c is not finite there.
   bool start_point();
+  /// The cold start's constraint multipliers (below); false when not usable.
   bool least_square_multipliers();
   /// Writes the KKT values for W (h, or zero when nullptr), Sigma + delta_x and D.
   void fill_kkt(const Eigen::VectorXd* h, const Eigen::VectorXd& sigma_y, double delta_x,
@@ -285,6 +285,9 @@ class Solve {
   bool factorize_with_inertia(int want_negative);
   /// Solves K v = b with up to three steps of iterative refinement.
   Eigen::VectorXd kkt_solve(const Eigen::VectorXd& b);
+  /// One iteration with the Lagrangian's Hessian values h: factorize, direction, line
+  /// search, update. False when no step could be taken (factorization or line search);
+  /// tiny_step tells that the step was negligible beside the iterate.
   bool step(const Eigen::VectorXd& h, bool& tiny_step);
 };
 
