@@ -120,6 +120,7 @@ ocp:
     force: 0.5                    # N, softplus width of max(0, normal force)
     edge: 2.0e-3                  # m, sigmoid width of the beam's edge
     friction: 0.05                # m/s, eps of the friction's tanh(v/eps)
+  solver: ipopt                   # ipopt | interior_point (hrom's own) [measured: docs/controllers.md]
   hessian: auto                   # exact | gauss_newton | limited_memory | auto (exact for a free t_f,
                                   #   gauss_newton for a fixed one) [measured: see docs/controllers.md]
   max_iterations: 300

@@ -97,6 +97,7 @@ ThrustOcp::ThrustOcp(const PlannedWalk& walk, const ThrustOcpOptions& options, i
   full.boundary_inputs = {12, nx, 2 * nx};
   transcription_ = std::make_unique<ThrustTranscription>(full);
   configure(options.hessian, options.max_iterations, options.tolerance, options.ipopt);
+  set_solver(options.solver);
   set_threads(options.threads);
 }
 

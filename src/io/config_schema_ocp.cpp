@@ -56,15 +56,16 @@ KeySpec hessian_key(std::string key, Field field) {
   return s;
 }
 
-KeySpec solver_key() {
-  KeySpec s{"mpc.solver", "",
-            "NLP solver of every solve: ipopt (Ipopt with MUMPS) or interior_point (hrom's own, on Eigen's sparse "
-            "LDL^T, its ordering kept across solves; Ipopt's algorithm without a restoration phase)",
+template <class Field>
+KeySpec solver_key(std::string key, std::string what, Field field) {
+  KeySpec s{std::move(key), "",
+            "NLP solver of " + what + ": ipopt (Ipopt with MUMPS) or interior_point (hrom's own, on Eigen's sparse "
+            "LDL^T, its ordering kept across solves; Ipopt's algorithm, a failed line search handed to Ipopt)",
             Kind::choice, Range{}, {"ipopt", "interior_point"}, {}, {}};
-  s.set = [](Config& c, const Value& v) {
-    c.mpc.solver = v.text == "interior_point" ? OcpSolver::interior_point : OcpSolver::ipopt;
+  s.set = [field](Config& c, const Value& v) {
+    field(c) = v.text == "interior_point" ? OcpSolver::interior_point : OcpSolver::ipopt;
   };
-  s.get = [](const Config& c) { return Value{{}, to_string(c.mpc.solver)}; };
+  s.get = [field](const Config& c) { return Value{{}, to_string(field(c))}; };
   return s;
 }
 
@@ -168,6 +169,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            positive(), [](auto& c) -> auto& { return c.ocp.smoothing.edge; }));
   out.push_back(scalar_key("ocp.smoothing.friction", "m/s", "optimizer's ground: eps of the friction's tanh(v/eps)",
                            positive(), [](auto& c) -> auto& { return c.ocp.smoothing.friction; }));
+  out.push_back(solver_key("ocp.solver", "the offline plan's solves", [](auto& c) -> auto& { return c.ocp.solver; }));
   out.push_back(hessian_key("ocp.hessian", [](auto& c) -> auto& { return c.ocp.hessian; }));
   out.push_back(count_key("ocp.max_iterations", "Ipopt iteration limit of the offline plan", 1e6,
                           [](auto& c) -> auto& { return c.ocp.max_iterations; }));
@@ -201,7 +203,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            "PD feedback on the deviation from the plan between solves, as a multiple of pd.kp and "
                            "pd.kd (0: the plan's wrench alone)",
                            non_negative(), [](auto& c) -> auto& { return c.mpc.feedback_scale; }));
-  out.push_back(solver_key());
+  out.push_back(solver_key("mpc.solver", "every solve", [](auto& c) -> auto& { return c.mpc.solver; }));
   out.push_back(hessian_key("mpc.hessian", [](auto& c) -> auto& { return c.mpc.hessian; }));
   out.push_back(count_key("mpc.max_iterations", "Ipopt iteration limit per solve", 1e6,
                           [](auto& c) -> auto& { return c.mpc.max_iterations; }));

@@ -1,5 +1,6 @@
-// mpc.solver: the receding horizon on hrom's interior-point solver walks as it does on
-// Ipopt, and keeps one symbolic analysis of its KKT matrix for the whole walk.
+// mpc.solver and ocp.solver: the receding horizon on hrom's interior-point solver walks
+// as it does on Ipopt, keeping one symbolic analysis of its KKT matrix for the whole walk,
+// and the offline tracking plan comes out the same.
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
@@ -53,4 +54,22 @@ TEST_CASE("mpc walks the same on the interior-point solver as on Ipopt", "[mpc][
   CHECK(own.walk.distance_m == Approx(ipopt.walk.distance_m).epsilon(1e-4));
   CHECK(own.walk.thrust_max_N <= ipopt.walk.thrust_max_N + 0.05);
   CHECK(std::abs(own.report.ipopt_iterations - ipopt.report.ipopt_iterations) <= ipopt.report.ipopt_iterations / 10);
+}
+
+TEST_CASE("the offline tracking plan is the same on the interior-point solver", "[optimal][interior_point]") {
+  // A 2 s walk on 100 intervals (the default's knot spacing) keeps the solves short; walks
+  // of 1 and 1.5 s end Maximum_Iterations_Exceeded on both solvers.
+  auto plan = [](const std::string& solver) {
+    const Config cfg = load_config(default_config_path(),
+                                   {"sim.duration=2.0", "ocp.intervals=100", "ocp.solver=" + solver});
+    const OptimalThrust optimal = make_optimal_thrust(cfg);
+    return optimal.plan();
+  };
+  const collocation::Solution ipopt = plan("ipopt");
+  const collocation::Solution own = plan("interior_point");
+  REQUIRE(ipopt.success());
+  REQUIRE(own.success());
+  CHECK(own.cost == Approx(ipopt.cost).epsilon(1e-6));
+  CHECK((own.states - ipopt.states).lpNorm<Eigen::Infinity>() < 1e-4);
+  CHECK((own.controls - ipopt.controls).lpNorm<Eigen::Infinity>() < 1e-3);
 }

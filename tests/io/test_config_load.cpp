@@ -82,7 +82,7 @@ TEST_CASE("the schema has exactly the keys of config/husky_carbon.yaml") {
       "ocp.Q_attitude", "ocp.Q_rate", "ocp.R_wrench", "ocp.R_rate", "ocp.speed_weight", "ocp.force_margin", "ocp.force_budget",
       "ocp.intervals", "ocp.objective", "ocp.time_weight", "ocp.min_time_tracking_weight", "ocp.max_roll",
       "ocp.max_pitch", "ocp.tf_min_ratio", "ocp.tf_max_ratio", "ocp.min_time_step", "ocp.smoothing.penetration", "ocp.smoothing.force",
-      "ocp.smoothing.edge", "ocp.smoothing.friction", "ocp.hessian", "ocp.max_iterations", "ocp.tolerance",
+      "ocp.smoothing.edge", "ocp.smoothing.friction", "ocp.solver", "ocp.hessian", "ocp.max_iterations", "ocp.tolerance",
       "ocp.threads", "mpc.Q_attitude", "mpc.Q_rate", "mpc.R_wrench", "mpc.R_rate", "mpc.horizon", "mpc.intervals", "mpc.period",
       "mpc.plan_start", "mpc.feedback_scale", "mpc.solver", "mpc.hessian",
       "mpc.max_iterations", "mpc.tolerance",

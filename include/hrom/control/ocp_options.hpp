@@ -118,6 +118,8 @@ struct ThrustOcpOptions {
   /// indefinite far from the optimum and Ipopt stalls, docs/controllers.md), exact for a
   /// free one.
   OcpHessian hessian = OcpHessian::automatic;
+  /// The NLP solver of the plan's solves (docs/controllers.md, "The solver").
+  OcpSolver solver = OcpSolver::ipopt;
   /// Ipopt's iteration limit for the plan.
   int max_iterations = 300;
   double tolerance = 1e-6;  ///< Ipopt tol
