@@ -32,7 +32,7 @@ inline const char* to_string(OcpHessian h) {
   return "?";
 }
 
-/// Which NLP solver runs the solves (`mpc.solver`).
+/// Which NLP solver runs the solves (`ocp.solver`, `mpc.solver`).
 enum class OcpSolver {
   ipopt,          ///< Ipopt 3.11 with MUMPS (solvers::solve_nlp)
   /// hrom's interior point (solvers::InteriorPoint): Ipopt's algorithm without its
