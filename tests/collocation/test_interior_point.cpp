@@ -3,9 +3,14 @@
 // structure, warm starts in Ipopt's convention, limits and bad input.
 #include <catch2/catch.hpp>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "collocation/problems.hpp"
 #include "hrom/solvers/interior_point/solver.hpp"
@@ -278,6 +283,46 @@ TEST_CASE("interior point: limits, statuses and bad input", "[interior_point]") 
     Hs071 crossed;
     crossed.lower_bound_0 = 6.0;
     CHECK_THROWS_WITH(ipm.solve(crossed), Catch::Contains("variable 0 has lower bound 6"));
+  }
+  SECTION("print_level 5 prints Ipopt's iteration table, 0 prints nothing") {
+    // What the solve writes to standard output, through a temporary file behind fd 1.
+    auto printed = [&](int level, NlpResult& r) {
+      std::fflush(stdout);
+      std::FILE* tmp = std::tmpfile();
+      REQUIRE(tmp != nullptr);
+      const int saved = dup(fileno(stdout));
+      dup2(fileno(tmp), fileno(stdout));
+      SolveOptions o;
+      o.ipopt["print_level"] = level;
+      r = ipm.solve(nlp, o);
+      std::fflush(stdout);
+      dup2(saved, fileno(stdout));
+      close(saved);
+      std::string text;
+      std::rewind(tmp);
+      for (int ch; (ch = std::fgetc(tmp)) != EOF;) text += static_cast<char>(ch);
+      std::fclose(tmp);
+      return text;
+    };
+    NlpResult r;
+    CHECK(printed(0, r).empty());
+    const std::string log = printed(5, r);
+    REQUIRE(r.success());
+    std::istringstream lines(log);
+    std::string line;
+    std::getline(lines, line);
+    CHECK(line.find("iter    objective    inf_pr   inf_du lg(mu)") == 0);
+    int rows = 0;
+    std::string last;
+    while (std::getline(lines, line)) {
+      CHECK(std::stoi(line.substr(0, 4)) == rows);  // one line per iteration, numbered from 0
+      ++rows;
+      last = line;
+    }
+    CHECK(rows == r.iterations + 1);  // the start point, then each iteration
+    // The last line's objective is the solution's.
+    REQUIRE(last.size() > 20);
+    CHECK(std::stod(last.substr(5, 15)) == Approx(r.objective).epsilon(1e-6));
   }
   SECTION("a non-finite objective at the start") {
     Hs071 bad;

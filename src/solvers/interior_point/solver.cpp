@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -285,10 +286,20 @@ class Solve {
   bool factorize_with_inertia(int want_negative);
   /// Solves K v = b with up to three steps of iterative refinement.
   Eigen::VectorXd kkt_solve(const Eigen::VectorXd& b);
+  /// What one step did, for the iteration log: the step lengths, the inertia correction,
+  /// the largest step entry, the line search's trials, whether a second-order correction
+  /// was taken and whether the step was h-type (it entered the filter).
+  struct StepInfo {
+    double alpha_pr = 0.0, alpha_du = 0.0, delta_x = 0.0, dnorm = 0.0;
+    int trials = 0;
+    bool soc = false, h_type = false;
+  };
   /// One iteration with the Lagrangian's Hessian values h: factorize, direction, line
-  /// search, update. False when no step could be taken (factorization or line search);
-  /// tiny_step tells that the step was negligible beside the iterate.
-  bool step(const Eigen::VectorXd& h, bool& tiny_step);
+  /// search, update. False when no step could be taken (factorization or line search).
+  bool step(const Eigen::VectorXd& h, StepInfo& info);
+  /// One line of the iteration log (InteriorPointOptions::print_level >= 5), in Ipopt's
+  /// columns; the header before the first.
+  void print_iteration(int iter, const Errors& e, const StepInfo* info) const;
 };
 
 /// Ipopt's bound_relax_factor: every finite inequality bound moved out by 1e-8 max(1, |b|),
@@ -522,7 +533,7 @@ Solve::Errors Solve::errors() const {
   return e;
 }
 
-bool Solve::step(const Eigen::VectorXd& h, bool& tiny_step) {
+bool Solve::step(const Eigen::VectorXd& h, StepInfo& info) {
   // Barrier diagonal and the reduced system's right-hand side.
   Eigen::VectorXd sigma_y = Eigen::VectorXd::Zero(n_), gy = grad_ + jac_transpose_times(lam_);
   for (int i = 0; i < n_; ++i) {
@@ -667,7 +678,10 @@ bool Solve::step(const Eigen::VectorXd& h, bool& tiny_step) {
   double rel = 0.0;
   for (int i = 0; i < n_; ++i) rel = std::max(rel, std::abs(dir.dy(i)) / (1.0 + std::abs(y_(i))));
   for (int i = 0; i < m_; ++i) rel = std::max(rel, std::abs(dir.ds(i)) / (1.0 + std::abs(s_(i))));
-  tiny_step = rel < 10.0 * std::numeric_limits<double>::epsilon();
+  const bool tiny_step = rel < 10.0 * std::numeric_limits<double>::epsilon();
+  info = StepInfo{};
+  info.delta_x = delta_x;
+  info.dnorm = dir.dy.lpNorm<Eigen::Infinity>();
 
   // Whether a trial point (its theta and phi) is acceptable after a step of `alpha` along
   // the direction; `augment` says whether it must then enter the filter (not an f-type step).
@@ -687,6 +701,7 @@ bool Solve::step(const Eigen::VectorXd& h, bool& tiny_step) {
   double f_t = 0.0, alpha = dir.alpha_max;
   bool augment = false;
   for (bool first = true;; first = false) {
+    ++info.trials;
     y_t = y_ + alpha * dir.dy;
     s_t = s_ + alpha * dir.ds;
     if (eval_values(y_t, f_t, c_t)) {
@@ -720,6 +735,7 @@ bool Solve::step(const Eigen::VectorXd& h, bool& tiny_step) {
         if (accepted) {
           dir = std::move(soc);
           alpha = alpha_soc;
+          info.soc = true;
           break;
         }
       }
@@ -731,6 +747,9 @@ bool Solve::step(const Eigen::VectorXd& h, bool& tiny_step) {
 
   // Take the step: primal and lambda by alpha, the bound multipliers by alpha_z, then
   // Ipopt's safeguard that keeps each z within a factor kappa_sigma of mu / distance.
+  info.alpha_pr = alpha;
+  info.alpha_du = dir.alpha_z;
+  info.h_type = augment;
   y_ = y_t;
   s_ = s_t;
   f_ = f_t;
@@ -793,8 +812,10 @@ void Solve::run() {
   theta_min_ = 1e-4 * std::max(1.0, theta0);
   Eigen::VectorXd h(ws_.hess_rows.size());
   int acceptable_count = 0;
+  StepInfo info;
   for (int iter = 0;; ++iter) {
     const Errors e = errors();
+    if (opt_.print_level >= 5) print_iteration(iter, e, iter == 0 ? nullptr : &info);
     if (e.e0() <= opt_.tol && e.primal_unscaled <= opt_.constr_viol_tol && e.dual_unscaled <= 1.0 &&
         e.compl_unscaled <= opt_.compl_inf_tol)
       return finish(SolveStatus::succeeded);
@@ -821,11 +842,27 @@ void Solve::run() {
       em = errors();
     }
     if (!eval_hessian(h)) return finish(SolveStatus::invalid_number);
-    bool tiny = false;
-    if (!step(h, tiny)) return finish(SolveStatus::restoration_failed);
+    if (!step(h, info)) return finish(SolveStatus::restoration_failed);
     res_.iterations = iter + 1;
     if (!eval_first_order()) return finish(SolveStatus::invalid_number);
   }
+}
+
+void Solve::print_iteration(int iter, const Errors& e, const StepInfo* info) const {
+  if (iter == 0)
+    std::printf("iter    objective    inf_pr   inf_du lg(mu)  ||d||  lg(rg) alpha_du alpha_pr  ls\n");
+  std::printf("%4d %14.7e %8.2e %8.2e %6.1f", iter, f_ / obj_scale_, e.primal_unscaled, e.dual, std::log10(mu_));
+  if (info == nullptr) {
+    std::printf("     -      -        -        -   0\n");
+    return;
+  }
+  if (info->delta_x > 0.0)
+    std::printf(" %8.2e %5.1f", info->dnorm, std::log10(info->delta_x));
+  else
+    std::printf(" %8.2e     -", info->dnorm);
+  // As Ipopt: f or h for an f- or h-type step, upper case after a second-order correction.
+  const char type = info->h_type ? (info->soc ? 'H' : 'h') : (info->soc ? 'F' : 'f');
+  std::printf(" %8.2e %8.2e%c %2d\n", info->alpha_du, info->alpha_pr, type, info->trials);
 }
 
 /// The settings with the Ipopt options of the same meaning in `ipopt` put over them, so
@@ -863,6 +900,7 @@ InteriorPointOptions with_ipopt_options(InteriorPointOptions o, const IpoptOptio
   number("warm_start_bound_push", o.warm_bound_push);
   number("warm_start_slack_bound_push", o.warm_slack_bound_push);
   number("nlp_scaling_max_gradient", o.max_gradient);
+  integer("print_level", o.print_level);
   return o;
 }
 

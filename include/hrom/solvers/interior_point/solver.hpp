@@ -54,6 +54,10 @@ struct InteriorPointOptions {
   /// is what a controller's period bounds): reached, the solve ends
   /// SolveStatus::max_cpu_time. SolveOptions::max_wall_seconds is the other limit.
   double max_seconds = 1e6;
+  /// 5 or more: one line per iteration on standard output, in the columns of Ipopt's
+  /// iteration table (Ipopt's print_level; after alpha_pr, f or h for an f- or h-type
+  /// step, upper case after a second-order correction). Below 5: nothing is printed.
+  int print_level = 0;
 };
 
 /// A reusable interior-point solver: construct once, call solve() for every re-solve.
@@ -76,7 +80,7 @@ class InteriorPoint {
   /// the Ipopt options that mean the same here (tol, acceptable_tol, acceptable_iter,
   /// constr_viol_tol, acceptable_constr_viol_tol, compl_inf_tol, acceptable_compl_inf_tol,
   /// max_iter, max_cpu_time, mu_init, bound_push, warm_start_bound_push,
-  /// warm_start_slack_bound_push, nlp_scaling_max_gradient), put over options(); the
+  /// warm_start_slack_bound_push, nlp_scaling_max_gradient, print_level), put over options(); the
   /// others are Ipopt's alone.
   /// Throws std::invalid_argument for a warm start of the wrong sizes, for
   /// HessianMode::limited_memory, and for bounds with lower > upper.
