@@ -169,6 +169,12 @@ void ThrustOcp::configure(OcpHessian hessian, int max_iterations, double toleran
   solve_options_.ipopt["max_iter"] = max_iterations;
   solve_options_.ipopt["tol"] = tolerance;
   solve_options_.ipopt["acceptable_tol"] = 10.0 * tolerance;
+  // The exact Hessian makes the KKT matrix indefinite. At MUMPS's default pivot tolerance
+  // (1e-6) the time_weighted plan delays so many pivots that its factorizations take 3x
+  // as long; smaller tolerances trade that against more iterations, and 1e-7 kept both
+  // free-t_f objectives well inside their iteration limit (docs/controllers.md, "MUMPS's
+  // pivot tolerance"). An `extra` entry wins.
+  if (solve_options_.hessian == solvers::HessianMode::exact) solve_options_.ipopt["mumps_pivtol"] = 1e-7;
   for (const auto& [k, v] : extra) solve_options_.ipopt[k] = v;
 }
 

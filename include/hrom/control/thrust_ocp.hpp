@@ -152,8 +152,10 @@ class ThrustOcp {
   /// The nominal gait duration T_nominal = sigma t_f the horizon covers [s].
   double gait_duration() const { return gait_duration_; }
   /// Hessian mode, iteration limit and tolerance of the next solves; extra Ipopt options
-  /// (name -> value) are applied last. OcpHessian::automatic is resolved against the t_f
-  /// range at this call: configure again after set_final_time_range.
+  /// (name -> value) are applied last. Under the exact Hessian, mumps_pivtol is 1e-7
+  /// unless extra sets it (measured: see thrust_ocp.cpp). OcpHessian::automatic is
+  /// resolved against the t_f range at this call: configure again after
+  /// set_final_time_range.
   void configure(OcpHessian hessian, int max_iterations, double tolerance,
                  const std::map<std::string, solvers::IpoptOption>& extra = {});
   /// The NLP solver of the next solves. OcpSolver::interior_point keeps one
