@@ -142,9 +142,9 @@ mpc:
   plan_start: joined              # joined: each plan starts at the wrench in force (no jump at a re-solve); free
   feedback_scale: 0.25            # PD feedback on the deviation from the plan, times pd.kp and pd.kd; 0: none
                                   #   [design: docs/controllers.md]
-  solver: ipopt                   # ipopt | interior_point (hrom's own) [measured: docs/controllers.md]
+  solver: interior_point          # ipopt | interior_point (hrom's own) [measured: docs/controllers.md]
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
-  max_iterations: 50
+  max_iterations: 150             # per solve; a warm one takes about 4 [measured: docs/controllers.md]
   tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see docs/controllers.md]
   max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD
   latency: none                   # none | measured (each solve's wall time) | seconds: when a solve's plan takes

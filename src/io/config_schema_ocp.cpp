@@ -205,7 +205,7 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            non_negative(), [](auto& c) -> auto& { return c.mpc.feedback_scale; }));
   out.push_back(solver_key("mpc.solver", "every solve", [](auto& c) -> auto& { return c.mpc.solver; }));
   out.push_back(hessian_key("mpc.hessian", [](auto& c) -> auto& { return c.mpc.hessian; }));
-  out.push_back(count_key("mpc.max_iterations", "Ipopt iteration limit per solve", 1e6,
+  out.push_back(count_key("mpc.max_iterations", "iteration limit per solve, on either solver", 1e6,
                           [](auto& c) -> auto& { return c.mpc.max_iterations; }));
   out.push_back(scalar_key("mpc.tolerance", "-", "Ipopt tol per solve (acceptable_tol is 10x)", positive(),
                            [](auto& c) -> auto& { return c.mpc.tolerance; }));

@@ -226,10 +226,11 @@ TEST_CASE("a plan that does not converge, with --summary: a walk's keys, the wal
 
 TEST_CASE("mpc.ipopt and ocp.ipopt reach Ipopt, after hrom's own options", "[e2e][mpc][optimal]") {
   // Ipopt's own list of the options it was given, written to its output_file: the
-  // config's mu_init must replace the MPC's measured 1e-4.
+  // config's mu_init must replace the MPC's measured 1e-4. The MPC's default solver is
+  // hrom's interior point, which writes no such file.
   const std::string ipopt_log = tmp("mpc_ipopt.txt"), out = tmp("mpc_ipopt.csv");
   const CommandResult r = run_command(kExe + " --quiet --duration 0.04 --output " + out +
-                                      " --set mpc.ipopt.output_file=" + ipopt_log +
+                                      " --set mpc.solver=ipopt --set mpc.ipopt.output_file=" + ipopt_log +
                                       " --set mpc.ipopt.file_print_level=5 --set mpc.ipopt.print_user_options=yes"
                                       " --set mpc.ipopt.mu_init=0.002 2>&1");
   REQUIRE(r.exit_code == 0);

@@ -175,7 +175,8 @@ TEST_CASE("mpc.latency takes none, measured or seconds, and round-trips") {
 }
 
 TEST_CASE("mpc.solver takes ipopt or interior_point, and round-trips") {
-  CHECK(load_config_from_string("").mpc.solver == OcpSolver::ipopt);
+  CHECK(load_config_from_string("").mpc.solver == OcpSolver::interior_point);
+  CHECK(load_config_from_string("", {"mpc.solver=ipopt"}).mpc.solver == OcpSolver::ipopt);
   const Config c = load_config_from_string("", {"mpc.solver=interior_point"});
   CHECK(c.mpc.solver == OcpSolver::interior_point);
   CHECK(load_config_from_string(config_to_yaml(c)).mpc.solver == OcpSolver::interior_point);

@@ -173,12 +173,14 @@ struct MpcOptions {
   /// Scale of the PD feedback on the deviation from the plan between solves, times
   /// pd.kp and pd.kd (0: the plan's wrench alone, the solves being the feedback) [-].
   double feedback_scale = 0.25;
-  /// The NLP solver of every solve (docs/controllers.md, "The solver").
-  OcpSolver solver = OcpSolver::ipopt;
+  /// The NLP solver of every solve: hrom's interior point, which analyses the KKT
+  /// matrix once for the whole walk (docs/controllers.md, "The solver").
+  OcpSolver solver = OcpSolver::interior_point;
   /// How Ipopt gets the Hessian of each solve.
   OcpHessian hessian = OcpHessian::gauss_newton;
-  /// Ipopt's iteration limit per solve.
-  int max_iterations = 50;
+  /// The iteration limit per solve. A warm solve takes about 4; at 50 the lab-inertia
+  /// walk left a seventh of its solves unsolved (docs/controllers.md, "The solver").
+  int max_iterations = 150;
   double tolerance = 0.1;  ///< Ipopt tol (acceptable_tol is 10x)
   /// Ipopt's max_cpu_time per solve [s]; a solve that needs longer falls back to PD.
   double max_solve_time = 0.5;
