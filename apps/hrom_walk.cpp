@@ -323,7 +323,7 @@ int main(int argc, char** argv) {
                 << " s, max |roll| " << r.max_abs_roll_deg << " deg, peak EDF force " << r.thrust_max_N << " N, "
                 << r.realtime_factor << "x real time" << (output == "-" ? "" : ", wrote " + output) << "\n";
       if (report)
-        std::cerr << "hrom-walk: " << report->solve_count << " Ipopt solve(s), " << report->ipopt_status
+        std::cerr << "hrom-walk: " << report->solve_count << " solve(s), " << report->ipopt_status
                   << ", median " << report->solve_ms_median << " ms, max " << report->solve_ms_max << " ms, "
                   << report->fallback_count << " fallback(s) to PD"
                   << (report->deadline_misses ? ", " + std::to_string(report->deadline_misses) + " past mpc.deadline" : "")
