@@ -144,7 +144,7 @@ mpc:
                                   #   [design: docs/controllers.md]
   solver: interior_point          # ipopt | interior_point (hrom's own) [measured: docs/controllers.md]
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
-  max_iterations: 150             # per solve; a warm one takes about 4 [measured: docs/controllers.md]
+  max_iterations: 150             # per solve; a warm one takes 3 (median) [measured: docs/controllers.md]
   tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see docs/controllers.md]
   max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD
   latency: none                   # none | measured (each solve's wall time) | seconds: when a solve's plan takes

@@ -178,7 +178,7 @@ struct MpcOptions {
   OcpSolver solver = OcpSolver::interior_point;
   /// How Ipopt gets the Hessian of each solve.
   OcpHessian hessian = OcpHessian::gauss_newton;
-  /// The iteration limit per solve. A warm solve takes about 4; at 50 the lab-inertia
+  /// The iteration limit per solve. A warm solve takes 3 (median); at 50 the lab-inertia
   /// walk left a seventh of its solves unsolved (docs/controllers.md, "The solver").
   int max_iterations = 150;
   double tolerance = 0.1;  ///< Ipopt tol (acceptable_tol is 10x)
