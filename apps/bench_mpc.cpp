@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <map>
@@ -28,6 +29,8 @@
 #include "hrom/sim/walk.hpp"
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
@@ -106,6 +109,53 @@ struct FdRow {
 };
 
 }  // namespace
+
+/// One receding problem's derivatives at the walk's start state, perturbed, with the
+/// model's own first derivatives (JacobianMode::automatic) and with forward AD of every
+/// functor (JacobianMode::forward_ad): medians of 200 evaluations each, interleaved, on
+/// one thread, and their ratio.
+void derivative_modes(const hrom::Config& cfg) {
+  auto ocp = hrom::ThrustOcp::receding(hrom::planned_walk(cfg), hrom::receding_problem_options(cfg.ocp, cfg.mpc),
+                                       cfg.mpc.horizon, cfg.mpc.intervals);
+  auto& tr = ocp->transcription();
+  tr.set_threads(1);
+  tr.set_hessian_model(hrom::collocation::HessianMode::gauss_newton);
+  const int N = cfg.mpc.intervals;
+  const Eigen::Matrix<double, 13, 1> x0 = hrom::ocp_state(hrom::initial_state(cfg));
+  ocp->set_start_state(0.5, x0);
+  hrom::collocation::Guess guess;
+  guess.states = x0.replicate(1, N + 1);
+  guess.controls = Eigen::MatrixXd::Zero(4, N + 1);
+  guess.controls.row(0).setConstant(0.25 * cfg.model.mass * 9.81);
+  guess.final_time = cfg.mpc.horizon;
+  tr.set_guess(guess);
+  Eigen::VectorXd y = tr.start_point();
+  Eigen::VectorXd grad(tr.num_variables()), jac(tr.jacobian_nonzeros()), hess(tr.hessian_nonzeros());
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Ones(tr.num_constraints());
+  using hrom::collocation::JacobianMode;
+  const JacobianMode modes[2] = {JacobianMode::automatic, JacobianMode::forward_ad};
+  std::vector<double> first[2], gn[2];
+  for (int rep = 0; rep < 200; ++rep)
+    for (int m = 0; m < 2; ++m) {
+      tr.set_jacobian_mode(modes[m]);
+      y(0) += 1e-9;  // a new point: nothing cached
+      auto t0 = Clock::now();
+      tr.objective_gradient(y, grad);
+      tr.jacobian_values(y, jac);
+      auto t1 = Clock::now();
+      tr.hessian_values(y, 1.0, lambda, hess);
+      auto t2 = Clock::now();
+      first[m].push_back(1e6 * std::chrono::duration<double>(t1 - t0).count());
+      gn[m].push_back(1e6 * std::chrono::duration<double>(t2 - t1).count());
+    }
+  std::printf("\nOne receding problem's derivatives (%d intervals, one thread), medians of 200:\n\n"
+              "%-46s %12s %12s %8s\n",
+              N, "", "own [us]", "AD [us]", "own/AD");
+  std::printf("%-46s %12.1f %12.1f %8.3f\n", "gradient + Jacobian (values included)", median(first[0]),
+              median(first[1]), median(first[0]) / median(first[1]));
+  std::printf("%-46s %12.1f %12.1f %8.3f\n", "Gauss-Newton Hessian (first order cached)", median(gn[0]),
+              median(gn[1]), median(gn[0]) / median(gn[1]));
+}
 
 int main(int argc, char** argv) {
   CLI::App app{"Receding-horizon thrust controller: solve-time distribution, exact vs FD derivatives"};
@@ -203,6 +253,8 @@ int main(int argc, char** argv) {
                 w == &plain ? "default" : (retained ? "freed memory retained" : "default (again)"), median(v),
                 percentile(v, 0.95), sum, w->page_faults, w->result.realtime_factor);
   }
+
+  derivative_modes(cfg);
 
   if (loaded) {
     const MpcWalk busy = mpc_walk_loaded(cfg);

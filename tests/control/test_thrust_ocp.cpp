@@ -129,6 +129,35 @@ TEST_CASE("ThrustRunningCost::from_weights reproduces the quadratic cost", "[con
   CHECK_NOTHROW(ThrustRunningCost::from_weights(I3, I3, I4));
 }
 
+TEST_CASE("ThrustRunningCost: the hand residual Jacobian equals AD and finite differences", "[control][cost][derivatives]") {
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> a(-1, 1);
+  constexpr int nz = 18, nr = ThrustRunningCost::kResiduals;
+  for (int trial = 0; trial < 20; ++trial) {
+    const ThrustRunningCost cost = ThrustRunningCost::from_weights(random_spd3(rng), random_spd3(rng), random_spd4(rng));
+    Eigen::Matrix<double, nz, 1> z;
+    for (int i = 0; i < nz; ++i) z(i) = (i >= 3 && i < 6 ? 0.8 : 2.0) * a(rng);
+    const auto rfun = [&cost](const auto& zz, auto& out) {
+      using S = typename std::decay_t<decltype(zz)>::Scalar;
+      const Eigen::Matrix<S, 13, 1> x = zz.template head<13>();
+      const Eigen::Matrix<S, 4, 1> u = zz.template segment<4>(13);
+      cost.residual(x, u, S(zz(17)), out);
+    };
+    Eigen::Matrix<double, nr, 1> r_ad, r;
+    Eigen::Matrix<double, nr, nz> J_ad, J;
+    collocation::point_jacobian<nr, nz>(rfun, z, nr, r_ad, J_ad);
+    cost.residual_jacobian(z.head<13>(), z.segment<4>(13), z(17), r, J);
+    CHECK((r - r_ad).cwiseAbs().maxCoeff() == 0.0);
+    CHECK((J - J_ad).cwiseAbs().maxCoeff() <= 1e-13 * std::max(1.0, J_ad.cwiseAbs().maxCoeff()));
+    auto fd = [&](const Eigen::VectorXd& zz, Eigen::VectorXd& y) {
+      Eigen::Matrix<double, nr, 1> out;
+      cost.residual(Eigen::Matrix<double, 13, 1>(zz.head(13)), Eigen::Matrix<double, 4, 1>(zz.segment(13, 4)), zz(17), out);
+      y = out;
+    };
+    test::check_jacobian(fd, Eigen::VectorXd(z), Eigen::MatrixXd(J), 1e-7, "running cost residual Jacobian");
+  }
+}
+
 TEST_CASE("thrust OCP model: weighted Hessian equals differences of the AD Jacobian", "[control][derivatives]") {
   const Config cfg;
   const TrotGait gait = make_gait(cfg);
@@ -167,6 +196,58 @@ TEST_CASE("thrust OCP model: weighted Hessian equals differences of the AD Jacob
     // derivative: central differences of the Jacobian carry a relative truncation error
     // around 1e-4 (as in the Jacobian test) amplified by the stiffness; 2e-3 is loose.
     test::check_jacobian(gradient, Eigen::VectorXd(z), Eigen::MatrixXd(H), 2e-3, "thrust OCP model Hessian");
+  }
+}
+
+TEST_CASE("receding thrust OCP: the model's own derivatives give AD's Jacobian and Gauss-Newton Hessian",
+          "[control][ocp][derivatives]") {
+  const Config cfg = load_config(default_config_path());
+  const int N = 10;
+  auto ocp = ThrustOcp::receding(planned_walk(cfg), cfg.ocp, 0.2, N);
+  auto& tr = ocp->transcription();
+  STATIC_REQUIRE(std::decay_t<decltype(tr)>::kDynamicsJacobian);
+  STATIC_REQUIRE(std::decay_t<decltype(tr)>::kResidualJacobian);
+  std::mt19937 rng(29);
+  std::uniform_real_distribution<double> a(-1, 1);
+  for (const double t0 : {0.0, 0.9, 3.4}) {  // a stance, a swing, the gait's end within the horizon
+    Eigen::Matrix<double, 13, 1> x0 = ocp_state(initial_state(cfg));
+    ocp->set_start_state(t0, x0);
+    collocation::Guess guess;
+    guess.states = x0.replicate(1, N + 1);
+    guess.controls = Eigen::MatrixXd::Zero(4, N + 1);
+    guess.controls.row(0).setConstant(0.25 * cfg.model.mass * 9.81);
+    guess.final_time = 0.2;
+    tr.set_guess(guess);
+    Eigen::VectorXd y = tr.start_point();
+    for (int i = 0; i + 1 < y.size(); ++i) y(i) += 1e-3 * a(rng);  // off the guess: feet move, the body turns
+    const Eigen::VectorXd lambda = Eigen::VectorXd::Random(tr.num_constraints());
+    Eigen::VectorXd jac_own(tr.jacobian_nonzeros()), jac_ad(tr.jacobian_nonzeros());
+    Eigen::VectorXd grad_own(tr.num_variables()), grad_ad(tr.num_variables());
+    Eigen::VectorXd gn_own(tr.hessian_nonzeros()), gn_ad(tr.hessian_nonzeros());
+    tr.set_hessian_model(collocation::HessianMode::gauss_newton);
+    tr.set_jacobian_mode(collocation::JacobianMode::automatic);
+    tr.jacobian_values(y, jac_own);
+    tr.objective_gradient(y, grad_own);
+    tr.hessian_values(y, 0.7, lambda, gn_own);
+    tr.set_jacobian_mode(collocation::JacobianMode::forward_ad);
+    tr.jacobian_values(y, jac_ad);
+    tr.objective_gradient(y, grad_ad);
+    tr.hessian_values(y, 0.7, lambda, gn_ad);
+    tr.set_jacobian_mode(collocation::JacobianMode::automatic);
+    INFO("t0 = " << t0);
+    CHECK((jac_own - jac_ad).cwiseAbs().maxCoeff() <= 1e-12 * jac_ad.cwiseAbs().maxCoeff());
+    CHECK((grad_own - grad_ad).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, grad_ad.cwiseAbs().maxCoeff()));
+    CHECK((gn_own - gn_ad).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, gn_ad.cwiseAbs().maxCoeff()));
+    // And against central differences of the constraints, through the harness.
+    solvers::IndexVec rows, cols;
+    tr.jacobian_structure(rows, cols);
+    Eigen::MatrixXd J = Eigen::MatrixXd::Zero(tr.num_constraints(), tr.num_variables());
+    for (Eigen::Index k = 0; k < jac_own.size(); ++k) J(rows(k), cols(k)) += jac_own(k);
+    auto c_of = [&](const Eigen::VectorXd& yy, Eigen::VectorXd& c) {
+      c.resize(tr.num_constraints());
+      tr.constraints(yy, c);
+    };
+    test::check_jacobian(c_of, y, J, 5e-4, "receding thrust OCP constraint Jacobian");
   }
 }
 

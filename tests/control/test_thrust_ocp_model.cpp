@@ -73,6 +73,53 @@ TEST_CASE("thrust OCP model: AD Jacobian equals finite differences", "[control][
   }
 }
 
+TEST_CASE("thrust OCP model: the hand Jacobian equals the AD Jacobian", "[control][derivatives]") {
+  const Config cfg;
+  const TrotGait gait = make_gait(cfg);
+  const JointTrajectoryTable table(gait, 3.5);
+  ThrustOcpModel f;
+  f.model = cfg.model;
+  f.legs = &table;
+  f.t0 = 0.3;
+  f.s0 = 0.25;
+  constexpr int nx = ThrustOcpModel::nx, nu = ThrustOcpModel::nu, nz = nx + nu + 1;
+  using ADS = AD<nz>;
+  std::mt19937 rng(21);
+  std::uniform_real_distribution<double> a(-1, 1);
+  // Heights from feet well in the air to feet well in the ground, lateral offsets out to
+  // the beam's edges, attitudes up to 0.3 rad, gait times over the whole table (every
+  // phase), and sigma away from 1: every term of the chain rule shows.
+  int in_contact = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    Eigen::Matrix<double, nz, 1> z;
+    z << 0.05 * a(rng), 0.05 * a(rng), 0.4675 + 0.004 * a(rng), 0.3 * a(rng), 0.3 * a(rng), 0.3 * a(rng),
+        0.1 + 0.2 * a(rng), 0.2 * a(rng), 0.2 * a(rng), a(rng), a(rng), a(rng), 1.0 + 0.3 * a(rng),
+        10.0 + 3.0 * a(rng), a(rng), a(rng), 0.3 * a(rng), 0.3 + 1.6 * (1.0 + a(rng));
+    Eigen::Matrix<ADS, nx, 1> x_ad, xd_ad;
+    Eigen::Matrix<ADS, nu, 1> u_ad;
+    for (int i = 0; i < nx; ++i) x_ad(i) = ADS(z(i), nz, i);
+    for (int i = 0; i < nu; ++i) u_ad(i) = ADS(z(nx + i), nz, nx + i);
+    f(x_ad, u_ad, ADS(z(nz - 1), nz, nz - 1), xd_ad);
+    Eigen::Matrix<double, nx, nz> J_ad = Eigen::Matrix<double, nx, nz>::Zero();
+    Eigen::Matrix<double, nx, 1> xd_ad_value;
+    for (int i = 0; i < nx; ++i) {
+      xd_ad_value(i) = xd_ad(i).value();
+      if (xd_ad(i).derivatives().size() == nz) J_ad.row(i) = xd_ad(i).derivatives().transpose();
+    }
+    Eigen::Matrix<double, nx, 1> xd;
+    Eigen::Matrix<double, nx, nz> J;
+    f.jacobian(z.head<nx>(), z.segment<nu>(nx), z(nz - 1), xd, J);
+    const double scale = std::max(1.0, J_ad.cwiseAbs().maxCoeff());
+    INFO("trial " << trial << ", z = " << z.transpose());
+    CHECK((xd - xd_ad_value).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, xd_ad_value.cwiseAbs().maxCoeff()));
+    CHECK((J - J_ad).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+    if (J_ad.block<3, 3>(6, 0).cwiseAbs().maxCoeff() > 1.0) ++in_contact;  // the ground's stiffness shows
+  }
+  INFO(in_contact << " of 200 points with a foot in contact");
+  CHECK(in_contact > 50);
+  CHECK(in_contact < 200);
+}
+
 TEST_CASE("thrust OCP model agrees with the full HROM dynamics when the legs follow the gait", "[control]") {
   Config cfg;
   const TrotGait gait = make_gait(cfg);

@@ -59,6 +59,30 @@ template <class F>
 struct dynamics_inputs_of<F, std::void_t<decltype(F::kInputs)>> {
   static constexpr int size = static_cast<int>(F::kInputs.size());  ///< the declared count
 };
+/// Whether a dynamics functor F supplies its own first derivatives for nx states and nu
+/// controls: `jacobian(x, u, t, xdot, J)` with x (nx), u (nu), t, and out xdot (nx) and J
+/// (nx x (nx + nu + 1), columns in the order of z = (x, u, t)), all doubles.
+template <class F, int NX, int NU, class = void>
+struct has_dynamics_jacobian : std::false_type {};
+template <class F, int NX, int NU>
+struct has_dynamics_jacobian<
+    F, NX, NU,
+    std::void_t<decltype(std::declval<const F&>().jacobian(
+        std::declval<const Eigen::Matrix<double, NX, 1>&>(), std::declval<const Eigen::Matrix<double, NU, 1>&>(),
+        std::declval<double>(), std::declval<Eigen::Matrix<double, NX, 1>&>(),
+        std::declval<Eigen::Matrix<double, NX, NX + NU + 1>&>()))>> : std::true_type {};
+/// Whether a sum-of-squares running cost L supplies its residual's Jacobian for nx
+/// states and nu controls: `residual_jacobian(x, u, t, r, J)` with out r (kResiduals) and J
+/// (kResiduals x (nx + nu + 1)), all doubles.
+template <class L, int NX, int NU, class = void>
+struct has_residual_jacobian : std::false_type {};
+template <class L, int NX, int NU>
+struct has_residual_jacobian<
+    L, NX, NU,
+    std::void_t<decltype(std::declval<const L&>().residual_jacobian(
+        std::declval<const Eigen::Matrix<double, NX, 1>&>(), std::declval<const Eigen::Matrix<double, NU, 1>&>(),
+        std::declval<double>(), std::declval<Eigen::Matrix<double, L::kResiduals, 1>&>(),
+        std::declval<Eigen::Matrix<double, L::kResiduals, NX + NU + 1>&>()))>> : std::true_type {};
 /// Whether a declaration `inputs` lists entries of a point of nz entries, ascending, each once.
 template <class Array>
 constexpr bool ascending_entries(const Array& inputs, int nz) {
@@ -111,6 +135,19 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   /// Whether the point Hessian takes the declared directions of the dynamics.
   static constexpr bool kDynamicsInDeclaredDirections =
       kFixedSize && kSecondOrder == SecondOrderAD::dual2 && kDynamicsInputs > 0 && kDynamicsInputs < PZ;
+
+  /// Whether P's dynamics give their own Jacobian (fixed sizes only): `jacobian(x, u, t,
+  /// xdot, J)` as detail::has_dynamics_jacobian says. The defects' Jacobian then comes
+  /// from it and the running cost's row from AD; values and the exact Hessian stay AD's
+  /// (docs/collocation.md, "Derivatives").
+  static constexpr bool kDynamicsJacobian =
+      kFixedSize && detail::has_dynamics_jacobian<typename P::DynamicsType, NX, NU>::value;
+  /// Whether P's running cost gives its residual's Jacobian (fixed sizes only):
+  /// `residual_jacobian(x, u, t, r, J)` as detail::has_residual_jacobian says. The
+  /// Gauss-Newton Hessian and, with kDynamicsJacobian, the cost's row of the point
+  /// Jacobian then come from it.
+  static constexpr bool kResidualJacobian =
+      kFixedSize && detail::has_residual_jacobian<typename P::RunningCostType, NX, NU>::value;
 
   /// Validates the problem (std::invalid_argument on bad input) and builds the
   /// sparsity patterns. The start point is the guess (default: all zeros, t_f at
@@ -259,9 +296,46 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   void point_jacobian(const VecZ& z, VecF& F, MatFZ& J) const override {
     PVecF v;
     Eigen::Matrix<double, PF, PZ> Jp;
-    collocation::point_jacobian<PF, PZ>(augmented_function(), PVecZ(z), nx() + 1, v, Jp);
+    if (own_derivatives()) {
+      if constexpr (kDynamicsJacobian) {
+        const PVecZ zp(z);
+        Eigen::Matrix<double, NX, 1> xdot;
+        Eigen::Matrix<double, NX, PZ> Jf;
+        problem_.dynamics.jacobian(zp.template head<NX>(), zp.template segment<NU>(NX), zp(NX + NU), xdot, Jf);
+        v.template head<NX>() = xdot;
+        Jp.template topRows<NX>() = Jf;
+        Eigen::Matrix<double, 1, PZ> JL = Eigen::Matrix<double, 1, PZ>::Zero();
+        v(NX) = running_cost_jacobian(zp, JL);
+        Jp.row(NX) = JL;
+      }
+    } else {
+      collocation::point_jacobian<PF, PZ>(augmented_function(), PVecZ(z), nx() + 1, v, Jp);
+    }
     F = v;
     J = Jp;
+  }
+  /// Whether this evaluation takes the dynamics' own Jacobian (kDynamicsJacobian) rather
+  /// than AD: under JacobianMode::automatic.
+  bool own_derivatives() const { return kDynamicsJacobian && this->jacobian_mode() == JacobianMode::automatic; }
+  /// L at zp and its gradient (a row) into JL: from the residual's own Jacobian when the
+  /// running cost gives it (L = |r|^2, dL = 2 r^T J_r), else by AD; 0 without a running cost.
+  double running_cost_jacobian(const PVecZ& zp, Eigen::Matrix<double, 1, PZ>& JL) const {
+    using Cost = typename P::RunningCostType;
+    if constexpr (kResidualJacobian) {
+      constexpr int NR = Cost::kResiduals;
+      Eigen::Matrix<double, NR, 1> r;
+      Eigen::Matrix<double, NR, PZ> Jr;
+      problem_.running_cost.residual_jacobian(zp.template head<NX>(), zp.template segment<NU>(NX), zp(NX + NU), r, Jr);
+      JL.noalias() = 2.0 * r.transpose() * Jr;
+      return r.squaredNorm();
+    } else if constexpr (!std::is_same<Cost, NoRunningCost>::value) {
+      Eigen::Matrix<double, 1, 1> L;
+      collocation::point_jacobian<1, PZ>(running_function(), zp, 1, L, JL);
+      return L(0);
+    } else {
+      JL.setZero();
+      return 0.0;
+    }
   }
   void point_hessian(const VecZ& z, const VecF& w, MatZZ& H) const override {
     PMatZZ Hp;
@@ -310,7 +384,15 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       };
       Eigen::Matrix<double, NR, 1> r;
       Eigen::Matrix<double, NR, PZ> Jr;
-      collocation::point_jacobian<NR, PZ>(rfun, zp, NR, r, Jr);
+      bool done = false;
+      if constexpr (kResidualJacobian) {
+        if (this->jacobian_mode() == JacobianMode::automatic) {
+          problem_.running_cost.residual_jacobian(zp.template head<NX>(), zp.template segment<NU>(NX), zp(NX + NU),
+                                                  r, Jr);
+          done = true;
+        }
+      }
+      if (!done) collocation::point_jacobian<NR, PZ>(rfun, zp, NR, r, Jr);
       Hp.noalias() = (2.0 * sigma) * (Jr.transpose() * Jr);
     } else {
       Hp.setZero(z.size(), z.size());

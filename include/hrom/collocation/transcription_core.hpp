@@ -45,9 +45,12 @@ using solvers::VecRef;
 
 /// How constraint Jacobian and cost gradient are computed.
 enum class JacobianMode {
-  automatic,          ///< forward AD, block-sparse (default)
-  central_differences ///< dense central differences of c(Y) and f(Y), column by column
-                      ///< (fmincon's default; a baseline, O(n) evaluations of c)
+  automatic,           ///< block-sparse: the functors' own first derivatives where they give
+                       ///< them (Transcription::kDynamicsJacobian), forward AD elsewhere (default)
+  forward_ad,          ///< block-sparse, forward AD of every functor (the reference for the
+                       ///< functors' own derivatives, in tests and benchmarks)
+  central_differences  ///< dense central differences of c(Y) and f(Y), column by column
+                       ///< (fmincon's default; a baseline, O(n) evaluations of c)
 };
 
 /// The transcription of a problem with NX states and NU controls (Eigen::Dynamic: sizes
@@ -89,8 +92,12 @@ class TranscriptionCore : public solvers::NlpInterface {
   const Layout& layout() const { return layout_; }
   /// The knot fractions tau_j (N+1), t_j = t0 + tau_j t_f.
   const Eigen::VectorXd& tau() const { return tau_; }
-  /// AD (default) or central differences for the constraint Jacobian and the cost gradient.
-  void set_jacobian_mode(JacobianMode mode) { jacobian_mode_ = mode; }
+  /// How the constraint Jacobian and the cost gradient are taken (JacobianMode; default
+  /// automatic).
+  void set_jacobian_mode(JacobianMode mode) {
+    jacobian_mode_ = mode;
+    y_first_.resize(0);  // the cached first derivatives were taken the other way
+  }
   /// How the Jacobian and gradient are computed now.
   JacobianMode jacobian_mode() const { return jacobian_mode_; }
   /// Threads for the per-knot and per-midpoint derivatives (>= 1; default 1): the knots'

@@ -57,6 +57,21 @@ struct ThrustRunningCost {
       r(6 + i) = ru;
     }
   }
+  /// r (10) and its Jacobian dr/dz (10 x 18) in z = (x, u, t), by hand: the same as
+  /// residual() with AD to round-off (tests/control/test_thrust_ocp.cpp).
+  void residual_jacobian(const Eigen::Matrix<double, 13, 1>& x, const Eigen::Matrix<double, 4, 1>& u, double t,
+                         Eigen::Matrix<double, kResiduals, 1>& r, Eigen::Matrix<double, kResiduals, 18>& J) const {
+    residual(x, u, t, r);
+    const EulerTrig<double> trig(Vec3<double>(x.segment<3>(3)));
+    const std::array<Mat3<double>, 3> dR = trig.rotation_derivatives();
+    Mat3<double> de;  // d attitude_error(I, R) / dPhi
+    for (int k = 0; k < 3; ++k)
+      de.col(k) = 0.5 * Vec3<double>(dR[k](2, 1) - dR[k](1, 2), dR[k](0, 2) - dR[k](2, 0), dR[k](1, 0) - dR[k](0, 1));
+    J.setZero();
+    J.block<3, 3>(0, 3) = C_attitude.transpose() * de;
+    J.block<3, 3>(3, 9) = C_rate.transpose();
+    J.block<4, 4>(6, 13) = C_wrench.transpose();
+  }
   /// L = |r(x, u)|^2.
   template <class X, class U, class S>
   S operator()(const X& x, const U& u, const S& t) const {

@@ -152,7 +152,140 @@ struct ThrustOcpModel {
     }
     xdot(12) = S(0);
   }
+
+  /// x_dot (13) and its Jacobian J (13 x 18) in z = (x, u, t) for x (13), wrench u (4)
+  /// and time t [s]: the same as operator() with AD<18> to round-off
+  /// (tests/control/test_thrust_ocp_model.cpp), about ten times faster (the chain rule by
+  /// hand over the body's 14 inputs and the ground's 6; docs/model.md §11). The
+  /// transcription takes its defects' Jacobian from here (collocation.md, "Derivatives").
+  void jacobian(const Eigen::Matrix<double, nx, 1>& x, const Eigen::Matrix<double, nu, 1>& u, double t,
+                Eigen::Matrix<double, nx, 1>& xdot, Eigen::Matrix<double, nx, nx + nu + 1>& J) const;
 };
+
+namespace detail {
+/// The smooth ground force f (3) [N] on a foot at p_W moving with v_W, and its
+/// derivatives f_p = df/dp_W and f_v = df/dv_W (3 x 3 each), by AD<6>.
+inline void ground_force_jacobian(const GroundTpl<AD<6>>& g, const GroundSmoothing& sm, const Terrain& terrain,
+                                  const Vec3<double>& p_W, const Vec3<double>& v_W, Vec3<double>& f,
+                                  Mat3<double>& f_p, Mat3<double>& f_v) {
+  using A6 = AD<6>;
+  Vec3<A6> p6, v6;
+  for (int k = 0; k < 3; ++k) {
+    p6(k) = A6(p_W(k), 6, k);
+    v6(k) = A6(v_W(k), 6, 3 + k);
+  }
+  const Vec3<A6> f6 = smooth_ground_force(g, sm, terrain, p6, v6);
+  for (int r = 0; r < 3; ++r) {
+    f(r) = f6(r).value();
+    // A force that is identically zero (no terrain) carries no derivative vector.
+    const bool has = f6(r).derivatives().size() == 6;
+    for (int k = 0; k < 3; ++k) {
+      f_p(r, k) = has ? f6(r).derivatives()(k) : 0.0;
+      f_v(r, k) = has ? f6(r).derivatives()(3 + k) : 0.0;
+    }
+  }
+}
+}  // namespace detail
+
+inline void ThrustOcpModel::jacobian(const Eigen::Matrix<double, nx, 1>& x, const Eigen::Matrix<double, nu, 1>& u,
+                                     double t, Eigen::Matrix<double, nx, 1>& xdot,
+                                     Eigen::Matrix<double, nx, nx + nu + 1>& J) const {
+  // Inner inputs zeta = (p, Phi, v, w, sigma, s): columns 0..12 are z's, column 13 the
+  // gait time s = s0 + sigma (t - t0), which carries sigma and t into the legs.
+  using M3Z = Eigen::Matrix<double, 3, 14>;
+  constexpr int kS = 13;
+  const Vec3<double> p = x.segment<3>(0), Phi = x.segment<3>(3), v = x.segment<3>(6), w = x.segment<3>(9);
+  const double sigma = x(12);
+  const double s_gait = s0 + sigma * (t - t0);
+  const LegTaylor legs_s = leg_taylor(model, *legs, s_gait);
+  const EulerTrig<double> trig(Phi);
+  const Mat3<double> R = trig.rotation();
+  const std::array<Mat3<double>, 3> dR = trig.rotation_derivatives();
+  const GroundTpl<AD<6>> ground = model.ground.cast<AD<6>>();
+  Vec3<double> f_W = Vec3<double>::Zero(), m_B = Vec3<double>::Zero();
+  M3Z Df_W = M3Z::Zero(), Dm_B = M3Z::Zero();
+  for (int i = 0; i < 4; ++i) {
+    // At the point the legs' Taylor polynomial gives r_B = r, c_B = dr, and d/ds of
+    // them dr and ddr.
+    const Vec3<double>& r = legs_s.r[i];
+    const Vec3<double>& dr = legs_s.dr[i];
+    const Vec3<double>& ddr = legs_s.ddr[i];
+    const Vec3<double> b = w.cross(r) + dr * sigma;  // foot velocity relative to the CoM, body axes
+    const Vec3<double> p_W = p + R * r, v_W = v + R * b;
+    Vec3<double> f;
+    Mat3<double> f_p, f_v;
+    detail::ground_force_jacobian(ground, smoothing, model.terrain, p_W, v_W, f, f_p, f_v);
+    M3Z D_p = M3Z::Zero(), D_v = M3Z::Zero();
+    D_p.block<3, 3>(0, 0).setIdentity();
+    D_v.block<3, 3>(0, 6).setIdentity();
+    for (int k = 0; k < 3; ++k) {
+      D_p.col(3 + k) = dR[k] * r;
+      D_v.col(3 + k) = dR[k] * b;
+    }
+    D_v.block<3, 3>(0, 9) = -R * skew(r);  // d(w x r)/dw = -[r]x
+    D_p.col(kS) = R * dr;
+    D_v.col(12) = R * dr;
+    D_v.col(kS) = R * (w.cross(dr) + ddr * sigma);
+    const M3Z Df = f_p * D_p + f_v * D_v;
+    f_W += f;
+    Df_W += Df;
+    // m_B += r x (R^T f).
+    const Vec3<double> q = R.transpose() * f;
+    M3Z Dq = R.transpose() * Df;
+    for (int k = 0; k < 3; ++k) Dq.col(3 + k) += dR[k].transpose() * f;
+    m_B += r.cross(q);
+    Dm_B += skew(r) * Dq;
+    Dm_B.col(kS) += dr.cross(q);
+  }
+  // The EDFs: f_W += R e_z u_0, m_B += u_1..3.
+  f_W += R.col(2) * u(0);
+  for (int k = 0; k < 3; ++k) Df_W.col(3 + k) += dR[k].col(2) * u(0);
+  m_B += u.tail<3>();
+  const Mat3<double>& I = model.inertia_B();
+  const Mat3<double>& I_inv = model.inertia_inv_B();
+  const Vec3<double> Iw = I * w;
+  const Vec3<double> tau = m_B - w.cross(Iw);
+  M3Z Dtau = Dm_B;
+  Dtau.block<3, 3>(0, 9) += skew(Iw) - skew(w) * I;  // -d(w x I w)/dw
+  const double inv_m = 1.0 / model.mass;
+
+  xdot.segment<3>(0) = v;
+  xdot.segment<3>(3) = trig.euler_rates(w);
+  xdot.segment<3>(6) = model.gravity_W + f_W * inv_m;
+  xdot.segment<3>(9) = I_inv * tau;
+  xdot(12) = 0.0;
+
+  // Jacobian in zeta (13 x 14), then into z = (x, u, t).
+  Eigen::Matrix<double, nx, 14> Jz = Eigen::Matrix<double, nx, 14>::Zero();
+  Jz.block<3, 3>(0, 6).setIdentity();
+  {
+    // Phi_dot = (yd, pd, rd): yd = (sr w_y + cr w_z) / cp, pd = cr w_y - sr w_z,
+    // rd = w_x + sp yd; no yaw dependence.
+    const double sp = trig.sp, cp = trig.cp, sr = trig.sr, cr = trig.cr;
+    const double yd = (sr * w(1) + cr * w(2)) / cp;
+    const double yd_pitch = yd * sp / cp, yd_roll = (cr * w(1) - sr * w(2)) / cp;
+    Jz(3, 4) = yd_pitch;
+    Jz(3, 5) = yd_roll;
+    Jz(3, 10) = sr / cp;
+    Jz(3, 11) = cr / cp;
+    Jz(4, 5) = -sr * w(1) - cr * w(2);
+    Jz(4, 10) = cr;
+    Jz(4, 11) = -sr;
+    Jz(5, 4) = cp * yd + sp * yd_pitch;
+    Jz(5, 5) = sp * yd_roll;
+    Jz(5, 9) = 1.0;
+    Jz(5, 10) = sp * sr / cp;
+    Jz(5, 11) = sp * cr / cp;
+  }
+  Jz.block<3, 14>(6, 0) = Df_W * inv_m;
+  Jz.block<3, 14>(9, 0) = I_inv * Dtau;
+  J.setZero();
+  J.leftCols<13>() = Jz.leftCols<13>();
+  J.col(12) += (t - t0) * Jz.col(kS);
+  J.col(nx + nu) = sigma * Jz.col(kS);
+  J.block<3, 1>(6, nx) = R.col(2) * inv_m;
+  J.block<3, 3>(9, nx + 1) = I_inv;
+}
 
 /// The four EDF forces T = A^-1 (f_z, m_x, m_y, m_z) of a wrench (linear), so the
 /// admissible set 0 <= T <= max_force is 8 linear inequalities on the control.

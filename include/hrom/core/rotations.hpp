@@ -2,6 +2,7 @@
 /// \file
 /// Elementary rotations, Z-Y-X Euler angles and the Euler-rate matrix (docs/model.md §2):
 /// R_WB = Rz(yaw) Ry(pitch) Rx(roll), w_B = E(Phi) Phi_dot with Phi = (yaw, pitch, roll).
+#include <array>
 #include <cmath>
 
 #include "hrom/math/types.hpp"
@@ -57,6 +58,18 @@ template <class S> struct EulerTrig {
          sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr,
          -sp,     cp * sr,                cp * cr;
     return R;
+  }
+  /// dR_WB / dyaw, dR_WB / dpitch and dR_WB / droll: [e_z]x R, Rz (dRy / dpitch) Rx and
+  /// R [e_x]x.
+  std::array<Mat3<S>, 3> rotation_derivatives() const {
+    const Mat3<S> R = rotation();
+    std::array<Mat3<S>, 3> dR;
+    dR[0] << -R(1, 0), -R(1, 1), -R(1, 2), R(0, 0), R(0, 1), R(0, 2), S(0), S(0), S(0);
+    dR[1] << -cy * sp, cy * cp * sr, cy * cp * cr,
+             -sy * sp, sy * cp * sr, sy * cp * cr,
+             -cp,      -sp * sr,     -sp * cr;
+    dR[2] << S(0), R(0, 2), -R(0, 1), S(0), R(1, 2), -R(1, 1), S(0), R(2, 2), -R(2, 1);
+    return dR;
   }
   /// E(Phi) with w_B = E Phi_dot (docs/model.md §2).
   Mat3<S> euler_rate_matrix() const {
