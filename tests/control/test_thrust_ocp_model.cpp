@@ -8,6 +8,37 @@
 
 using namespace hrom;
 
+namespace {
+constexpr int kNx = ThrustOcpModel::nx, kNu = ThrustOcpModel::nu, kNz = kNx + kNu + 1;
+
+/// The default config's model on the default gait's joint table.
+struct DefaultModel {
+  Config cfg;
+  JointTrajectoryTable table{make_gait(cfg), 3.5};
+  ThrustOcpModel f;
+  DefaultModel() {
+    f.model = cfg.model;
+    f.legs = &table;
+  }
+};
+
+/// x_dot (13) and its Jacobian in z = (x, u, t) (13 x 18) of f at z by AD<18>.
+void ad_jacobian(const ThrustOcpModel& f, const Eigen::Matrix<double, kNz, 1>& z, Eigen::Matrix<double, kNx, 1>& xd,
+                 Eigen::Matrix<double, kNx, kNz>& J) {
+  using ADS = AD<kNz>;
+  Eigen::Matrix<ADS, kNx, 1> x_ad, xd_ad;
+  Eigen::Matrix<ADS, kNu, 1> u_ad;
+  for (int i = 0; i < kNx; ++i) x_ad(i) = ADS(z(i), kNz, i);
+  for (int i = 0; i < kNu; ++i) u_ad(i) = ADS(z(kNx + i), kNz, kNx + i);
+  f(x_ad, u_ad, ADS(z(kNz - 1), kNz, kNz - 1), xd_ad);
+  J.setZero();
+  for (int i = 0; i < kNx; ++i) {
+    xd(i) = xd_ad(i).value();
+    if (xd_ad(i).derivatives().size() == kNz) J.row(i) = xd_ad(i).derivatives().transpose();
+  }
+}
+}  // namespace
+
 // The smooth ground models the top face and its edges, where the optimizer's feet stand;
 // the beam's sides (a foot deeper than its distance to the edge) are the simulator's only.
 TEST_CASE("smooth ground tends to the hard ground as the smoothing widths vanish", "[ground][smooth]") {
@@ -40,28 +71,19 @@ TEST_CASE("smooth ground tends to the hard ground as the smoothing widths vanish
 }
 
 TEST_CASE("thrust OCP model: AD Jacobian equals finite differences", "[control][derivatives]") {
-  const Config cfg;
-  const TrotGait gait = make_gait(cfg);
-  const JointTrajectoryTable table(gait, 3.5);
-  ThrustOcpModel f;
-  f.model = cfg.model;
-  f.legs = &table;
-  constexpr int nx = ThrustOcpModel::nx, nu = ThrustOcpModel::nu, nz = nx + nu + 1;
-  using ADS = AD<nz>;
+  const DefaultModel m;
+  const ThrustOcpModel& f = m.f;
+  constexpr int nx = kNx, nu = kNu, nz = kNz;
   std::mt19937 rng(12);
   std::uniform_real_distribution<double> a(-1, 1);
   for (int trial = 0; trial < 8; ++trial) {
-    Eigen::VectorXd z(nz);
+    Eigen::Matrix<double, nz, 1> z;
     z << 0.01 * a(rng), 0.005 * a(rng), 0.4675 + 0.001 * a(rng), 0.02 * a(rng), 0.02 * a(rng), 0.02 * a(rng),
         0.1 + 0.02 * a(rng), 0.01 * a(rng), 0.01 * a(rng), 0.1 * a(rng), 0.1 * a(rng), 0.1 * a(rng),
         1.0 + 0.05 * a(rng), 10.0 + a(rng), 0.3 * a(rng), 0.3 * a(rng), 0.01 * a(rng), 0.2 + 3.0 * std::abs(a(rng));
-    Eigen::Matrix<ADS, nx, 1> x_ad, xd_ad;
-    Eigen::Matrix<ADS, nu, 1> u_ad;
-    for (int i = 0; i < nx; ++i) x_ad(i) = ADS(z(i), nz, i);
-    for (int i = 0; i < nu; ++i) u_ad(i) = ADS(z(nx + i), nz, nx + i);
-    f(x_ad, u_ad, ADS(z(nz - 1), nz, nz - 1), xd_ad);
-    Eigen::MatrixXd J(nx, nz);
-    for (int i = 0; i < nx; ++i) J.row(i) = xd_ad(i).derivatives().transpose();
+    Eigen::Matrix<double, nx, 1> xd_ad;
+    Eigen::Matrix<double, nx, nz> J;
+    ad_jacobian(f, z, xd_ad, J);
     auto fd = [&](const Eigen::VectorXd& zz, Eigen::VectorXd& y) {
       Eigen::Matrix<double, nx, 1> xd;
       f(Eigen::Matrix<double, nx, 1>(zz.head(nx)), Eigen::Matrix<double, nu, 1>(zz.segment(nx, nu)), zz(nz - 1), xd);
@@ -69,21 +91,16 @@ TEST_CASE("thrust OCP model: AD Jacobian equals finite differences", "[control][
     };
     // The smooth contact bends on a 0.5 mm scale, so central differences with a 6e-6 m
     // step carry a relative truncation error of about (6e-6 / 5e-4)^2 = 1.4e-4.
-    test::check_jacobian(fd, z, J, 5e-4, "thrust OCP model Jacobian");
+    test::check_jacobian(fd, Eigen::VectorXd(z), Eigen::MatrixXd(J), 5e-4, "thrust OCP model Jacobian");
   }
 }
 
 TEST_CASE("thrust OCP model: the hand Jacobian equals the AD Jacobian", "[control][derivatives]") {
-  const Config cfg;
-  const TrotGait gait = make_gait(cfg);
-  const JointTrajectoryTable table(gait, 3.5);
-  ThrustOcpModel f;
-  f.model = cfg.model;
-  f.legs = &table;
+  DefaultModel m;
+  ThrustOcpModel& f = m.f;
   f.t0 = 0.3;
   f.s0 = 0.25;
-  constexpr int nx = ThrustOcpModel::nx, nu = ThrustOcpModel::nu, nz = nx + nu + 1;
-  using ADS = AD<nz>;
+  constexpr int nx = kNx, nu = kNu, nz = kNz;
   std::mt19937 rng(21);
   std::uniform_real_distribution<double> a(-1, 1);
   // Heights from feet well in the air to feet well in the ground, lateral offsets out to
@@ -95,24 +112,13 @@ TEST_CASE("thrust OCP model: the hand Jacobian equals the AD Jacobian", "[contro
     z << 0.05 * a(rng), 0.05 * a(rng), 0.4675 + 0.004 * a(rng), 0.3 * a(rng), 0.3 * a(rng), 0.3 * a(rng),
         0.1 + 0.2 * a(rng), 0.2 * a(rng), 0.2 * a(rng), a(rng), a(rng), a(rng), 1.0 + 0.3 * a(rng),
         10.0 + 3.0 * a(rng), a(rng), a(rng), 0.3 * a(rng), 0.3 + 1.6 * (1.0 + a(rng));
-    Eigen::Matrix<ADS, nx, 1> x_ad, xd_ad;
-    Eigen::Matrix<ADS, nu, 1> u_ad;
-    for (int i = 0; i < nx; ++i) x_ad(i) = ADS(z(i), nz, i);
-    for (int i = 0; i < nu; ++i) u_ad(i) = ADS(z(nx + i), nz, nx + i);
-    f(x_ad, u_ad, ADS(z(nz - 1), nz, nz - 1), xd_ad);
-    Eigen::Matrix<double, nx, nz> J_ad = Eigen::Matrix<double, nx, nz>::Zero();
-    Eigen::Matrix<double, nx, 1> xd_ad_value;
-    for (int i = 0; i < nx; ++i) {
-      xd_ad_value(i) = xd_ad(i).value();
-      if (xd_ad(i).derivatives().size() == nz) J_ad.row(i) = xd_ad(i).derivatives().transpose();
-    }
-    Eigen::Matrix<double, nx, 1> xd;
-    Eigen::Matrix<double, nx, nz> J;
+    Eigen::Matrix<double, nx, 1> xd_ad, xd;
+    Eigen::Matrix<double, nx, nz> J_ad, J;
+    ad_jacobian(f, z, xd_ad, J_ad);
     f.jacobian(z.head<nx>(), z.segment<nu>(nx), z(nz - 1), xd, J);
-    const double scale = std::max(1.0, J_ad.cwiseAbs().maxCoeff());
     INFO("trial " << trial << ", z = " << z.transpose());
-    CHECK((xd - xd_ad_value).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, xd_ad_value.cwiseAbs().maxCoeff()));
-    CHECK((J - J_ad).cwiseAbs().maxCoeff() <= 1e-12 * scale);
+    CHECK((xd - xd_ad).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, xd_ad.cwiseAbs().maxCoeff()));
+    CHECK((J - J_ad).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, J_ad.cwiseAbs().maxCoeff()));
     if (J_ad.block<3, 3>(6, 0).cwiseAbs().maxCoeff() > 1.0) ++in_contact;  // the ground's stiffness shows
   }
   INFO(in_contact << " of 200 points with a foot in contact");
