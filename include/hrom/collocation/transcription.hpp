@@ -137,15 +137,16 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       kFixedSize && kSecondOrder == SecondOrderAD::dual2 && kDynamicsInputs > 0 && kDynamicsInputs < PZ;
 
   /// Whether P's dynamics give their own Jacobian (fixed sizes only): `jacobian(x, u, t,
-  /// xdot, J)` as detail::has_dynamics_jacobian says. The defects' Jacobian then comes
-  /// from it and the running cost's row from AD; values and the exact Hessian stay AD's
+  /// xdot, J)` as detail::has_dynamics_jacobian says. Under JacobianMode::automatic the
+  /// defects' Jacobian then comes from it, and the running cost's row from its residual
+  /// Jacobian (kResidualJacobian) or else AD; values and the exact Hessian stay AD's
   /// (docs/collocation.md, "Derivatives").
   static constexpr bool kDynamicsJacobian =
       kFixedSize && detail::has_dynamics_jacobian<typename P::DynamicsType, NX, NU>::value;
   /// Whether P's running cost gives its residual's Jacobian (fixed sizes only):
-  /// `residual_jacobian(x, u, t, r, J)` as detail::has_residual_jacobian says. The
-  /// Gauss-Newton Hessian and, with kDynamicsJacobian, the cost's row of the point
-  /// Jacobian then come from it.
+  /// `residual_jacobian(x, u, t, r, J)` as detail::has_residual_jacobian says. Under
+  /// JacobianMode::automatic the Gauss-Newton Hessian and, with kDynamicsJacobian, the
+  /// cost's row of the point Jacobian then come from it.
   static constexpr bool kResidualJacobian =
       kFixedSize && detail::has_residual_jacobian<typename P::RunningCostType, NX, NU>::value;
 

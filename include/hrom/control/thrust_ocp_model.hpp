@@ -15,7 +15,8 @@
 /// Model::cast per call), and the legs, which depend on the one scalar s only, are
 /// evaluated in doubles with their first two s-derivatives and entered as the
 /// quadratic Taylor polynomial in s. That polynomial has the same value, gradient and
-/// Hessian at the point as the legs themselves, so the derivatives stay exact.
+/// Hessian at the point as the legs themselves, so the derivatives stay exact. First
+/// derivatives, which every iteration needs, also come by hand: ThrustOcpModel::jacobian.
 #include "hrom/core/dynamics.hpp"
 #include "hrom/core/smooth_ground.hpp"
 #include "hrom/gait/joint_trajectory.hpp"
@@ -155,9 +156,10 @@ struct ThrustOcpModel {
 
   /// x_dot (13) and its Jacobian J (13 x 18) in z = (x, u, t) for x (13), wrench u (4)
   /// and time t [s]: the same as operator() with AD<18> to round-off
-  /// (tests/control/test_thrust_ocp_model.cpp), about ten times faster (the chain rule by
-  /// hand over the body's 14 inputs and the ground's 6; docs/model.md §11). The
-  /// transcription takes its defects' Jacobian from here (collocation.md, "Derivatives").
+  /// (tests/control/test_thrust_ocp_model.cpp), by the chain rule by hand over the body's
+  /// 14 inputs and AD over the ground's 6 only (docs/model.md §11). The transcription
+  /// takes its defects' Jacobian from here (collocation.md, "Derivatives"; the cost ratio
+  /// to AD is hrom-bench-mpc's last table).
   void jacobian(const Eigen::Matrix<double, nx, 1>& x, const Eigen::Matrix<double, nu, 1>& u, double t,
                 Eigen::Matrix<double, nx, 1>& xdot, Eigen::Matrix<double, nx, nx + nu + 1>& J) const;
 };
