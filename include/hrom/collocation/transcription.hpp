@@ -323,10 +323,9 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
   double running_cost_jacobian(const PVecZ& zp, Eigen::Matrix<double, 1, PZ>& JL) const {
     using Cost = typename P::RunningCostType;
     if constexpr (kResidualJacobian) {
-      constexpr int NR = Cost::kResiduals;
-      Eigen::Matrix<double, NR, 1> r;
-      Eigen::Matrix<double, NR, PZ> Jr;
-      problem_.running_cost.residual_jacobian(zp.template head<NX>(), zp.template segment<NU>(NX), zp(NX + NU), r, Jr);
+      Eigen::Matrix<double, Cost::kResiduals, 1> r;
+      Eigen::Matrix<double, Cost::kResiduals, PZ> Jr;
+      residual_jacobian_at(zp, r, Jr);
       JL.noalias() = 2.0 * r.transpose() * Jr;
       return r.squaredNorm();
     } else if constexpr (!std::is_same<Cost, NoRunningCost>::value) {
@@ -337,6 +336,26 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       JL.setZero();
       return 0.0;
     }
+  }
+  /// A sum-of-squares running cost's residual r at zp and its Jacobian Jr: from the
+  /// cost's own residual_jacobian under JacobianMode::automatic (kResidualJacobian), else
+  /// by AD.
+  template <int NR>
+  void residual_jacobian_at(const PVecZ& zp, Eigen::Matrix<double, NR, 1>& r, Eigen::Matrix<double, NR, PZ>& Jr) const {
+    if constexpr (kResidualJacobian) {
+      if (this->jacobian_mode() == JacobianMode::automatic) {
+        problem_.running_cost.residual_jacobian(zp.template head<NX>(), zp.template segment<NU>(NX), zp(NX + NU), r, Jr);
+        return;
+      }
+    }
+    const auto rfun = [this](const auto& zz, auto& out) {
+      using S = typename std::decay_t<decltype(zz)>::Scalar;
+      const int nx_ = nx(), nu_ = nu();
+      const Eigen::Matrix<S, NX, 1> x = zz.head(nx_);
+      const Eigen::Matrix<S, NU, 1> u = zz.segment(nx_, nu_);
+      problem_.running_cost.residual(x, u, S(zz(nx_ + nu_)), out);
+    };
+    collocation::point_jacobian<NR, PZ>(rfun, zp, NR, r, Jr);
   }
   void point_hessian(const VecZ& z, const VecF& w, MatZZ& H) const override {
     PMatZZ Hp;
@@ -375,25 +394,9 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       H.setZero(z.size(), z.size());
       return;
     } else if constexpr (detail::has_residual<Cost>::value) {
-      constexpr int NR = Cost::kResiduals;
-      const auto rfun = [this](const auto& zz, auto& out) {
-        using S = typename std::decay_t<decltype(zz)>::Scalar;
-        const int nx_ = nx(), nu_ = nu();
-        const Eigen::Matrix<S, NX, 1> x = zz.head(nx_);
-        const Eigen::Matrix<S, NU, 1> u = zz.segment(nx_, nu_);
-        problem_.running_cost.residual(x, u, S(zz(nx_ + nu_)), out);
-      };
-      Eigen::Matrix<double, NR, 1> r;
-      Eigen::Matrix<double, NR, PZ> Jr;
-      bool done = false;
-      if constexpr (kResidualJacobian) {
-        if (this->jacobian_mode() == JacobianMode::automatic) {
-          problem_.running_cost.residual_jacobian(zp.template head<NX>(), zp.template segment<NU>(NX), zp(NX + NU),
-                                                  r, Jr);
-          done = true;
-        }
-      }
-      if (!done) collocation::point_jacobian<NR, PZ>(rfun, zp, NR, r, Jr);
+      Eigen::Matrix<double, Cost::kResiduals, 1> r;
+      Eigen::Matrix<double, Cost::kResiduals, PZ> Jr;
+      residual_jacobian_at(zp, r, Jr);
       Hp.noalias() = (2.0 * sigma) * (Jr.transpose() * Jr);
     } else {
       Hp.setZero(z.size(), z.size());
