@@ -1,10 +1,12 @@
 #include "hrom/control/optimal_thrust.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <map>
 #include <stdexcept>
 
+#include "hrom/control/prediction.hpp"
 #include "hrom/core/rotations.hpp"
 
 namespace hrom {
@@ -80,7 +82,7 @@ void solve_time_stats(const std::vector<SolveRecord>& solves, OptimizerReport& r
   r.solve_ms_median = r.solve_ms_p95 = r.solve_ms_p99 = r.solve_ms_max = 0.0;
   if (solves.empty()) return;
   std::vector<double> ms;
-  for (const SolveRecord& s : solves) ms.push_back(s.wall_ms);
+  for (const SolveRecord& s : solves) ms.push_back(s.wall_ms + s.predict_ms);
   std::sort(ms.begin(), ms.end());
   const std::size_t n = ms.size();
   // The nearest-rank percentile: the smallest time at least p of the solves take at most.
@@ -279,8 +281,10 @@ Eigen::Matrix<double, 13, 1> MpcThrust::predict(const Eigen::Matrix<double, 13, 
     return tracker_.wanted_wrench(plan_, Vec3<double>(xs.segment<3>(3)), Vec3<double>(xs.segment<3>(9)), tau,
                                   /*lead=*/false);
   };
-  constexpr double kStep = 1e-3;  // [s]: the ground's fastest mode is ~10 ms
-  const long n = std::max(1L, static_cast<long>(std::ceil(duration / kStep - 1e-9)));
+  // The step resolves the model's fastest mode at the start, and a foot's touchdown on
+  // the way (prediction.hpp).
+  const double step = stable_rk4_step(f, x0, wrench(t, x0), t, kMaxPredictionStep);
+  const long n = std::max(1L, static_cast<long>(std::ceil(duration / step - 1e-9)));
   return collocation::simulate(f, x0, wrench, t, duration, n);
 }
 
@@ -324,7 +328,6 @@ solvers::WarmStart MpcThrust::shifted_warm_start(const collocation::Solution& fr
 double MpcThrust::solve_at(const State& x, double t) {
   // The first solve is the robot's before it starts to walk: no latency, no deadline.
   const bool first = solves_.empty();
-  ocp_->set_wall_time_limit(first ? 0.0 : options_.deadline);
   // The plan starts where its command will take effect: `ahead` after the state was read.
   // A measured latency is not known before the solve: the previous solve's, rounded up to
   // whole knot intervals, so that the plan's knots stay on the previous plan's grid and
@@ -343,7 +346,15 @@ double MpcThrust::solve_at(const State& x, double t) {
   const double ahead = latency_of(std::ceil(last_wall_s_ / h - 1e-9) * h);
   const double t_start = t + ahead;
   const Eigen::Matrix<double, 13, 1> x_now = ocp_state(x);
-  const Eigen::Matrix<double, 13, 1> x0 = ahead > 0.0 ? predict(x_now, x, t, ahead) : x_now;
+  Eigen::Matrix<double, 13, 1> x0 = x_now;
+  double predict_s = 0.0;  // [s]
+  if (ahead > 0.0) {
+    const auto predict_start = std::chrono::steady_clock::now();
+    x0 = predict(x_now, x, t, ahead);
+    predict_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - predict_start).count();
+  }
+  // The deadline bounds the prediction and the solve together (0: none).
+  ocp_->set_wall_time_limit(first || options_.deadline <= 0.0 ? 0.0 : std::max(options_.deadline - predict_s, 1e-9));
   ocp_->set_start_state(t_start, x0);
   collocation::Solution s;
   // After a late solve its last iterate is the better start: a run of late solves then
@@ -380,7 +391,8 @@ double MpcThrust::solve_at(const State& x, double t) {
   SolveRecord rec = record_of(s, t_start);
   rec.read_t = t;
   rec.late = s.nlp.deadline_reached;
-  const double wall_s = s.nlp.total_seconds;
+  rec.predict_ms = 1e3 * predict_s;
+  const double wall_s = predict_s + s.nlp.total_seconds;
   if (options_.latency == MpcLatency::measured) last_wall_s_ = wall_s;
   const double latency = latency_of(wall_s);
   rec.applied_t = t + std::max(latency, ahead);

@@ -151,7 +151,7 @@ void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const
 
 const std::vector<std::string>& solves_csv_columns() {
   static const std::vector<std::string> cols = {"t",    "status",  "iterations", "wall_ms", "function_ms", "derivative_ms",
-                                                "cost", "success", "read_t",     "applied_t", "late"};
+                                                "cost", "success", "read_t",     "applied_t", "late",       "predict_ms"};
   return cols;
 }
 
@@ -166,7 +166,9 @@ void write_solve_rows(std::ostream& os, const CsvFormatter& fmt, const std::vect
     os << line << ',' << (s.success ? 1 : 0) << ',';
     const double times[2] = {s.read_t, s.applied_t};
     fmt.row(line, times, 2);
-    os << line << ',' << (s.late ? 1 : 0) << '\n';
+    os << line << ',' << (s.late ? 1 : 0) << ',';
+    fmt.row(line, &s.predict_ms, 1);
+    os << line << '\n';
   }
 }
 

@@ -88,7 +88,7 @@ TEST_CASE("the predicted start is nearer the walk than the state read a latency 
   const double L = 0.02;
   const LatencyRun r = run({"mpc.latency=" + std::to_string(L)});
   REQUIRE_FALSE(r.walk.fell);
-  double sum_pred = 0.0, sum_stale = 0.0;
+  double sum_pred = 0.0, sum_stale = 0.0, sum_rate_pred = 0.0, sum_rate_stale = 0.0;
   for (std::size_t k = 1; k < r.plans.size(); ++k) {
     const double read = 0.02 * static_cast<double>(k), start = read + L;
     if (start > r.t.back()) break;
@@ -98,13 +98,23 @@ TEST_CASE("the predicted start is nearer the walk than the state read a latency 
     // Position, attitude and velocity (m, rad, m/s): where the stale state is most off.
     const double err_pred = (planned.segment<9>(0) - actual.segment<9>(0)).norm();
     const double err_stale = (stale.segment<9>(0) - actual.segment<9>(0)).norm();
-    INFO("solve " << k << ": predicted " << err_pred << ", stale " << err_stale);
+    // The body rates (rad/s), which the model's fastest mode moves: an unresolved step
+    // put the predicted roll rate 0.02 rad/s off, ten times what it changes in 20 ms.
+    const double rate_pred = (planned.segment<3>(9) - actual.segment<3>(9)).norm();
+    const double rate_stale = (stale.segment<3>(9) - actual.segment<3>(9)).norm();
+    INFO("solve " << k << ": predicted " << err_pred << ", stale " << err_stale << "; rates predicted "
+                  << rate_pred << ", stale " << rate_stale);
     CHECK(err_pred < err_stale);
+    CHECK(rate_pred < rate_stale);
     sum_pred += err_pred;
     sum_stale += err_stale;
+    sum_rate_pred += rate_pred;
+    sum_rate_stale += rate_stale;
   }
-  INFO("over the walk: predicted " << sum_pred << ", stale " << sum_stale);
+  INFO("over the walk: predicted " << sum_pred << ", stale " << sum_stale << "; rates predicted " << sum_rate_pred
+                                   << ", stale " << sum_rate_stale);
   CHECK(sum_pred < 0.5 * sum_stale);
+  CHECK(sum_rate_pred < 0.5 * sum_rate_stale);
 }
 
 TEST_CASE("a solve past its deadline keeps the plan in force and is counted", "[mpc][latency]") {
@@ -125,12 +135,15 @@ TEST_CASE("a solve past its deadline keeps the plan in force and is counted", "[
   CHECK_FALSE(r.walk.fell);
 }
 
-TEST_CASE("a measured latency is each solve's own wall time", "[mpc][latency]") {
+TEST_CASE("a measured latency is each solve's own wall time with its prediction", "[mpc][latency]") {
   const LatencyRun r = run({"mpc.latency=measured"});
   REQUIRE(r.solves.size() >= 2);
+  CHECK(r.solves[0].predict_ms == 0.0);  // the first solve has nothing to predict
   for (std::size_t k = 1; k < r.solves.size(); ++k) {
     const SolveRecord& s = r.solves[k];
-    const double wall = 1e-3 * s.wall_ms, previous_wall = 1e-3 * r.solves[k - 1].wall_ms;
+    CHECK(s.predict_ms > 0.0);
+    auto wall_of = [](const SolveRecord& q) { return 1e-3 * (q.wall_ms + q.predict_ms); };
+    const double wall = wall_of(s), previous_wall = wall_of(r.solves[k - 1]);
     INFO("solve " << k << " read at " << s.read_t << " s, wall " << wall << " s");
     // It plans from the state predicted one previous solve's time ahead, rounded up to
     // whole 20 ms knot intervals, and its plan takes over there, or once it has ended if

@@ -88,7 +88,7 @@ void check_walks_on_the_beam(const Run& r) {
   REQUIRE(r.solves.size() >= 2);
   CHECK(r.solves.front() == std::vector<std::string>{"t", "status", "iterations", "wall_ms", "function_ms",
                                                           "derivative_ms", "cost", "success", "read_t",
-                                                          "applied_t", "late"});
+                                                          "applied_t", "late", "predict_ms"});
   CHECK(static_cast<double>(r.solves.size() - 1) == r.num("solve_count"));
   for (std::size_t i = 1; i < r.solves.size(); ++i) {  // the evaluations are parts of the solve
     const double wall = std::stod(r.solves[i][3]), fun = std::stod(r.solves[i][4]), der = std::stod(r.solves[i][5]);
@@ -127,8 +127,9 @@ TEST_CASE("mpc: a solve every 20 ms, warm started, converged, on the beam, withi
   int failed = 0;
   for (std::size_t k = 1; k < r.solves.size(); ++k) {
     failed += r.solves[k][7] == "0";  // success
-    CHECK(r.solves[k].back() == "0");  // late: no mpc.deadline by default
+    CHECK(r.solves[k][10] == "0");  // late: no mpc.deadline by default
     CHECK(r.solves[k][8] == r.solves[k][9]);  // read_t = applied_t: no mpc.latency by default
+    CHECK(std::stod(r.solves[k][11]) == 0.0);  // predict_ms: nothing to predict without it
   }
   CHECK(r.num("deadline_misses") == 0);
   CHECK(failed == r.num("fallback_count"));

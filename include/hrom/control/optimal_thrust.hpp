@@ -40,6 +40,9 @@ struct SolveRecord {
   /// Walk time at which the solve's outcome took effect (its plan, or PD after a failure):
   /// the time its state was read plus the latency [s].
   double applied_t = 0.0;
+  /// MPC with a latency: wall time of the prediction before the solve [ms]. Not part of
+  /// wall_ms; a measured latency, the deadline and the solve_ms_* figures take both.
+  double predict_ms = 0.0;
 };
 
 /// What a controller's solves and tracking came to (the summary's optimizer keys).
@@ -47,7 +50,8 @@ struct OptimizerReport {
   std::string ipopt_status;    ///< offline: the solve's; MPC: the most frequent
   long ipopt_iterations = 0;   ///< offline: the solve's; MPC: summed over all solves
   double t_f = 0.0;            ///< offline: the plan's walk duration; MPC: the horizon [s]
-  /// Median, 95th and 99th percentile and largest wall time of the solves [ms].
+  /// Median, 95th and 99th percentile and largest wall time of the solves, each with its
+  /// prediction (SolveRecord::predict_ms) [ms].
   ///@{
   double solve_ms_median = 0.0, solve_ms_p95 = 0.0, solve_ms_p99 = 0.0, solve_ms_max = 0.0;
   ///@}

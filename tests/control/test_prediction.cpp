@@ -1,0 +1,68 @@
+// The MPC's delay compensation carries the optimizer's model over a latency by RK4. Its
+// step must resolve the model's fastest mode (the smooth friction at the stance feet
+// against the body's roll), which a step sized for the body's motion does not.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "hrom/collocation/simulate.hpp"
+#include "hrom/control/prediction.hpp"
+#include "hrom/io/config.hpp"
+#include "hrom/sim/walk.hpp"
+
+using namespace hrom;
+
+namespace {
+using X = Eigen::Matrix<double, 13, 1>;
+
+/// x after `duration` [s] of f under the wrench u held, in `steps` RK4 steps.
+X carried(const ThrustOcpModel& f, const X& x, const Vec4<double>& u, double t, double duration, long steps) {
+  auto held = [&](double, const X&) { return u; };
+  return collocation::simulate(f, x, held, t, duration, steps);
+}
+}  // namespace
+
+TEST_CASE("the prediction's RK4 step resolves the smooth ground's fastest mode", "[mpc][latency][prediction]") {
+  const Config cfg;
+  const JointTrajectoryTable table(make_gait(cfg), cfg.sim.duration);
+  ThrustOcpModel f;
+  f.model = cfg.model;
+  f.legs = &table;
+  // States and wrenches along the PD walk, every 0.1 s: the feet in every phase of the trot.
+  const BodyTrajectory pd = pd_rollout(cfg, cfg.pd);
+  const double latency = 0.02;  // [s]
+  int diverged_at_1ms = 0, samples = 0;
+  for (Eigen::Index k = 100; k + 1 < pd.times.size(); k += 100) {
+    const double t = pd.times(k);
+    const X x = pd.states.col(k);
+    const Vec4<double> u = pd.wrenches.col(k);
+    const double h = stable_rk4_step(f, x, u, t, kMaxPredictionStep);
+    INFO("t = " << t << " s, step " << h << " s");
+    REQUIRE(h > 0.0);
+    REQUIRE(h <= kMaxPredictionStep);
+    const long n = static_cast<long>(std::ceil(latency / h));
+    const X coarse = carried(f, x, u, t, latency, n), fine = carried(f, x, u, t, latency, 4 * n);
+    // RK4's error falls as h^4: at the step taken the result is within 1e-6 of one four
+    // times finer in every component (m, rad, m/s, rad/s).
+    CHECK((coarse - fine).cwiseAbs().maxCoeff() < 1e-6);
+    // A 1 ms step, 3 to 4 times RK4's limit here, is off in the body rates by more than
+    // the walk's roll rate changes in 20 ms.
+    const X one_ms = carried(f, x, u, t, latency, 20);
+    if ((one_ms.segment<3>(9) - fine.segment<3>(9)).cwiseAbs().maxCoeff() > 1e-3) ++diverged_at_1ms;
+    ++samples;
+  }
+  CHECK(samples >= 30);
+  INFO(diverged_at_1ms << " of " << samples << " predictions off by more than 1e-3 rad/s at 1 ms");
+  CHECK(diverged_at_1ms > samples / 2);
+}
+
+TEST_CASE("stable_rk4_step rejects a step that is not positive", "[mpc][latency][prediction]") {
+  const Config cfg;
+  const JointTrajectoryTable table(make_gait(cfg), cfg.sim.duration);
+  ThrustOcpModel f;
+  f.model = cfg.model;
+  f.legs = &table;
+  const X x = ocp_state(initial_state(cfg));
+  CHECK_THROWS_AS(stable_rk4_step(f, x, Vec4<double>::Zero(), 0.0, 0.0), std::invalid_argument);
+  CHECK(stable_rk4_step(f, x, Vec4<double>::Zero(), 0.0, 1e-3) <= 1e-3);
+}
