@@ -71,6 +71,7 @@ struct MpcWalk {
   hrom::WalkResult result;
   std::vector<hrom::SolveRecord> solves;
   long page_faults = 0;  ///< minor page faults during the walk
+  long factorizations = 0;  ///< the interior point's KKT factorizations (0 on Ipopt)
 };
 
 MpcWalk mpc_walk(const hrom::Config& cfg) {
@@ -80,6 +81,7 @@ MpcWalk mpc_walk(const hrom::Config& cfg) {
   w.result = hrom::run_walk(cfg, mpc);
   w.page_faults = page_faults() - before;
   w.solves = mpc.solves();
+  if (const hrom::solvers::InteriorPoint* ipm = mpc.ocp().interior_point()) w.factorizations = ipm->factorizations();
   return w;
 }
 
@@ -96,6 +98,9 @@ MpcWalk mpc_walk_loaded(const hrom::Config& cfg) {
   busy.join();
   return w;
 }
+
+/// A solve's wall time with the prediction before it, as the summary's solve_ms_* [ms].
+double step_ms(const hrom::SolveRecord& s) { return s.wall_ms + s.predict_ms; }
 
 int deadline_misses(const std::vector<hrom::SolveRecord>& solves) {
   return static_cast<int>(std::count_if(solves.begin(), solves.end(), [](const auto& s) { return s.late; }));
@@ -189,19 +194,23 @@ int main(int argc, char** argv) {
   const MpcWalk walk = mpc_walk(cfg);
   const hrom::WalkResult& r = walk.result;
   const std::vector<hrom::SolveRecord>& solves = walk.solves;
-  std::vector<double> ms, ms_warm, iterations, function_ms, derivative_ms;
+  std::vector<double> ms, ms_warm, iterations, function_ms, derivative_ms, predict_ms;
   int successes = 0, under_period = 0;
   const double period_ms = 1e3 * cfg.mpc.period;
   for (std::size_t i = 0; i < solves.size(); ++i) {
     const hrom::SolveRecord& s = solves[i];
-    ms.push_back(s.wall_ms);
-    if (i > 0) ms_warm.push_back(s.wall_ms);
+    ms.push_back(step_ms(s));
+    if (i > 0) ms_warm.push_back(step_ms(s));
+    if (i > 0) predict_ms.push_back(s.predict_ms);
     iterations.push_back(s.iterations);
     function_ms.push_back(s.function_ms);
     derivative_ms.push_back(s.derivative_ms);
     if (s.success) ++successes;
-    if (s.wall_ms < period_ms) ++under_period;
+    if (step_ms(s) < period_ms) ++under_period;
   }
+  // The PD walk, the reference of the attitude and force figures.
+  hrom::PdThrust pd_thrust(cfg.model, cfg.pd);
+  const hrom::WalkResult pd_walk = hrom::run_walk(cfg, pd_thrust);
   const double n_solves = static_cast<double>(std::max<std::size_t>(1, solves.size()));
 
   std::printf("MPC thrust controller over the default walk (%s):\n"
@@ -216,6 +225,11 @@ int main(int argc, char** argv) {
   std::printf("%-40s %12zu\n", "solves", solves.size());
   std::printf("%-40s %12d\n", "successes", successes);
   std::printf("%-40s %12.1f\n", "iterations median", median(iterations));
+  if (walk.factorizations > 0) {
+    double total = 0.0;
+    for (double it : iterations) total += it;
+    std::printf("%-40s %12.2f\n", "KKT factorizations per iteration", static_cast<double>(walk.factorizations) / total);
+  }
   std::printf("%-40s %12.3f\n", "solve time median [ms]", median(ms));
   std::printf("%-40s %12.3f\n", "solve time median w/o first solve [ms]", median(ms_warm));
   std::printf("%-40s %12.3f\n", "solve time p90 [ms]", percentile(ms, 0.90));
@@ -228,10 +242,16 @@ int main(int argc, char** argv) {
   std::printf("%-40s %12.3f\n", "first (cold) solve [ms]", ms.empty() ? 0.0 : ms.front());
   std::printf("%-40s %12.3f\n", "of a solve: values median [ms]", median(function_ms));
   std::printf("%-40s %12.3f\n", "of a solve: derivatives median [ms]", median(derivative_ms));
+  std::printf("%-40s %12.3f\n", "before a solve: prediction median [ms]", median(predict_ms));
   std::printf("%-40s %12.3f\n", "fraction of solves under the period",
               under_period / n_solves);
   std::printf("%-40s %12d\n", "deadline misses (mpc.deadline)", deadline_misses(solves));
   std::printf("%-40s %12.3f\n", "walk realtime factor", r.realtime_factor);
+  std::printf("%-40s %12.4f\n", "RMS attitude error [deg]", r.rms_attitude_error_deg);
+  std::printf("%-40s %12.4f\n", "  PD's on the same walk [deg]", pd_walk.rms_attitude_error_deg);
+  std::printf("%-40s %12.3f\n", "  MPC / PD", r.rms_attitude_error_deg / pd_walk.rms_attitude_error_deg);
+  std::printf("%-40s %12.3f\n", "peak EDF force [N]", r.thrust_max_N);
+  std::printf("%-40s %12.3f\n", "  PD's [N]", pd_walk.thrust_max_N);
   std::printf("\nmedian solve vs period: %.3f ms of %.3f ms\n", median(ms), period_ms);
   std::printf("Ipopt statuses: %s\n", status_counts([&] {
                 std::vector<std::string> s;
@@ -246,8 +266,8 @@ int main(int argc, char** argv) {
     std::vector<double> v;
     double sum = 0.0;
     for (const hrom::SolveRecord& s : w->solves) {
-      v.push_back(s.wall_ms);
-      sum += s.wall_ms;
+      v.push_back(step_ms(s));
+      sum += step_ms(s);
     }
     std::printf("%-24s %12.3f %12.3f %12.1f %14ld %12.3f\n",
                 w == &plain ? "default" : (retained ? "freed memory retained" : "default (again)"), median(v),
@@ -263,7 +283,7 @@ int main(int argc, char** argv) {
                 "machine", "median [ms]", "p95 [ms]", "p99 [ms]", "max [ms]", "misses", "fell", "realtime");
     for (const MpcWalk* w : {&walk, &busy}) {
       std::vector<double> v;
-      for (const hrom::SolveRecord& s : w->solves) v.push_back(s.wall_ms);
+      for (const hrom::SolveRecord& s : w->solves) v.push_back(step_ms(s));
       std::printf("%-16s %12.3f %12.3f %12.3f %12.3f %10d %10s %10.3f\n", w == &walk ? "quiet" : "one core busy",
                   median(v), percentile(v, 0.95), percentile(v, 0.99),
                   v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()), deadline_misses(w->solves),
@@ -293,7 +313,7 @@ int main(int argc, char** argv) {
         int failures = 0;
         long iterations = 0;
         for (const hrom::SolveRecord& s : w.solves) {
-          v.push_back(s.wall_ms);
+          v.push_back(step_ms(s));
           failures += !s.success && !s.late;
           iterations += s.iterations;
         }

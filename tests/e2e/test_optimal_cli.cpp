@@ -256,11 +256,11 @@ TEST_CASE("mpc.ipopt and ocp.ipopt reach Ipopt, after hrom's own options", "[e2e
 
 // The realistic preset: fans that lag their commands (config/husky_carbon_realistic.yaml)
 // and the MPC's latency in the loop. Under the same lag, mpc walks the whole walk with
-// at most 0.8 of PD's RMS attitude error, and no fan's force leaves [0, max_force]. The
+// at most 0.65 of PD's RMS attitude error, and no fan's force leaves [0, max_force]. The
 // preset's latency is each solve's measured wall time, which depends on the machine's
 // load; the test fixes it at 60 ms, above what a loaded 2-core machine measures, so
 // that its result does not.
-TEST_CASE("realistic preset: mpc walks behind lagging fans, RMS <= 0.8 x pd's, forces in range",
+TEST_CASE("realistic preset: mpc walks behind lagging fans, RMS <= 0.65 x pd's, forces in range",
           "[e2e][mpc][realistic]") {
   const std::string preset =
       std::string(" --config ") + HROM_SOURCE_CONFIG_DIR + "/husky_carbon_realistic.yaml --set mpc.latency=0.06";
@@ -268,7 +268,7 @@ TEST_CASE("realistic preset: mpc walks behind lagging fans, RMS <= 0.8 x pd's, f
   REQUIRE(pd.run.exit_code == 0);
   REQUIRE(mpc.run.exit_code == 0);
   INFO("rms " << mpc.num("rms_attitude_error_deg") << " deg vs pd " << pd.num("rms_attitude_error_deg") << " deg");
-  CHECK(mpc.num("rms_attitude_error_deg") <= 0.8 * pd.num("rms_attitude_error_deg"));
+  CHECK(mpc.num("rms_attitude_error_deg") <= 0.65 * pd.num("rms_attitude_error_deg"));
   for (const Run* r : {&pd, &mpc})
     for (const char* leg : {"FR", "HR", "FL", "HL"}) {
       const int k = r->csv.col(std::string("thrust_") + leg), kc = r->csv.col(std::string("thrust_cmd_") + leg);
@@ -280,4 +280,28 @@ TEST_CASE("realistic preset: mpc walks behind lagging fans, RMS <= 0.8 x pd's, f
       }
       CHECK(lag > 0.01);  // the preset's fans do lag their commands
     }
+}
+
+// A solve every 10 ms, each plan taking over 10 ms after its state was read, from the
+// state predicted for then: the 100 Hz controller of docs/controllers.md "Real time",
+// with a fixed latency so that the walk does not depend on the machine. Its knots are
+// 10 ms apart (mpc.horizon 0.25 s, 25 intervals), so that every warm start is an exact
+// shift. It holds the issue's bar: at most 0.7 of PD's RMS attitude error, with no EDF
+// force above PD's peak.
+TEST_CASE("mpc at 100 Hz with a 10 ms latency: RMS <= 0.7 x pd's, peak force <= pd's", "[e2e][mpc][latency]") {
+  const std::string rate = " --set mpc.period=0.01 --set mpc.latency=0.01 --set mpc.horizon=0.25";
+  const Run pd("pd", "", "hz100_"), mpc("mpc", rate, "hz100_");
+  REQUIRE(pd.run.exit_code == 0);
+  REQUIRE(mpc.run.exit_code == 0);
+  CHECK(mpc.summary.at("fell") == "false");
+  CHECK(mpc.num("solve_count") == 350);  // 3.5 s / 10 ms
+  CHECK(mpc.num("fallback_count") == 0);
+  for (std::size_t k = 2; k < mpc.solves.size(); ++k) {  // after the first, which runs before the walk
+    INFO("solve " << k - 1);
+    CHECK(std::stod(mpc.solves[k][9]) - std::stod(mpc.solves[k][8]) == Approx(0.01).margin(1e-9));
+  }
+  INFO("rms " << mpc.num("rms_attitude_error_deg") << " deg vs pd " << pd.num("rms_attitude_error_deg")
+              << " deg; peak " << mpc.num("thrust_max_N") << " N vs pd " << pd.num("thrust_max_N") << " N");
+  CHECK(mpc.num("rms_attitude_error_deg") <= 0.7 * pd.num("rms_attitude_error_deg"));
+  CHECK(mpc.num("thrust_max_N") <= pd.num("thrust_max_N"));
 }
