@@ -82,8 +82,8 @@ KeySpec plan_start_key() {
 KeySpec latency_key() {
   KeySpec s{"mpc.latency", "s",
             "when each solve's plan takes over: none (at the instant its state was read), measured (after the "
-            "solve's own wall time) or a fixed number of seconds; the solve starts from the state predicted for "
-            "then",
+            "wall time of the solve and of its prediction) or a fixed number of seconds; the solve starts from "
+            "the state predicted for then",
             Kind::choice_or_scalar, non_negative(), {"none", "measured"}, {}, {}};
   s.set = [](Config& c, const Value& v) {
     c.mpc.latency = v.text == "measured" ? MpcLatency::measured
@@ -213,7 +213,8 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            positive(), [](auto& c) -> auto& { return c.mpc.max_solve_time; }));
   out.push_back(latency_key());
   out.push_back(scalar_key("mpc.deadline", "s",
-                           "wall-clock limit of each solve: a solve that reaches it is stopped, counted in "
+                           "wall-clock limit of each solve with its prediction: a solve that reaches it is "
+                           "stopped, counted in "
                            "deadline_misses, and the plan in force goes on; 0: none (the walk then does not "
                            "depend on the machine's speed)",
                            non_negative(), [](auto& c) -> auto& { return c.mpc.deadline; }));

@@ -147,9 +147,9 @@ enum class MpcLatency {
   none,
   /// MpcOptions::latency_s after it; the solve starts from the state predicted then.
   fixed,
-  /// After the solve's own wall time, or later: it starts from the state predicted one
-  /// previous solve's wall time ahead, rounded up to whole knot intervals, and takes over
-  /// there (or when it ends, if later).
+  /// After the wall time of the solve and of its prediction, or later: it starts from
+  /// the state predicted one previous such time ahead, rounded up to whole knot
+  /// intervals, and takes over there (or when it ends, if later).
   measured
 };
 
@@ -188,9 +188,9 @@ struct MpcOptions {
   MpcLatency latency = MpcLatency::none;
   /// The latency under MpcLatency::fixed [s].
   double latency_s = 0.0;
-  /// Wall-clock limit of each solve [s]: a solve that reaches it is stopped and counted
-  /// late, and the previous plan stays in force (not PD). 0: none. A deadline makes the
-  /// walk depend on the machine's speed.
+  /// Wall-clock limit of each solve with its prediction [s]: a solve that reaches it is
+  /// stopped and counted late, and the previous plan stays in force (not PD). 0: none. A
+  /// deadline makes the walk depend on the machine's speed.
   double deadline = 0.0;
   /// Threads for the per-point derivatives of each solve (Transcription::set_threads).
   int threads = 2;
