@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
     if (s.success) ++successes;
     if (step_ms(s) < period_ms) ++under_period;
   }
-  // The PD walk, the reference of the attitude and force figures.
+  // The PD walk on the same config: the reference for the MPC's attitude error and peak force.
   hrom::PdThrust pd_thrust(cfg.model, cfg.pd);
   const hrom::WalkResult pd_walk = hrom::run_walk(cfg, pd_thrust);
   const double n_solves = static_cast<double>(std::max<std::size_t>(1, solves.size()));

@@ -15,6 +15,17 @@ using namespace hrom;
 namespace {
 using X = Eigen::Matrix<double, 13, 1>;
 
+/// The default config's optimizer model on the default gait's joint table.
+struct DefaultModel {
+  Config cfg;
+  JointTrajectoryTable table{make_gait(cfg), cfg.sim.duration};
+  ThrustOcpModel f;
+  DefaultModel() {
+    f.model = cfg.model;
+    f.legs = &table;
+  }
+};
+
 /// x after `duration` [s] of f under the wrench u held, in `steps` RK4 steps.
 X carried(const ThrustOcpModel& f, const X& x, const Vec4<double>& u, double t, double duration, long steps) {
   auto held = [&](double, const X&) { return u; };
@@ -23,11 +34,9 @@ X carried(const ThrustOcpModel& f, const X& x, const Vec4<double>& u, double t, 
 }  // namespace
 
 TEST_CASE("the prediction's RK4 step resolves the smooth ground's fastest mode", "[mpc][latency][prediction]") {
-  const Config cfg;
-  const JointTrajectoryTable table(make_gait(cfg), cfg.sim.duration);
-  ThrustOcpModel f;
-  f.model = cfg.model;
-  f.legs = &table;
+  const DefaultModel m;
+  const Config& cfg = m.cfg;
+  const ThrustOcpModel& f = m.f;
   // States and wrenches along the PD walk, every 0.1 s: the feet in every phase of the trot.
   const BodyTrajectory pd = pd_rollout(cfg, cfg.pd);
   const double latency = 0.02;  // [s]
@@ -57,12 +66,9 @@ TEST_CASE("the prediction's RK4 step resolves the smooth ground's fastest mode",
 }
 
 TEST_CASE("stable_rk4_step rejects a step that is not positive", "[mpc][latency][prediction]") {
-  const Config cfg;
-  const JointTrajectoryTable table(make_gait(cfg), cfg.sim.duration);
-  ThrustOcpModel f;
-  f.model = cfg.model;
-  f.legs = &table;
-  const X x = ocp_state(initial_state(cfg));
+  const DefaultModel m;
+  const ThrustOcpModel& f = m.f;
+  const X x = ocp_state(initial_state(m.cfg));
   CHECK_THROWS_AS(stable_rk4_step(f, x, Vec4<double>::Zero(), 0.0, 0.0), std::invalid_argument);
   CHECK(stable_rk4_step(f, x, Vec4<double>::Zero(), 0.0, 1e-3) <= 1e-3);
 }
