@@ -227,6 +227,9 @@ int main(int argc, char** argv) {
     return kExitBadInput;
   }
 
+  if (!quiet && controller_name == "mpc")
+    if (const std::string note = hrom::off_grid_period_note(cfg.mpc); !note.empty())
+      std::cerr << "hrom-walk: note: " << note << "\n";
   if (check_only) {
     if (!quiet) std::cerr << "hrom-walk: the arguments and the config are valid (nothing was run)\n";
     return kExitOk;

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 #include "hrom/control/prediction.hpp"
@@ -216,6 +217,25 @@ OptimizerReport OptimalThrust::report() const {
 }
 
 // ---- receding horizon ----
+
+std::string off_grid_period_note(const MpcOptions& mpc) {
+  const double h = mpc.horizon / mpc.intervals;  // [s]
+  const double knots = mpc.period / h;
+  if (std::abs(knots - std::round(knots)) < 1e-9 * std::max(1.0, knots) && std::round(knots) >= 1.0) return {};
+  std::ostringstream os;
+  os << "mpc.period " << mpc.period << " s is not a whole number of knot intervals (mpc.horizon / mpc.intervals = "
+     << h << " s): ";
+  if (mpc.latency == MpcLatency::measured)
+    os << "under mpc.latency=measured each plan takes over a whole number of knot intervals after its state was "
+          "read, so the solves come at most every "
+       << h << " s";
+  else
+    os << "each solve's warm start falls between the previous plan's knots, which takes about three times the "
+          "iterations";
+  os << "; mpc.intervals or mpc.horizon making the knot interval divide the period keeps a solve every period "
+        "with exact warm starts (docs/controllers.md, \"Real time\")";
+  return os.str();
+}
 
 std::map<std::string, solvers::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc) {
   // Measured on the default walk (docs/controllers.md, "mpc: the receding horizon"):

@@ -98,8 +98,9 @@ TEST_CASE("the predicted start is nearer the walk than the state read a latency 
     // Position, attitude and velocity (m, rad, m/s): where the stale state is most off.
     const double err_pred = (planned.segment<9>(0) - actual.segment<9>(0)).norm();
     const double err_stale = (stale.segment<9>(0) - actual.segment<9>(0)).norm();
-    // The body rates (rad/s), which the model's fastest mode moves: an unresolved step
-    // put the predicted roll rate 0.02 rad/s off, ten times what it changes in 20 ms.
+    // The body rates (rad/s), which the model's fastest mode moves: a step that does not
+    // resolve it puts the predicted roll rate 0.02 rad/s off, ten times what it changes
+    // in 20 ms (test_prediction.cpp).
     const double rate_pred = (planned.segment<3>(9) - actual.segment<3>(9)).norm();
     const double rate_stale = (stale.segment<3>(9) - actual.segment<3>(9)).norm();
     INFO("solve " << k << ": predicted " << err_pred << ", stale " << err_stale << "; rates predicted "
@@ -157,4 +158,24 @@ TEST_CASE("a measured latency is each solve's own wall time with its prediction"
     const double periods = s.read_t / 0.02;
     CHECK(std::abs(periods - std::round(periods)) < 1e-6);
   }
+}
+
+TEST_CASE("a period off the knot grid is named, with what it costs", "[mpc][latency]") {
+  MpcOptions mpc;  // 0.5 s over 25 intervals: knots 20 ms apart
+  CHECK(off_grid_period_note(mpc).empty());  // the default 20 ms
+  mpc.period = 0.04;
+  CHECK(off_grid_period_note(mpc).empty());
+  mpc.period = 0.01;
+  const std::string note = off_grid_period_note(mpc);
+  CHECK(note.find("mpc.period 0.01 s") != std::string::npos);
+  CHECK(note.find("0.02 s") != std::string::npos);
+  CHECK(note.find("three times the iterations") != std::string::npos);
+  mpc.latency = MpcLatency::measured;
+  CHECK(off_grid_period_note(mpc).find("at most every 0.02 s") != std::string::npos);
+  mpc.horizon = 0.25;  // knots 10 ms apart
+  CHECK(off_grid_period_note(mpc).empty());
+  mpc.period = 0.03;
+  CHECK(off_grid_period_note(mpc).empty());
+  mpc.period = 0.015;
+  CHECK_FALSE(off_grid_period_note(mpc).empty());
 }

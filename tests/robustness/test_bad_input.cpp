@@ -393,6 +393,20 @@ TEST_CASE("an ipopt.opt in the working folder is not read, and --check writes no
   for (const fs::path& d : {plain, with_file, dir}) fs::remove_all(d);
 }
 
+TEST_CASE("an mpc.period off the knot grid is valid, with a note on stderr unless --quiet", "[robustness][mpc]") {
+  const CommandResult noted = run_command(kExe + " --check --set mpc.period=0.01 2>&1");
+  INFO(noted.out);
+  CHECK(noted.exit_code == 0);
+  CHECK(noted.out.find("hrom-walk: note: mpc.period 0.01 s is not a whole number of knot intervals") == 0);
+  CHECK(noted.out.find("(mpc.horizon / mpc.intervals = 0.02 s)") != std::string::npos);
+  const CommandResult quiet = run_command(kExe + " --check --quiet --set mpc.period=0.01 2>&1");
+  CHECK(quiet.exit_code == 0);
+  CHECK(quiet.out.empty());
+  // 10 ms knots: on the grid, no note.
+  const CommandResult on_grid = run_command(kExe + " --check --set mpc.period=0.01 --set mpc.horizon=0.25 2>&1");
+  CHECK(on_grid.out == "hrom-walk: the arguments and the config are valid (nothing was run)\n");
+}
+
 TEST_CASE("the outputs of one run are committed together: a write error replaces none of them",
           "[robustness][output]") {
   // RLIMIT_FSIZE stands in for a full disk: a write past it fails with EFBIG (SIGXFSZ

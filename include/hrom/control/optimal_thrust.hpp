@@ -156,6 +156,13 @@ class OptimalThrust final : public ThrustController {
   long n_dev_ = 0;
 };
 
+/// Empty when mpc.period is a whole number of knot intervals (mpc.horizon /
+/// mpc.intervals); else a sentence for the user saying so and what it costs. Under a
+/// measured latency the solves then come at most once a knot interval; otherwise each
+/// warm start falls between the previous plan's knots, and on the default walk such
+/// solves take about three times the iterations (docs/controllers.md, "Real time").
+std::string off_grid_period_note(const MpcOptions& mpc);
+
 /// The Ipopt options of the receding horizon's solves besides iterations and tolerance:
 /// its time limit, the warm-start settings measured for it, then `mpc.ipopt`.
 std::map<std::string, solvers::IpoptOption> mpc_ipopt_options(const MpcOptions& mpc);
