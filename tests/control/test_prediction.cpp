@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <stdexcept>
 
 #include "hrom/collocation/simulate.hpp"
 #include "hrom/control/prediction.hpp"
@@ -54,8 +55,8 @@ TEST_CASE("the prediction's RK4 step resolves the smooth ground's fastest mode",
     // RK4's error falls as h^4: at the step taken the result is within 1e-6 of one four
     // times finer in every component (m, rad, m/s, rad/s).
     CHECK((coarse - fine).cwiseAbs().maxCoeff() < 1e-6);
-    // A 1 ms step, 3 to 4 times RK4's limit here, is off in the body rates by more than
-    // the walk's roll rate changes in 20 ms.
+    // A 1 ms step puts |h lambda| at 3 to 4 here, past RK4's 2.8: it is off in the body
+    // rates by more than the walk's roll rate changes in 20 ms.
     const X one_ms = carried(f, x, u, t, latency, 20);
     if ((one_ms.segment<3>(9) - fine.segment<3>(9)).cwiseAbs().maxCoeff() > 1e-3) ++diverged_at_1ms;
     ++samples;
@@ -65,10 +66,20 @@ TEST_CASE("the prediction's RK4 step resolves the smooth ground's fastest mode",
   CHECK(diverged_at_1ms > samples / 2);
 }
 
-TEST_CASE("stable_rk4_step rejects a step that is not positive", "[mpc][latency][prediction]") {
+TEST_CASE("stable_rk4_step: the stance's stiff mode sets it, free flight leaves the cap", "[mpc][latency][prediction]") {
   const DefaultModel m;
   const ThrustOcpModel& f = m.f;
-  const X x = ocp_state(initial_state(m.cfg));
-  CHECK_THROWS_AS(stable_rk4_step(f, x, Vec4<double>::Zero(), 0.0, 0.0), std::invalid_argument);
-  CHECK(stable_rk4_step(f, x, Vec4<double>::Zero(), 0.0, 1e-3) <= 1e-3);
+  const X standing = ocp_state(initial_state(m.cfg));
+  const Vec4<double> u = Vec4<double>::Zero();
+  // Standing on four feet: the friction mode is thousands of 1/s, so even a 1 s cap
+  // gives a step under a millisecond.
+  const double h_stance = stable_rk4_step(f, standing, u, 0.0, 1.0);
+  CHECK(h_stance < 1e-3);
+  CHECK(h_stance > 1e-5);
+  // A metre up, no foot touches: nothing stiff is left, and the cap is the step.
+  X flying = standing;
+  flying(2) += 1.0;
+  CHECK(stable_rk4_step(f, flying, u, 0.0, 1e-3) == 1e-3);
+  CHECK_THROWS_AS(stable_rk4_step(f, standing, u, 0.0, 0.0), std::invalid_argument);
+  CHECK_THROWS_AS(stable_rk4_step(f, standing, u, 0.0, -1e-3), std::invalid_argument);
 }
