@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 #include <random>
 #include <stdexcept>
+#include <thread>
 
 #include "hrom/collocation/point_derivatives.hpp"
 #include "hrom/control/optimal_thrust.hpp"
@@ -83,6 +84,61 @@ TEST_CASE("leg_taylor matches central differences of the table's foot positions"
     }
     CHECK(moving > 1e-3);  // inside a swing: some foot moves
   }
+}
+
+namespace {
+/// Whether two leg expansions are the same to the bit.
+bool same_bits(const LegTaylor& a, const LegTaylor& b) {
+  for (int i = 0; i < 4; ++i)
+    for (int k = 0; k < 3; ++k)
+      if (a.r[i](k) != b.r[i](k) || a.dr[i](k) != b.dr[i](k) || a.ddr[i](k) != b.ddr[i](k) ||
+          a.dddr[i](k) != b.dddr[i](k))
+        return false;
+  return true;
+}
+}  // namespace
+
+TEST_CASE("cached_leg_taylor returns leg_taylor's bits for every table, model and thread", "[control][taylor]") {
+  const Config cfg = load_config(default_config_path());
+  const JointTrajectoryTable table(make_gait(cfg), cfg.sim.duration);
+  // A second sampling with other gait timing: the same times give other legs.
+  Config slow = cfg;
+  slow.gait.swing_time *= 1.5;
+  const JointTrajectoryTable other(make_gait(slow), cfg.sim.duration);
+  const JointTrajectoryTable copy = table;  // the same samples, so the same serial
+  CHECK(copy.serial() == table.serial());
+  CHECK(other.serial() != table.serial());
+  CHECK(JointTrajectoryTable().serial() == 0);
+  const Model wide = [&] {
+    Model m = cfg.model;
+    for (auto& hip : m.hip_B) hip(1) *= 1.3;  // other hips on the same table
+    return m;
+  }();
+  // Knot and midpoint times as a solve visits them, several times over, interleaved
+  // between the tables and the models so that each entry is read back after the others.
+  auto check_all = [&](int& mismatches, int& differ) {
+    for (int pass = 0; pass < 3; ++pass)
+      for (int k = 0; k < 700; ++k) {
+        const double s = 0.137 + 0.01 * k;  // past the table's end too (it wraps)
+        for (const JointTrajectoryTable* tab : {&table, &other, &copy})
+          for (const Model* model : {&cfg.model, &wide}) {
+            if (!same_bits(cached_leg_taylor(*model, *tab, s), leg_taylor(*model, *tab, s))) ++mismatches;
+          }
+        if (!same_bits(leg_taylor(cfg.model, table, s), leg_taylor(cfg.model, other, s))) ++differ;
+      }
+  };
+  int mismatches = 0, differ = 0;
+  check_all(mismatches, differ);
+  CHECK(mismatches == 0);
+  CHECK(differ > 100);  // the tables do differ, so a key mix-up would show
+  // Each thread has its own cache: two threads at once give the same bits.
+  int m1 = 0, d1 = 0, m2 = 0, d2 = 0;
+  std::thread a([&] { check_all(m1, d1); });
+  std::thread b([&] { check_all(m2, d2); });
+  a.join();
+  b.join();
+  CHECK(m1 == 0);
+  CHECK(m2 == 0);
 }
 
 TEST_CASE("JointTrajectoryTable::taylor agrees with evaluate", "[control][taylor]") {

@@ -17,6 +17,11 @@
 /// quadratic Taylor polynomial in s. That polynomial has the same value, gradient and
 /// Hessian at the point as the legs themselves, so the derivatives stay exact. First
 /// derivatives, which every iteration needs, also come by hand: ThrustOcpModel::jacobian.
+#include <array>
+#include <cstdint>
+#include <cstring>
+#include <memory>
+
 #include "hrom/core/dynamics.hpp"
 #include "hrom/core/smooth_ground.hpp"
 #include "hrom/gait/joint_trajectory.hpp"
@@ -63,34 +68,77 @@ inline void sin_cos(const Series3& f, Series3& s, Series3& c) {
 }
 }  // namespace detail
 
-/// The legs' offsets r_B(s) and their s-derivatives at gait time s [s], from the joint
-/// table's Taylor coefficients through the leg's forward kinematics (kinematics.hpp).
-inline LegTaylor leg_taylor(const Model& model, const JointTrajectoryTable& table, double s) {
+namespace detail {
+/// leg_taylor without the hips: each foot's offset from its hip, body axes, and its
+/// first three s-derivatives at gait time s [s].
+inline LegTaylor foot_from_hip_taylor(const JointTrajectoryTable& table, double s) {
   std::array<JointVec<double>, 4> qc;
   table.taylor(s, qc);
   LegTaylor out;
   for (int i = 0; i < 4; ++i) {
-    detail::Series3 phi, gam, l;
+    Series3 phi, gam, l;
     for (int k = 0; k < 4; ++k) {
       phi.a[k] = qc[k](3 * i);
       gam.a[k] = qc[k](3 * i + 1);
       l.a[k] = qc[k](3 * i + 2);
     }
-    detail::Series3 sp, cp, sg, cg;
-    detail::sin_cos(phi, sp, cp);
-    detail::sin_cos(gam, sg, cg);
-    const detail::Series3 lcg = l * cg;
+    Series3 sp, cp, sg, cg;
+    sin_cos(phi, sp, cp);
+    sin_cos(gam, sg, cg);
+    const Series3 lcg = l * cg;
     // p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
-    const detail::Series3 p[3] = {sp * lcg, l * sg, cp * lcg};
+    const Series3 p[3] = {sp * lcg, l * sg, cp * lcg};
     const double sign[3] = {-1.0, 1.0, -1.0};
     for (int k = 0; k < 3; ++k) {
-      out.r[i](k) = model.hip_B[i](k) + sign[k] * p[k].a[0];
+      out.r[i](k) = sign[k] * p[k].a[0];
       out.dr[i](k) = sign[k] * p[k].a[1];
       out.ddr[i](k) = sign[k] * 2.0 * p[k].a[2];
       out.dddr[i](k) = sign[k] * 6.0 * p[k].a[3];
     }
   }
   return out;
+}
+
+/// legs with the model's hips added to the offsets.
+inline LegTaylor with_hips(const Model& model, LegTaylor legs) {
+  for (int i = 0; i < 4; ++i) legs.r[i] = model.hip_B[i] + legs.r[i];
+  return legs;
+}
+}  // namespace detail
+
+/// The legs' offsets r_B(s) and their s-derivatives at gait time s [s], from the joint
+/// table's Taylor coefficients through the leg's forward kinematics (kinematics.hpp).
+inline LegTaylor leg_taylor(const Model& model, const JointTrajectoryTable& table, double s) {
+  return detail::with_hips(model, detail::foot_from_hip_taylor(table, s));
+}
+
+/// leg_taylor, the same to the bit, memoized per thread by (table.serial(), s). A solve
+/// evaluates the model at the same knot and midpoint times in every iteration (values,
+/// Jacobian, line-search trials: about 150 evaluations of 51 distinct times per MPC
+/// iteration), and the legs are a third of a double evaluation of the model
+/// (docs/performance.md). Each thread has its own direct-mapped table of 512 entries,
+/// allocated on its first call (about 200 kB); a miss computes and replaces.
+inline LegTaylor cached_leg_taylor(const Model& model, const JointTrajectoryTable& table, double s) {
+  struct Entry {
+    std::uint64_t serial = 0;  // 0: empty (no sampled table has serial 0)
+    double s = 0.0;
+    LegTaylor legs;
+  };
+  constexpr int kBits = 9;
+  thread_local std::unique_ptr<std::array<Entry, (1 << kBits)>> cache;
+  if (table.serial() == 0) return leg_taylor(model, table, s);
+  if (!cache) cache = std::make_unique<std::array<Entry, (1 << kBits)>>();
+  std::uint64_t bits = 0;
+  std::memcpy(&bits, &s, sizeof bits);
+  // Fibonacci hashing: knot times a fixed step apart spread over the table.
+  const std::size_t slot = static_cast<std::size_t>(((bits ^ table.serial()) * 0x9E3779B97F4A7C15ull) >> (64 - kBits));
+  Entry& e = (*cache)[slot];
+  if (e.serial != table.serial() || std::memcmp(&e.s, &s, sizeof s) != 0) {
+    e.legs = detail::foot_from_hip_taylor(table, s);
+    e.serial = table.serial();
+    e.s = s;
+  }
+  return detail::with_hips(model, e.legs);
 }
 
 /// The optimizer's model as a collocation dynamics functor: x_dot = f(x, u, t) with x the
@@ -117,7 +165,7 @@ struct ThrustOcpModel {
     const S sigma = x(12);
     const S s_gait = S(s0) + sigma * (t - S(t0));
     const double s_val = value(s_gait);
-    const LegTaylor legs_s = leg_taylor(model, *legs, s_val);
+    const LegTaylor legs_s = cached_leg_taylor(model, *legs, s_val);
     const S ds = s_gait - S(s_val);  // zero in value; carries the derivatives of s
     const S half_ds2 = S(0.5) * ds * ds;
     const EulerTrig<S> trig(Phi);
@@ -199,7 +247,7 @@ inline void ThrustOcpModel::jacobian(const Eigen::Matrix<double, nx, 1>& x, cons
   const Vec3<double> p = x.segment<3>(0), Phi = x.segment<3>(3), v = x.segment<3>(6), w = x.segment<3>(9);
   const double sigma = x(12);
   const double s_gait = s0 + sigma * (t - t0);
-  const LegTaylor legs_s = leg_taylor(model, *legs, s_gait);
+  const LegTaylor legs_s = cached_leg_taylor(model, *legs, s_gait);
   const EulerTrig<double> trig(Phi);
   const Mat3<double> R = trig.rotation();
   const std::array<Mat3<double>, 3> dR = trig.rotation_derivatives();

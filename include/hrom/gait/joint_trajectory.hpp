@@ -7,7 +7,9 @@
 /// a horizon that reaches past the walk sees the legs walk on, not stop.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -26,7 +28,7 @@ class JointTrajectoryTable {
   /// over two gait cycles if that is longer (the last cycle must lie past every first
   /// touch-down to be a period of the gait).
   JointTrajectoryTable(const TrotGait& gait, double duration, double step = 1e-3)
-      : step_(step), period_(gait.cycle_time()) {
+      : step_(step), period_(gait.cycle_time()), serial_(next_serial()) {
     if (!(step > 0.0) || !(duration > 0.0))
       throw std::invalid_argument("JointTrajectoryTable: step and duration must be > 0");
     const long n = static_cast<long>(std::ceil(std::max(duration, 2.0 * period_) / step));
@@ -43,6 +45,11 @@ class JointTrajectoryTable {
 
   /// The sampling step in gait time [s].
   double step() const { return step_; }
+  /// Which sampling this table holds: a number no other sampled table in the process has
+  /// had, kept by its copies (they hold the same samples); 0 for an empty table. The
+  /// tables never change after they are sampled, so (serial, s) names a value of
+  /// taylor(s): the thrust model memoizes its legs by it (cached_leg_taylor).
+  std::uint64_t serial() const { return serial_; }
   /// The gait cycle the table repeats past its end [s].
   double period() const { return period_; }
   /// How far s [s] is shifted back to land in the table: 0 inside it, whole periods past
@@ -111,8 +118,13 @@ class JointTrajectoryTable {
   }
 
  private:
+  static std::uint64_t next_serial() {
+    static std::atomic<std::uint64_t> last{0};
+    return ++last;
+  }
   double step_ = 1e-3;
   double period_ = 0.0;
+  std::uint64_t serial_ = 0;
   std::vector<JointVec<double>> q_, q_dot_;
 };
 
