@@ -246,6 +246,37 @@ TEST_CASE("interior point: one symbolic analysis per structure, warm starts from
   CHECK(ipm.symbolic_analyses() == 2);
 }
 
+TEST_CASE("interior point: a fixed variable leaves the KKT pattern, one analysis per fixed set",
+          "[interior_point]") {
+  Hs071 hs;
+  InteriorPoint ipm;
+  const NlpResult free_x0 = ipm.solve(hs);
+  REQUIRE(free_x0.status == SolveStatus::succeeded);
+  CHECK(ipm.symbolic_analyses() == 1);
+  // x0 fixed at 5 by its bounds: its Jacobian and Hessian entries leave the pattern, so
+  // this is a new one; the optimum is Ipopt's on the same problem.
+  hs.lower_bound_0 = 5.0;
+  const NlpResult fixed_x0 = ipm.solve(hs);
+  REQUIRE(fixed_x0.status == SolveStatus::succeeded);
+  CHECK(ipm.symbolic_analyses() == 2);
+  CHECK(fixed_x0.x(0) == 5.0);
+  const NlpResult ip = hrom::solvers::solve_nlp(hs);
+  REQUIRE(ip.status == SolveStatus::succeeded);
+  CHECK(fixed_x0.objective == Approx(ip.objective).epsilon(1e-7));
+  CHECK((fixed_x0.x - ip.x).lpNorm<Eigen::Infinity>() < 1e-6);
+  CHECK((fixed_x0.lambda - ip.lambda).lpNorm<Eigen::Infinity>() < 1e-5);
+  CHECK(fixed_x0.objective > free_x0.objective + 1.0);  // the fixing does change the problem
+  // Both patterns are kept: going back and forth analyses nothing new, and gives the
+  // same iterates as the first time.
+  hs.lower_bound_0 = 1.0;
+  const NlpResult again = ipm.solve(hs);
+  CHECK(again.iterations == free_x0.iterations);
+  CHECK(again.objective == free_x0.objective);
+  hs.lower_bound_0 = 5.0;
+  CHECK(ipm.solve(hs).iterations == fixed_x0.iterations);
+  CHECK(ipm.symbolic_analyses() == 2);
+}
+
 TEST_CASE("interior point: limits, statuses and bad input", "[interior_point]") {
   InteriorPoint ipm;
   Hs071 nlp;

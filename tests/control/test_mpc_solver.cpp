@@ -42,8 +42,10 @@ TEST_CASE("mpc walks the same on the interior-point solver as on Ipopt", "[mpc][
   const SolverRun ipopt = run("ipopt");
   const SolverRun own = run("interior_point");
   CHECK(ipopt.analyses == -1);
-  // The first (cold) solve and every warm one share one KKT pattern.
-  CHECK(own.analyses == 1);
+  // Two KKT patterns, each analysed once: the first (cold) solve's, with the start wrench
+  // free, and the warm solves', which start from the wrench in force (mpc.plan_start
+  // joined: fixed, so its entries leave the pattern).
+  CHECK(own.analyses == 2);
   REQUIRE_FALSE(own.walk.fell);
   REQUIRE(own.solves.size() == ipopt.solves.size());
   CHECK(own.report.fallback_count == 0);

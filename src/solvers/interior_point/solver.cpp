@@ -56,29 +56,46 @@ void push_inside(const BoundSet& b, double push, double frac, Eigen::VectorXd& x
   }
 }
 
+/// Which variables are fixed (y_l = y_u) and which rows have no finite bound (ignored)
+/// under the bounds yl, yu (n) and cl, cu (m). Neither has an entry in the KKT matrix off
+/// its diagonal, so the two masks are part of the KKT pattern.
+void structural_masks(const Eigen::VectorXd& yl, const Eigen::VectorXd& yu, const Eigen::VectorXd& cl,
+                      const Eigen::VectorXd& cu, std::vector<char>& fixed, std::vector<char>& inactive) {
+  fixed.assign(yl.size(), 0);
+  for (Eigen::Index i = 0; i < yl.size(); ++i) fixed[i] = yl(i) == yu(i);
+  inactive.assign(cl.size(), 0);
+  for (Eigen::Index i = 0; i < cl.size(); ++i)
+    inactive[i] = cl(i) != cu(i) && !(cl(i) > -kInfiniteBound) && !(cu(i) < kInfiniteBound);
+}
+
 }  // namespace
 
-/// The KKT matrix of the reduced system, where each Hessian and Jacobian entry lands in
-/// its value array, and the LDL^T with its symbolic analysis: kept while the NLP's
-/// structure stays the same. The matrix is stored already in its fill-reducing order
-/// (AMD, computed once), as an upper triangle, so that each factorization reads it in
-/// place: Eigen's SimplicialLDLT otherwise copies a permuted matrix at every call.
-struct InteriorPoint::Workspace {
+/// The KKT matrix of the reduced system for one NLP structure and one set of fixed
+/// variables and unbounded rows, where each Hessian and Jacobian entry lands in its value
+/// array, and the LDL^T with its symbolic analysis. The matrix is stored already in its
+/// fill-reducing order (AMD, computed once), as an upper triangle, so that each
+/// factorization reads it in place: Eigen's SimplicialLDLT otherwise copies a permuted
+/// matrix at every call. Entries in a fixed variable's column or an unbounded row are
+/// left out of the pattern (their slot is -1): they are zero in every KKT matrix, and
+/// in a receding horizon the fixed start state, start wrench, time scale and final time
+/// would otherwise add a dense column and fill to every factorization.
+struct KktPattern {
   int n = -1, m = -1;
   IndexVec jac_rows, jac_cols, hess_rows, hess_cols;
+  std::vector<char> fixed, inactive;  // the masks the pattern leaves out (structural_masks)
   Eigen::SparseMatrix<double> K;    // P (KKT) P^T, upper triangle
   Eigen::VectorXi perm;             // position in K of the KKT's row i
-  std::vector<int> hess_slot, jac_slot, diag_slot;  // into K.valuePtr(), by the KKT's indices
+  std::vector<int> hess_slot, jac_slot, diag_slot;  // into K.valuePtr(), by the KKT's indices; -1: none
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
-  int analyses = 0;
-  long factorizations = 0;
   double delta_x_last = 0.0;  // the last inertia correction that was needed (0: none yet)
   int zero_failures = 0;      // steps in a row whose factorization without delta_x failed
 
-  /// Whether nlp has the structure this workspace was built for (compared entry by entry).
-  bool matches(const NlpInterface& nlp) const {
+  /// Whether nlp has the structure and the masks this pattern was built for (compared
+  /// entry by entry).
+  bool matches(const NlpInterface& nlp, const std::vector<char>& fixed_now, const std::vector<char>& inactive_now) const {
     if (nlp.num_variables() != n || nlp.num_constraints() != m ||
-        nlp.jacobian_nonzeros() != jac_rows.size() || nlp.hessian_nonzeros() != hess_rows.size())
+        nlp.jacobian_nonzeros() != jac_rows.size() || nlp.hessian_nonzeros() != hess_rows.size() ||
+        fixed_now != fixed || inactive_now != inactive)
       return false;
     IndexVec jr, jc, hr, hc;
     nlp.jacobian_structure(jr, jc);
@@ -86,26 +103,31 @@ struct InteriorPoint::Workspace {
     return jr == jac_rows && jc == jac_cols && hr == hess_rows && hc == hess_cols;
   }
 
-  void build(const NlpInterface& nlp) {
+  void build(const NlpInterface& nlp, const std::vector<char>& fixed_now, const std::vector<char>& inactive_now) {
     n = nlp.num_variables();
     m = nlp.num_constraints();
+    fixed = fixed_now;
+    inactive = inactive_now;
     nlp.jacobian_structure(jac_rows, jac_cols);
     nlp.hessian_structure(hess_rows, hess_cols);
     const int dim = n + m;
     // The KKT's entries (row, column) in its own indices, lower triangle.
     std::vector<std::pair<int, int>> entries;
     entries.reserve(hess_rows.size() + jac_rows.size() + dim);
+    std::vector<char> hess_kept(hess_rows.size()), jac_kept(jac_rows.size());
     for (Eigen::Index k = 0; k < hess_rows.size(); ++k) {
       const int r = hess_rows(k), c = hess_cols(k);
       if (r < 0 || c < 0 || r >= n || c >= n)
         throw std::invalid_argument("InteriorPoint: a Hessian entry lies outside the n x n matrix");
-      entries.emplace_back(std::max(r, c), std::min(r, c));
+      hess_kept[k] = !fixed[r] && !fixed[c];
+      if (hess_kept[k]) entries.emplace_back(std::max(r, c), std::min(r, c));
     }
     for (Eigen::Index k = 0; k < jac_rows.size(); ++k) {
       const int r = jac_rows(k), c = jac_cols(k);
       if (r < 0 || c < 0 || r >= m || c >= n)
         throw std::invalid_argument("InteriorPoint: a Jacobian entry lies outside the m x n matrix");
-      entries.emplace_back(n + r, c);
+      jac_kept[k] = !fixed[c] && !inactive[r];
+      if (jac_kept[k]) entries.emplace_back(n + r, c);
     }
     for (int i = 0; i < dim; ++i) entries.emplace_back(i, i);
     // AMD on the symmetric pattern.
@@ -142,15 +164,46 @@ struct InteriorPoint::Workspace {
       return static_cast<int>(std::lower_bound(begin, end, row) - inner);
     };
     hess_slot.resize(hess_rows.size());
-    for (Eigen::Index k = 0; k < hess_rows.size(); ++k) hess_slot[k] = slot(hess_rows(k), hess_cols(k));
+    for (Eigen::Index k = 0; k < hess_rows.size(); ++k)
+      hess_slot[k] = hess_kept[k] ? slot(hess_rows(k), hess_cols(k)) : -1;
     jac_slot.resize(jac_rows.size());
-    for (Eigen::Index k = 0; k < jac_rows.size(); ++k) jac_slot[k] = slot(n + jac_rows(k), jac_cols(k));
+    for (Eigen::Index k = 0; k < jac_rows.size(); ++k)
+      jac_slot[k] = jac_kept[k] ? slot(n + jac_rows(k), jac_cols(k)) : -1;
     diag_slot.resize(dim);
     for (int i = 0; i < dim; ++i) diag_slot[i] = slot(i, i);
     ldlt.analyzePattern(K);
-    ++analyses;
     delta_x_last = 0.0;
     zero_failures = 0;
+  }
+};
+
+/// The patterns an InteriorPoint has analysed, the last used last: a receding horizon
+/// alternates between a few (a cold solve with its start wrench free, warm ones with it
+/// fixed), and each keeps its analysis.
+struct InteriorPoint::Workspace {
+  static constexpr std::size_t kMaxPatterns = 4;
+  std::vector<std::unique_ptr<KktPattern>> patterns;
+  int analyses = 0;
+  long factorizations = 0;
+
+  /// The pattern of nlp under its current bounds, analysed if it is new.
+  KktPattern& pattern_for(const NlpInterface& nlp) {
+    Eigen::VectorXd yl(nlp.num_variables()), yu(nlp.num_variables()), cl(nlp.num_constraints()),
+        cu(nlp.num_constraints());
+    nlp.bounds(yl, yu, cl, cu);
+    std::vector<char> fixed, inactive;
+    structural_masks(yl, yu, cl, cu, fixed, inactive);
+    for (auto it = patterns.begin(); it != patterns.end(); ++it)
+      if ((*it)->matches(nlp, fixed, inactive)) {
+        std::rotate(it, it + 1, patterns.end());
+        return *patterns.back();
+      }
+    auto fresh = std::make_unique<KktPattern>();
+    fresh->build(nlp, fixed, inactive);
+    ++analyses;
+    if (patterns.size() == kMaxPatterns) patterns.erase(patterns.begin());
+    patterns.push_back(std::move(fresh));
+    return *patterns.back();
   }
 };
 
@@ -169,10 +222,10 @@ namespace {
 /// the NLP is called at its own y, and finish() turns the multipliers back.
 class Solve {
  public:
-  Solve(NlpInterface& nlp, const InteriorPointOptions& opt, const SolveOptions& so,
-        InteriorPoint::Workspace& ws, NlpResult& result)
-      : nlp_(nlp), opt_(opt), so_(so), ws_(ws), res_(result), n_(nlp.num_variables()),
-        m_(nlp.num_constraints()) {}
+  Solve(NlpInterface& nlp, const InteriorPointOptions& opt, const SolveOptions& so, KktPattern& kkt,
+        long& factorizations, NlpResult& result)
+      : nlp_(nlp), opt_(opt), so_(so), ws_(kkt), factorizations_(factorizations), res_(result),
+        n_(nlp.num_variables()), m_(nlp.num_constraints()) {}
 
   void run();
 
@@ -181,7 +234,8 @@ class Solve {
   NlpInterface& nlp_;
   const InteriorPointOptions& opt_;
   const SolveOptions& so_;
-  InteriorPoint::Workspace& ws_;
+  KktPattern& ws_;       // the KKT pattern of this NLP under its bounds
+  long& factorizations_;  // the solver object's count
   NlpResult& res_;
   const int n_, m_;
   Clock::time_point start_ = Clock::now();
@@ -313,7 +367,7 @@ void relax(BoundSet& b, int i) {
 void Solve::classify() {
   Eigen::VectorXd yl(n_), yu(n_), cl(m_), cu(m_);
   nlp_.bounds(yl, yu, cl, cu);
-  fixed_.assign(n_, 0);
+  structural_masks(yl, yu, cl, cu, fixed_, inactive_);  // as the KKT pattern was chosen by
   ybounds_.lower = yl;
   ybounds_.upper = yu;
   ybounds_.has_lower.assign(n_, 0);
@@ -324,16 +378,12 @@ void Solve::classify() {
       s << "InteriorPoint: variable " << i << " has lower bound " << yl(i) << " above its upper bound " << yu(i);
       throw std::invalid_argument(s.str());
     }
-    if (yl(i) == yu(i)) {
-      fixed_[i] = 1;
-      continue;
-    }
+    if (fixed_[i]) continue;
     ybounds_.has_lower[i] = yl(i) > -kInfiniteBound;
     ybounds_.has_upper[i] = yu(i) < kInfiniteBound;
     relax(ybounds_, i);
   }
   equality_.assign(m_, 0);
-  inactive_.assign(m_, 0);
   sbounds_.lower = cl;
   sbounds_.upper = cu;
   sbounds_.has_lower.assign(m_, 0);
@@ -350,7 +400,6 @@ void Solve::classify() {
     }
     sbounds_.has_lower[i] = cl(i) > -kInfiniteBound;
     sbounds_.has_upper[i] = cu(i) < kInfiniteBound;
-    inactive_[i] = !sbounds_.has_lower[i] && !sbounds_.has_upper[i];
     relax(sbounds_, i);
   }
 }
@@ -438,20 +487,19 @@ void Solve::fill_kkt(const Eigen::VectorXd* h, const Eigen::VectorXd& sigma_y, d
                      const Eigen::VectorXd& d) {
   double* v = ws_.K.valuePtr();
   std::fill(v, v + ws_.K.nonZeros(), 0.0);
+  // The pattern has no slot for entries of fixed variables and unbounded rows.
   if (h != nullptr)
-    for (std::size_t k = 0; k < ws_.hess_slot.size(); ++k) {
-      const int r = ws_.hess_rows(k), c = ws_.hess_cols(k);
-      if (!fixed_[r] && !fixed_[c]) v[ws_.hess_slot[k]] += (*h)(k);
-    }
+    for (std::size_t k = 0; k < ws_.hess_slot.size(); ++k)
+      if (ws_.hess_slot[k] >= 0) v[ws_.hess_slot[k]] += (*h)(k);
   for (std::size_t k = 0; k < ws_.jac_slot.size(); ++k)
-    if (!fixed_[ws_.jac_cols(k)] && !inactive_[ws_.jac_rows(k)]) v[ws_.jac_slot[k]] += jac_(k);
+    if (ws_.jac_slot[k] >= 0) v[ws_.jac_slot[k]] += jac_(k);
   for (int i = 0; i < n_; ++i) v[ws_.diag_slot[i]] += fixed_[i] ? 1.0 : sigma_y(i) + delta_x;
   for (int i = 0; i < m_; ++i) v[ws_.diag_slot[n_ + i]] = -d(i);
 }
 
 bool Solve::factorize_with_inertia(int want_negative) {
   ws_.ldlt.factorize(ws_.K);
-  ++ws_.factorizations;
+  ++factorizations_;
   if (ws_.ldlt.info() != Eigen::Success) return false;
   const Eigen::VectorXd& D = ws_.ldlt.vectorD();
   if (!D.allFinite()) return false;
@@ -912,11 +960,11 @@ NlpResult InteriorPoint::solve(NlpInterface& nlp, const SolveOptions& options) {
   detail::check_warm_start_sizes(warm, n, m, "InteriorPoint");
   if (options.hessian == HessianMode::limited_memory)
     throw std::invalid_argument("InteriorPoint: HessianMode::limited_memory is not supported (exact or gauss_newton)");
-  if (!ws_->matches(nlp)) ws_->build(nlp);
+  const auto start = Clock::now();
+  KktPattern& kkt = ws_->pattern_for(nlp);
   const InteriorPointOptions settings = with_ipopt_options(options_, options.ipopt, warm.x.size() != 0);
   NlpResult result;
-  const auto start = Clock::now();
-  Solve(nlp, settings, options, *ws_, result).run();
+  Solve(nlp, settings, options, kkt, ws_->factorizations, result).run();
   result.status_name = status_name(result.status);
   result.total_seconds = std::chrono::duration<double>(Clock::now() - start).count();
   return result;

@@ -91,7 +91,9 @@ class InteriorPoint {
   /// Replaces the settings; the KKT analysis is kept.
   void set_options(const InteriorPointOptions& options) { options_ = options; }
   /// How many symbolic analyses (orderings) of a KKT pattern this object has made: one
-  /// per distinct NLP structure it has solved.
+  /// per distinct NLP structure and set of fixed variables (y_l = y_u) and unbounded
+  /// rows it has solved, whose entries the pattern leaves out. The last four patterns
+  /// are kept, so a receding horizon's cold and warm solves are analysed once each.
   int symbolic_analyses() const;
   /// Numeric LDL^T factorizations over the object's life (inertia corrections included).
   long factorizations() const;
