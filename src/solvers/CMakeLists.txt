@@ -4,5 +4,6 @@ target_sources(hrom_collocation PRIVATE
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/adapter.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/heap.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/ipopt/registry.cpp)
-# hrom's own interior-point solver (Eigen's sparse LDL^T, no MUMPS).
-target_sources(hrom_collocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/interior_point/solver.cpp)
+# hrom's own interior-point solver (a supernodal LDL^T on Eigen's sparse matrices, no MUMPS).
+target_sources(hrom_collocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/interior_point/solver.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/interior_point/supernodal_ldlt.cpp)

@@ -6,7 +6,9 @@ hrom_add_test(test_collocation
   test_parallel.cpp
   test_heap.cpp
   test_inputs.cpp
-  test_interior_point.cpp)
+  test_interior_point.cpp
+  test_supernodal_ldlt.cpp)
+target_include_directories(test_collocation PRIVATE ${PROJECT_SOURCE_DIR}/src)
 
 # Under the sanitizers these four files' AD instantiations were half of CI's sanitizer
 # build (759 of 1583 CPU-s at -O1). At -O0 (the last -O wins) they compile in 421 s and

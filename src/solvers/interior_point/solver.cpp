@@ -8,9 +8,10 @@
 /// delta_c on equality rows (docs/collocation.md, "hrom's interior-point solver").
 #include "hrom/solvers/interior_point/solver.hpp"
 #include "../solve_support.hpp"
+#include "supernodal_ldlt.hpp"
 
 #include <Eigen/Sparse>
-#include <Eigen/SparseCholesky>
+#include <Eigen/OrderingMethods>
 
 #include <algorithm>
 #include <chrono>
@@ -73,9 +74,8 @@ void structural_masks(const Eigen::VectorXd& yl, const Eigen::VectorXd& yu, cons
 /// The KKT matrix of the reduced system for one NLP structure and one set of fixed
 /// variables and unbounded rows, where each Hessian and Jacobian entry lands in its value
 /// array, and the LDL^T with its symbolic analysis. The matrix is stored already in its
-/// fill-reducing order (AMD, computed once), as an upper triangle, so that each
-/// factorization reads it in place: Eigen's SimplicialLDLT otherwise copies a permuted
-/// matrix at every call. Entries in a fixed variable's column or an unbounded row are
+/// fill-reducing order (AMD, computed once), as an upper triangle, which the supernodal
+/// LDL^T (supernodal_ldlt.hpp) reads in place at every factorization. Entries in a fixed variable's column or an unbounded row are
 /// left out of the pattern (their slot is -1): they are zero in every KKT matrix, and
 /// in a receding horizon the fixed start state, start wrench, time scale and final time
 /// would otherwise add a dense column and fill to every factorization.
@@ -86,7 +86,7 @@ struct KktPattern {
   Eigen::SparseMatrix<double> K;    // P (KKT) P^T, upper triangle
   Eigen::VectorXi perm;             // position in K of the KKT's row i
   std::vector<int> hess_slot, jac_slot, diag_slot;  // into K.valuePtr(), by the KKT's indices; -1: none
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt;
+  SupernodalLdlt ldlt;
   double delta_x_last = 0.0;  // the last inertia correction that was needed (0: none yet)
   int zero_failures = 0;      // steps in a row whose factorization without delta_x failed
 
@@ -171,7 +171,7 @@ struct KktPattern {
       jac_slot[k] = jac_kept[k] ? slot(n + jac_rows(k), jac_cols(k)) : -1;
     diag_slot.resize(dim);
     for (int i = 0; i < dim; ++i) diag_slot[i] = slot(i, i);
-    ldlt.analyzePattern(K);
+    ldlt.analyze(K);
     delta_x_last = 0.0;
     zero_failures = 0;
   }
@@ -498,10 +498,9 @@ void Solve::fill_kkt(const Eigen::VectorXd* h, const Eigen::VectorXd& sigma_y, d
 }
 
 bool Solve::factorize_with_inertia(int want_negative) {
-  ws_.ldlt.factorize(ws_.K);
   ++factorizations_;
-  if (ws_.ldlt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd& D = ws_.ldlt.vectorD();
+  if (!ws_.ldlt.factorize(ws_.K)) return false;
+  const Eigen::VectorXd& D = ws_.ldlt.pivots();
   if (!D.allFinite()) return false;
   return (D.array() < 0.0).count() == want_negative;
 }
@@ -510,12 +509,14 @@ Eigen::VectorXd Solve::kkt_solve(const Eigen::VectorXd& b) {
   const Eigen::Index dim = b.size();
   Eigen::VectorXd bp(dim);
   for (Eigen::Index i = 0; i < dim; ++i) bp(ws_.perm(i)) = b(i);
-  Eigen::VectorXd xp = ws_.ldlt.solve(bp);
+  Eigen::VectorXd xp = bp;
+  ws_.ldlt.solve_in_place(xp);
   const double scale = 1.0 + b.lpNorm<Eigen::Infinity>();
   for (int k = 0; k < 3; ++k) {
-    const Eigen::VectorXd r = bp - ws_.K.selfadjointView<Eigen::Upper>() * xp;
+    Eigen::VectorXd r = bp - ws_.K.selfadjointView<Eigen::Upper>() * xp;
     if (!(r.lpNorm<Eigen::Infinity>() > 1e-12 * scale)) break;
-    xp += ws_.ldlt.solve(r);
+    ws_.ldlt.solve_in_place(r);
+    xp += r;
   }
   Eigen::VectorXd x(dim);
   for (Eigen::Index i = 0; i < dim; ++i) x(i) = xp(ws_.perm(i));

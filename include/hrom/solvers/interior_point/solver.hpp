@@ -2,7 +2,8 @@
 /// \file
 /// hrom's own primal-dual interior-point solver for any NlpInterface: the same problem
 /// statement, warm start and result as the Ipopt front end (solvers/ipopt/solver.hpp),
-/// with the Newton systems solved by Eigen's sparse LDL^T. Its one job beside Ipopt:
+/// with the Newton systems solved by a supernodal sparse LDL^T (src/solvers/interior_point/
+/// supernodal_ldlt.hpp) on Eigen's sparse matrices. Its one job beside Ipopt:
 /// re-solving the same problem many times (a receding horizon). The KKT matrix's
 /// ordering and symbolic factorization are computed once per sparsity pattern and kept
 /// by the solver object across solves, which Ipopt 3.11 with MUMPS redoes at every solve
