@@ -59,7 +59,7 @@ KeySpec hessian_key(std::string key, Field field) {
 template <class Field>
 KeySpec solver_key(std::string key, std::string what, Field field) {
   KeySpec s{std::move(key), "",
-            "NLP solver of " + what + ": ipopt (Ipopt with MUMPS) or interior_point (hrom's own, on Eigen's sparse "
+            "NLP solver of " + what + ": ipopt (Ipopt with MUMPS) or interior_point (hrom's own, on a supernodal sparse "
             "LDL^T, its ordering kept across solves; Ipopt's algorithm, a failed line search handed to Ipopt)",
             Kind::choice, Range{}, {"ipopt", "interior_point"}, {}, {}};
   s.set = [field](Config& c, const Value& v) {

@@ -36,7 +36,7 @@ inline const char* to_string(OcpHessian h) {
 enum class OcpSolver {
   ipopt,          ///< Ipopt 3.11 with MUMPS (solvers::solve_nlp)
   /// hrom's interior point (solvers::InteriorPoint): Ipopt's algorithm without its
-  /// restoration phase, on Eigen's sparse LDL^T, its symbolic analysis kept across solves
+  /// restoration phase, on a supernodal sparse LDL^T, its symbolic analysis kept across solves
   interior_point
 };
 /// The solver's name as the config writes it: "ipopt", "interior_point".
