@@ -24,3 +24,4 @@ target_link_libraries(hrom-bench-collocation PRIVATE hrom::hrom CLI11::CLI11 hro
 # hrom-bench-mpc: the receding-horizon controller's solve times; exact vs FD derivatives.
 add_executable(hrom-bench-mpc bench_mpc.cpp)
 target_link_libraries(hrom-bench-mpc PRIVATE hrom::hrom CLI11::CLI11 hrom_warnings)
+target_include_directories(hrom-bench-mpc PRIVATE ${PROJECT_SOURCE_DIR}/src)

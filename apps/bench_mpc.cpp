@@ -20,7 +20,11 @@
 #include <thread>
 #include <vector>
 
+#include <Eigen/OrderingMethods>
+#include <Eigen/SparseCholesky>
+
 #include "hrom/solvers/ipopt/heap.hpp"
+#include "solvers/interior_point/supernodal_ldlt.hpp"  // the interior point's private factorization (src/)
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/control/thrust_ocp.hpp"
@@ -115,6 +119,70 @@ struct FdRow {
 
 }  // namespace
 
+/// The interior point's KKT factorization on the receding problem: its matrix
+/// [H + I, J^T; J, -1e-8 I] (the Gauss-Newton Hessian H and Jacobian J given as values
+/// of tr's patterns), fixed variables left out as the solver leaves them, in
+/// AMD order; factorized 500 times by the solver's SupernodalLdlt and by Eigen's
+/// SimplicialLDLT, interleaved: medians, the median of the per-pair ratio, and the
+/// largest relative difference of the pivots.
+template <class Tr>
+void kkt_factorizations(const Tr& tr, const Eigen::VectorXd& jac, const Eigen::VectorXd& hess) {
+  const int n = tr.num_variables(), m = tr.num_constraints(), dim = n + m;
+  Eigen::VectorXd yl(n), yu(n), cl(m), cu(m);
+  tr.bounds(yl, yu, cl, cu);
+  hrom::solvers::IndexVec jr, jc, hr, hc;
+  tr.jacobian_structure(jr, jc);
+  tr.hessian_structure(hr, hc);
+  std::vector<Eigen::Triplet<double>> t;
+  for (Eigen::Index k = 0; k < hr.size(); ++k)
+    if (yl(hr(k)) != yu(hr(k)) && yl(hc(k)) != yu(hc(k)))
+      t.emplace_back(std::max(hr(k), hc(k)), std::min(hr(k), hc(k)), hess(k));
+  for (Eigen::Index k = 0; k < jr.size(); ++k)
+    if (yl(jc(k)) != yu(jc(k))) t.emplace_back(n + jr(k), jc(k), jac(k));
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, 1.0);
+  for (int i = 0; i < m; ++i) t.emplace_back(n + i, n + i, -1e-8);
+  Eigen::SparseMatrix<double> lower(dim, dim);
+  lower.setFromTriplets(t.begin(), t.end());
+  const Eigen::SparseMatrix<double> full = lower.selfadjointView<Eigen::Lower>();
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> inverse;
+  Eigen::AMDOrdering<int>()(full, inverse);
+  const Eigen::VectorXi perm = Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int>(inverse.inverse()).indices();
+  std::vector<Eigen::Triplet<double>> tp;
+  for (const auto& e : t) {
+    const int r = perm(e.row()), c = perm(e.col());
+    tp.emplace_back(std::min(r, c), std::max(r, c), e.value());
+  }
+  Eigen::SparseMatrix<double> K(dim, dim);
+  K.setFromTriplets(tp.begin(), tp.end());
+  K.makeCompressed();
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Upper, Eigen::NaturalOrdering<int>> eigen;
+  eigen.analyzePattern(K);
+  hrom::solvers::SupernodalLdlt own;
+  own.analyze(K);
+  std::vector<double> own_us, eigen_us, ratio;
+  bool ok = true;
+  for (int rep = 0; rep < 500; ++rep) {
+    const auto t0 = Clock::now();
+    ok = own.factorize(K) && ok;
+    const auto t1 = Clock::now();
+    eigen.factorize(K);
+    const auto t2 = Clock::now();
+    own_us.push_back(1e6 * std::chrono::duration<double>(t1 - t0).count());
+    eigen_us.push_back(1e6 * std::chrono::duration<double>(t2 - t1).count());
+    ratio.push_back(own_us.back() / eigen_us.back());
+  }
+  const Eigen::VectorXd& d = eigen.vectorD();
+  const double pivot_diff =
+      ok && eigen.info() == Eigen::Success ? ((own.pivots() - d).array().abs() / d.array().abs()).maxCoeff() : NAN;
+  std::printf("\nThe interior point's KKT factorization on this problem (dimension %d, nnz(L) %ld, %d supernodes),\n"
+              "medians of 500, interleaved:\n\n%-46s %12s %12s %8s\n",
+              dim, static_cast<long>(eigen.matrixL().nestedExpression().nonZeros()), own.supernodes(), "",
+              "own [us]", "Eigen [us]", "own/Eigen");
+  std::printf("%-46s %12.1f %12.1f %8.3f\n", "LDL^T: SupernodalLdlt / SimplicialLDLT", median(own_us),
+              median(eigen_us), median(ratio));
+  std::printf("%-46s %12.1e\n", "largest relative difference of the pivots", pivot_diff);
+}
+
 /// One receding problem's derivatives at the walk's start state, perturbed, with the
 /// model's own first derivatives (JacobianMode::automatic) and with forward AD of every
 /// functor (JacobianMode::forward_ad): medians of 200 evaluations each, interleaved, on
@@ -160,6 +228,7 @@ void derivative_modes(const hrom::Config& cfg) {
               median(first[1]), median(first[0]) / median(first[1]));
   std::printf("%-46s %12.1f %12.1f %8.3f\n", "Gauss-Newton Hessian (first order cached)", median(gn[0]),
               median(gn[1]), median(gn[0]) / median(gn[1]));
+  kkt_factorizations(tr, jac, hess);
 }
 
 int main(int argc, char** argv) {
