@@ -99,7 +99,7 @@ inline LegTaylor foot_from_hip_taylor(const JointTrajectoryTable& table, double 
   return out;
 }
 
-/// legs with the model's hips added to the offsets.
+/// The legs with the model's hips added to the offsets.
 inline LegTaylor with_hips(const Model& model, LegTaylor legs) {
   for (int i = 0; i < 4; ++i) legs.r[i] = model.hip_B[i] + legs.r[i];
   return legs;

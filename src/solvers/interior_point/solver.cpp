@@ -224,7 +224,7 @@ class Solve {
  public:
   Solve(NlpInterface& nlp, const InteriorPointOptions& opt, const SolveOptions& so, KktPattern& kkt,
         long& factorizations, NlpResult& result)
-      : nlp_(nlp), opt_(opt), so_(so), ws_(kkt), factorizations_(factorizations), res_(result),
+      : nlp_(nlp), opt_(opt), so_(so), kkt_(kkt), factorizations_(factorizations), res_(result),
         n_(nlp.num_variables()), m_(nlp.num_constraints()) {}
 
   void run();
@@ -234,7 +234,7 @@ class Solve {
   NlpInterface& nlp_;
   const InteriorPointOptions& opt_;
   const SolveOptions& so_;
-  KktPattern& ws_;       // the KKT pattern of this NLP under its bounds
+  KktPattern& kkt_;      // the KKT pattern of this NLP under its bounds
   long& factorizations_;  // the solver object's count
   NlpResult& res_;
   const int n_, m_;
@@ -269,7 +269,7 @@ class Solve {
     nlp_.objective_gradient(y_, grad_);
     grad_ *= obj_scale_;
     nlp_.jacobian_values(y_, jac_);
-    for (Eigen::Index k = 0; k < jac_.size(); ++k) jac_(k) *= row_scale_(ws_.jac_rows(k));
+    for (Eigen::Index k = 0; k < jac_.size(); ++k) jac_(k) *= row_scale_(kkt_.jac_rows(k));
     return grad_.allFinite() && jac_.allFinite();
   }
   bool eval_hessian(Eigen::VectorXd& h) {
@@ -284,7 +284,7 @@ class Solve {
   Eigen::VectorXd jac_transpose_times(const Eigen::VectorXd& v) const {
     Eigen::VectorXd out = Eigen::VectorXd::Zero(n_);
     for (Eigen::Index k = 0; k < jac_.size(); ++k) {
-      const int r = ws_.jac_rows(k), c = ws_.jac_cols(k);
+      const int r = kkt_.jac_rows(k), c = kkt_.jac_cols(k);
       if (!inactive_[r]) out(c) += jac_(k) * v(r);
     }
     for (int i = 0; i < n_; ++i)
@@ -367,7 +367,7 @@ void relax(BoundSet& b, int i) {
 void Solve::classify() {
   Eigen::VectorXd yl(n_), yu(n_), cl(m_), cu(m_);
   nlp_.bounds(yl, yu, cl, cu);
-  structural_masks(yl, yu, cl, cu, fixed_, inactive_);  // as the KKT pattern was chosen by
+  structural_masks(yl, yu, cl, cu, fixed_, inactive_);  // the masks that chose the KKT pattern
   ybounds_.lower = yl;
   ybounds_.upper = yu;
   ybounds_.has_lower.assign(n_, 0);
@@ -407,7 +407,7 @@ void Solve::classify() {
 void Solve::scale_at_start(const Eigen::VectorXd& y0) {
   // Ipopt's gradient-based scaling: f and each row of c scaled down so that its largest
   // gradient entry at the start point is at most max_gradient.
-  Eigen::VectorXd g(n_), jv(ws_.jac_rows.size());
+  Eigen::VectorXd g(n_), jv(kkt_.jac_rows.size());
   {
     ScopedTimer t(res_.derivative_seconds);
     nlp_.objective_gradient(y0, g);
@@ -420,7 +420,7 @@ void Solve::scale_at_start(const Eigen::VectorXd& y0) {
   obj_scale_ = std::isfinite(gmax) && gmax > big ? big / gmax : 1.0;
   Eigen::VectorXd rmax = Eigen::VectorXd::Zero(m_);
   for (Eigen::Index k = 0; k < jv.size(); ++k)
-    if (!fixed_[ws_.jac_cols(k)]) rmax(ws_.jac_rows(k)) = std::max(rmax(ws_.jac_rows(k)), std::abs(jv(k)));
+    if (!fixed_[kkt_.jac_cols(k)]) rmax(kkt_.jac_rows(k)) = std::max(rmax(kkt_.jac_rows(k)), std::abs(jv(k)));
   row_scale_ = Eigen::VectorXd::Ones(m_);
   for (int i = 0; i < m_; ++i)
     if (std::isfinite(rmax(i)) && rmax(i) > big) row_scale_(i) = big / rmax(i);
@@ -442,7 +442,7 @@ bool Solve::start_point() {
   zsu_ = Eigen::VectorXd::Zero(m_);
   c_ = Eigen::VectorXd::Zero(m_);
   grad_ = Eigen::VectorXd::Zero(n_);
-  jac_ = Eigen::VectorXd::Zero(ws_.jac_rows.size());
+  jac_ = Eigen::VectorXd::Zero(kkt_.jac_rows.size());
   for (int i = 0; i < n_; ++i)
     if (fixed_[i]) y_(i) = ybounds_.lower(i);
   const double push = warm_starting ? opt_.warm_bound_push : opt_.bound_push;
@@ -485,22 +485,22 @@ bool Solve::start_point() {
 
 void Solve::fill_kkt(const Eigen::VectorXd* h, const Eigen::VectorXd& sigma_y, double delta_x,
                      const Eigen::VectorXd& d) {
-  double* v = ws_.K.valuePtr();
-  std::fill(v, v + ws_.K.nonZeros(), 0.0);
+  double* v = kkt_.K.valuePtr();
+  std::fill(v, v + kkt_.K.nonZeros(), 0.0);
   // The pattern has no slot for entries of fixed variables and unbounded rows.
   if (h != nullptr)
-    for (std::size_t k = 0; k < ws_.hess_slot.size(); ++k)
-      if (ws_.hess_slot[k] >= 0) v[ws_.hess_slot[k]] += (*h)(k);
-  for (std::size_t k = 0; k < ws_.jac_slot.size(); ++k)
-    if (ws_.jac_slot[k] >= 0) v[ws_.jac_slot[k]] += jac_(k);
-  for (int i = 0; i < n_; ++i) v[ws_.diag_slot[i]] += fixed_[i] ? 1.0 : sigma_y(i) + delta_x;
-  for (int i = 0; i < m_; ++i) v[ws_.diag_slot[n_ + i]] = -d(i);
+    for (std::size_t k = 0; k < kkt_.hess_slot.size(); ++k)
+      if (kkt_.hess_slot[k] >= 0) v[kkt_.hess_slot[k]] += (*h)(k);
+  for (std::size_t k = 0; k < kkt_.jac_slot.size(); ++k)
+    if (kkt_.jac_slot[k] >= 0) v[kkt_.jac_slot[k]] += jac_(k);
+  for (int i = 0; i < n_; ++i) v[kkt_.diag_slot[i]] += fixed_[i] ? 1.0 : sigma_y(i) + delta_x;
+  for (int i = 0; i < m_; ++i) v[kkt_.diag_slot[n_ + i]] = -d(i);
 }
 
 bool Solve::factorize_with_inertia(int want_negative) {
   ++factorizations_;
-  if (!ws_.ldlt.factorize(ws_.K)) return false;
-  const Eigen::VectorXd& D = ws_.ldlt.pivots();
+  if (!kkt_.ldlt.factorize(kkt_.K)) return false;
+  const Eigen::VectorXd& D = kkt_.ldlt.pivots();
   if (!D.allFinite()) return false;
   return (D.array() < 0.0).count() == want_negative;
 }
@@ -508,18 +508,18 @@ bool Solve::factorize_with_inertia(int want_negative) {
 Eigen::VectorXd Solve::kkt_solve(const Eigen::VectorXd& b) {
   const Eigen::Index dim = b.size();
   Eigen::VectorXd bp(dim);
-  for (Eigen::Index i = 0; i < dim; ++i) bp(ws_.perm(i)) = b(i);
+  for (Eigen::Index i = 0; i < dim; ++i) bp(kkt_.perm(i)) = b(i);
   Eigen::VectorXd xp = bp;
-  ws_.ldlt.solve_in_place(xp);
+  kkt_.ldlt.solve_in_place(xp);
   const double scale = 1.0 + b.lpNorm<Eigen::Infinity>();
   for (int k = 0; k < 3; ++k) {
-    Eigen::VectorXd r = bp - ws_.K.selfadjointView<Eigen::Upper>() * xp;
+    Eigen::VectorXd r = bp - kkt_.K.selfadjointView<Eigen::Upper>() * xp;
     if (!(r.lpNorm<Eigen::Infinity>() > 1e-12 * scale)) break;
-    ws_.ldlt.solve_in_place(r);
+    kkt_.ldlt.solve_in_place(r);
     xp += r;
   }
   Eigen::VectorXd x(dim);
-  for (Eigen::Index i = 0; i < dim; ++i) x(i) = xp(ws_.perm(i));
+  for (Eigen::Index i = 0; i < dim; ++i) x(i) = xp(kkt_.perm(i));
   return x;
 }
 
@@ -638,12 +638,12 @@ bool Solve::step(const Eigen::VectorXd& h, StepInfo& info) {
   // solve does not depend on the ones before).
   constexpr double kMinDeltaX = 1e-6;
   constexpr int kZeroTries = 3;
-  double& last = ws_.delta_x_last;
-  const bool try_zero = so_.hessian != HessianMode::gauss_newton || ws_.zero_failures < kZeroTries;
+  double& last = kkt_.delta_x_last;
+  const bool try_zero = so_.hessian != HessianMode::gauss_newton || kkt_.zero_failures < kZeroTries;
   double delta_x = try_zero ? 0.0 : std::max(kMinDeltaX, last / 3.0);
   fill_kkt(&h, sigma_y, delta_x, d);
   bool ok = factorize_with_inertia(m_);
-  if (try_zero) ws_.zero_failures = ok ? 0 : ws_.zero_failures + 1;
+  if (try_zero) kkt_.zero_failures = ok ? 0 : kkt_.zero_failures + 1;
   if (!ok) {
     const double grow = last == 0.0 ? 100.0 : 8.0;
     delta_x = delta_x > 0.0 ? delta_x * grow : last == 0.0 ? 1e-4 : std::max(1e-20, last / 3.0);
@@ -824,8 +824,8 @@ bool Solve::step(const Eigen::VectorXd& h, StepInfo& info) {
 void Solve::run() {
   res_.status = SolveStatus::internal_error;
   if (so_.hessian != HessianMode::gauss_newton) {
-    ws_.delta_x_last = 0.0;
-    ws_.zero_failures = 0;
+    kkt_.delta_x_last = 0.0;
+    kkt_.zero_failures = 0;
   }
   classify();
   const bool warm_starting = so_.warm_start.x.size() != 0;
@@ -846,7 +846,7 @@ void Solve::run() {
     // a bound multiplier too): z_l - z_u = grad f + J^T lambda.
     Eigen::VectorXd r = grad_;
     for (Eigen::Index k = 0; k < jac_.size(); ++k)
-      if (!inactive_[ws_.jac_rows(k)]) r(ws_.jac_cols(k)) += jac_(k) * lam_(ws_.jac_rows(k));
+      if (!inactive_[kkt_.jac_rows(k)]) r(kkt_.jac_cols(k)) += jac_(k) * lam_(kkt_.jac_rows(k));
     for (int i = 0; i < n_; ++i) {
       if (!fixed_[i]) continue;
       res_.z_lower(i) = std::max(r(i), 0.0) / obj_scale_;
@@ -859,7 +859,7 @@ void Solve::run() {
   const double theta0 = primal_residual(c_, s_).lpNorm<1>();
   theta_max_ = 1e4 * std::max(1.0, theta0);
   theta_min_ = 1e-4 * std::max(1.0, theta0);
-  Eigen::VectorXd h(ws_.hess_rows.size());
+  Eigen::VectorXd h(kkt_.hess_rows.size());
   int acceptable_count = 0;
   StepInfo info;
   for (int iter = 0;; ++iter) {

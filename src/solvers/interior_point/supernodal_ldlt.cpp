@@ -88,7 +88,7 @@ void SupernodalLdlt::analyze(const Eigen::SparseMatrix<double>& K) {
       p1 = p2;
     }
   }
-  product_.assign(static_cast<std::size_t>(max_rows) * max_width, 0.0);
+  product_.assign(static_cast<std::size_t>(max_rows), 0.0);
   scaled_.assign(static_cast<std::size_t>(max_width) * max_width, 0.0);
   D_ = Eigen::VectorXd::Zero(n_);
 }
@@ -110,10 +110,12 @@ bool SupernodalLdlt::factorize(const Eigen::SparseMatrix<double>& K) {
       const ConstBlock Ld(values_.data() + offset_[u.d] + u.p1, m, wd, Eigen::OuterStride<>(nrd));
       Eigen::Map<Eigen::MatrixXd> S(scaled_.data(), q, wd);
       for (int k = 0; k < wd; ++k) S.col(k) = Ld.col(k).head(q) * D_(first_[u.d] + k);
-      // W = Ld S^T column by column, as updates of whole columns (contiguous, vectorized)
-      // rather than as dot products along the short inner dimension; only rows jj on.
+      // Each column of W = Ld S^T (rows jj on) as updates of whole columns of Ld
+      // (contiguous, vectorized) rather than as dot products along the short inner
+      // dimension, then subtracted where its rows are in s.
+      const int* rel = rel_.data() + u.rel;
       for (int jj = 0; jj < q; ++jj) {
-        double* Wc = product_.data() + static_cast<long>(jj) * m;
+        double* Wc = product_.data();
         for (int i = jj; i < m; ++i) Wc[i] = 0.0;
         int k = 0;
         for (; k + 1 < wd; k += 2) {
@@ -127,11 +129,7 @@ bool SupernodalLdlt::factorize(const Eigen::SparseMatrix<double>& K) {
           const double* L0 = Ld.data() + static_cast<long>(k) * nrd;
           for (int i = jj; i < m; ++i) Wc[i] += L0[i] * a0;
         }
-      }
-      const int* rel = rel_.data() + u.rel;
-      for (int jj = 0; jj < q; ++jj) {
         double* Bc = B + static_cast<long>(rows_[u.d][u.p1 + jj] - c0) * nr;
-        const double* Wc = product_.data() + static_cast<long>(jj) * m;
         for (int i = jj; i < m; ++i) Bc[rel[i]] -= Wc[i];
       }
     }

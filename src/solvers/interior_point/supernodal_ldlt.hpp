@@ -53,7 +53,7 @@ class SupernodalLdlt {
   std::vector<std::vector<Update>> updates_;  // by target supernode
   std::vector<int> rel_;
   std::vector<double> values_;          // the blocks: L below the diagonal, column-major
-  std::vector<double> product_, scaled_;  // workspace of one update
+  std::vector<double> product_, scaled_;  // workspace of one update: a column of it, D_d L_d^T's rows
   Eigen::VectorXd D_;
 };
 
