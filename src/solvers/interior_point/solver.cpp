@@ -75,10 +75,11 @@ void structural_masks(const Eigen::VectorXd& yl, const Eigen::VectorXd& yu, cons
 /// variables and unbounded rows, where each Hessian and Jacobian entry lands in its value
 /// array, and the LDL^T with its symbolic analysis. The matrix is stored already in its
 /// fill-reducing order (AMD, computed once), as an upper triangle, which the supernodal
-/// LDL^T (supernodal_ldlt.hpp) reads in place at every factorization. Entries in a fixed variable's column or an unbounded row are
-/// left out of the pattern (their slot is -1): they are zero in every KKT matrix, and
-/// in a receding horizon the fixed start state, start wrench, time scale and final time
-/// would otherwise add a dense column and fill to every factorization.
+/// LDL^T (supernodal_ldlt.hpp) reads in place at every factorization. Entries in a fixed
+/// variable's column or an unbounded row are left out of the pattern (their slot is -1):
+/// they are zero in every KKT matrix, and in a receding horizon the fixed start state,
+/// start wrench, time scale and final time would otherwise add a dense column and fill
+/// to every factorization.
 struct KktPattern {
   int n = -1, m = -1;
   IndexVec jac_rows, jac_cols, hess_rows, hess_cols;
