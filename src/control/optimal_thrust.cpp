@@ -342,6 +342,21 @@ solvers::WarmStart MpcThrust::shifted_warm_start(const collocation::Solution& fr
         old.lambda.segment(L.defect_row(static_cast<int>(std::clamp<long>(j + shift, 0, N - 1))), L.nx);
   for (int j = 0; j <= N; ++j) w.lambda.segment(L.path_row(j), L.ng) = old.lambda.segment(L.path_row(knot(j)), L.ng);
   w.x.segment(L.state_index(0), L.nx) = x0;
+  // Knots past the old horizon's end have no state of their own: the one before carried
+  // over the interval under its wrench held. The old last state repeated put the warm
+  // start's largest defect in its last interval, and the EDF-force bounds there cut the
+  // first steps short: carried, the shipped walks took 6-8 % fewer iterations
+  // (docs/controllers.md, "mpc: the receding horizon"); RK4 at a stable step did no
+  // better than four implicit steps, for 20 times their cost.
+  constexpr int kCarrySteps = 4;
+  const ThrustOcpModel& f = ocp_->problem().dynamics;
+  for (int j = 1; j <= N; ++j) {
+    const double tau = t_start + j * h;
+    if (tau <= from.times(N) + 1e-9 * h) continue;
+    const Eigen::Matrix<double, 13, 1> x_before = w.x.segment(L.state_index(j - 1), L.nx);
+    const Vec4<double> u_before = w.x.segment(L.control_index(j - 1), L.nu);
+    w.x.segment(L.state_index(j), L.nx) = linearly_implicit_euler(f, x_before, u_before, tau - h, h, kCarrySteps);
+  }
   return w;
 }
 

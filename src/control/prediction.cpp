@@ -1,6 +1,7 @@
 #include "hrom/control/prediction.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <stdexcept>
 
 namespace hrom {
@@ -14,6 +15,22 @@ double stable_rk4_step(const ThrustOcpModel& f, const Eigen::Matrix<double, 13, 
   const Eigen::EigenSolver<Eigen::Matrix<double, 13, 13>> eig(J.leftCols<13>(), /*computeEigenvectors=*/false);
   const double rho = eig.eigenvalues().cwiseAbs().maxCoeff();
   return rho * max_step > 1.0 ? 1.0 / rho : max_step;
+}
+
+Eigen::Matrix<double, 13, 1> linearly_implicit_euler(const ThrustOcpModel& f, const Eigen::Matrix<double, 13, 1>& x,
+                                                     const Vec4<double>& u, double t, double duration, int steps) {
+  if (steps < 1 || !(duration >= 0.0))
+    throw std::invalid_argument("linearly_implicit_euler: need steps >= 1 and duration >= 0");
+  using Mat13 = Eigen::Matrix<double, 13, 13>;
+  const double h = duration / steps;
+  Eigen::Matrix<double, 13, 1> xs = x, xdot;
+  Eigen::Matrix<double, 13, 18> J;
+  for (int k = 0; k < steps; ++k) {
+    f.jacobian(xs, u, t + k * h, xdot, J);
+    const Mat13 A = Mat13::Identity() - h * J.leftCols<13>();
+    xs += h * A.partialPivLu().solve(xdot);
+  }
+  return xs;
 }
 
 }  // namespace hrom

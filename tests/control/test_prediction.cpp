@@ -1,6 +1,8 @@
 // The MPC's delay compensation carries the optimizer's model over a latency by RK4. Its
 // step must resolve the model's fastest mode (the smooth friction at the stance feet
-// against the body's roll), which a step sized for the body's motion does not.
+// against the body's roll), which a step sized for the body's motion does not. The warm
+// start's new last knot is carried by linearly implicit Euler instead, which stays
+// bounded at steps RK4 cannot take.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -82,4 +84,51 @@ TEST_CASE("stable_rk4_step: the stance's stiff mode sets it, free flight leaves 
   CHECK(stable_rk4_step(f, flying, u, 0.0, 1e-3) == 1e-3);
   CHECK_THROWS_AS(stable_rk4_step(f, standing, u, 0.0, 0.0), std::invalid_argument);
   CHECK_THROWS_AS(stable_rk4_step(f, standing, u, 0.0, -1e-3), std::invalid_argument);
+}
+
+TEST_CASE("linearly_implicit_euler: bounded at RK4-unstable steps, first order, a better guess than the state held",
+          "[mpc][warm_start][prediction]") {
+  const DefaultModel m;
+  const ThrustOcpModel& f = m.f;
+  const BodyTrajectory pd = pd_rollout(m.cfg, m.cfg.pd);
+  const double h = 0.02;  // the default knot interval [s]
+  const int steps = 4;    // as MpcThrust's warm start: 5 ms, about 20 times 1 / rho in stance
+  int samples = 0, better = 0, rk4_off = 0;
+  for (Eigen::Index k = 100; k + 1 < pd.times.size(); k += 100) {
+    const double t = pd.times(k);
+    const X x = pd.states.col(k);
+    const Vec4<double> u = pd.wrenches.col(k);
+    INFO("t = " << t << " s");
+    const double h_rk4 = stable_rk4_step(f, x, u, t, kMaxPredictionStep);
+    const X exact = carried(f, x, u, t, h, 4 * static_cast<long>(std::ceil(h / h_rk4)));
+    const X implicit = linearly_implicit_euler(f, x, u, t, h, steps);
+    REQUIRE(implicit.allFinite());
+    // Bounded: within the state's own change over the interval, times a few.
+    const double moved = (exact - x).cwiseAbs().maxCoeff();
+    CHECK((implicit - exact).cwiseAbs().maxCoeff() < 3.0 * moved + 1e-9);
+    if ((implicit - exact).norm() < (x - exact).norm()) ++better;
+    const X rk4 = carried(f, x, u, t, h, steps);
+    if (!rk4.allFinite() || (rk4 - exact).cwiseAbs().maxCoeff() > 10.0 * moved) ++rk4_off;
+    ++samples;
+  }
+  CHECK(samples >= 30);
+  INFO(better << " better than the state held, RK4 at the same step off at " << rk4_off << " of " << samples);
+  CHECK(better >= samples * 9 / 10);
+  CHECK(rk4_off > samples / 2);
+
+  // First order where nothing is stiff (a metre up, no foot touches): halving the step
+  // halves the error.
+  X flying = ocp_state(initial_state(m.cfg));
+  flying(2) += 1.0;
+  flying(9) = 0.3;  // a roll rate, so that the Euler rates are not constant
+  const Vec4<double> u(30.0, 0.2, -0.1, 0.05);
+  const X exact = carried(f, flying, u, 0.0, 0.1, 400);
+  const double e1 = (linearly_implicit_euler(f, flying, u, 0.0, 0.1, 8) - exact).norm();
+  const double e2 = (linearly_implicit_euler(f, flying, u, 0.0, 0.1, 16) - exact).norm();
+  INFO("errors " << e1 << ", " << e2);
+  CHECK(e1 / e2 > 1.8);
+  CHECK(e1 / e2 < 2.2);
+
+  CHECK_THROWS_AS(linearly_implicit_euler(f, flying, u, 0.0, 0.1, 0), std::invalid_argument);
+  CHECK_THROWS_AS(linearly_implicit_euler(f, flying, u, 0.0, -0.1, 4), std::invalid_argument);
 }

@@ -1,7 +1,8 @@
 #pragma once
 /// \file
-/// The RK4 step of the MPC's delay compensation (MpcThrust carries the optimizer's model
-/// over a latency, docs/controllers.md "Real time").
+/// The MPC's carries of the optimizer's model: RK4 with a stable step for the delay
+/// compensation (MpcThrust carries the state over a latency, docs/controllers.md "Real
+/// time"), and a cheap stiff-stable step for the warm start's new last knot.
 #include "hrom/control/thrust_ocp_model.hpp"
 
 namespace hrom {
@@ -20,5 +21,15 @@ inline constexpr double kMaxPredictionStep = 2.5e-4;
 /// Throws std::invalid_argument unless max_step > 0.
 double stable_rk4_step(const ThrustOcpModel& f, const Eigen::Matrix<double, 13, 1>& x, const Vec4<double>& u,
                        double t, double max_step);
+
+/// x (13) carried `duration` [s] from t under the wrench u (4) held, in `steps` linearly
+/// implicit Euler steps x += h (I - h J)^-1 f(x, u, t), with J = df/dx (13 x 13) at each
+/// step's start. L-stable: a step far longer than the stiff ground's 1 / rho stays
+/// bounded where RK4 diverges, at first order. It is for warm starts (the knot a shifted
+/// plan appends at its horizon's end, a few steps per knot interval for about 20 us),
+/// not for the delay compensation, which needs stable_rk4_step's accuracy.
+/// Throws std::invalid_argument unless steps >= 1 and duration >= 0.
+Eigen::Matrix<double, 13, 1> linearly_implicit_euler(const ThrustOcpModel& f, const Eigen::Matrix<double, 13, 1>& x,
+                                                     const Vec4<double>& u, double t, double duration, int steps);
 
 }  // namespace hrom
