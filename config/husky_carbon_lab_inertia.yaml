@@ -136,7 +136,8 @@ mpc:
   R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2
   R_rate: [0.001, 0.01, 0.01, 0.01]        # s^2/N^2 and s^2/(N m)^2, on the wrench's rate of change [design:
                                            #   docs/controllers.md]
-  horizon: 0.5                    # s [design: docs/controllers.md]
+  horizon: 0.25                   # s, with 25 intervals knots 10 ms apart: a 100 Hz mpc.period stays on
+                                  #   the knot grid [measured: docs/controllers.md]
   intervals: 25                   # [design: docs/controllers.md]
   period: 0.02                    # s, re-solve period [design: docs/controllers.md]
   plan_start: joined              # joined: each plan starts at the wrench in force (no jump at a re-solve); free

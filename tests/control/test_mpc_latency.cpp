@@ -147,9 +147,9 @@ TEST_CASE("a measured latency is each solve's own wall time with its prediction"
     const double wall = wall_of(s), previous_wall = wall_of(r.solves[k - 1]);
     INFO("solve " << k << " read at " << s.read_t << " s, wall " << wall << " s");
     // It plans from the state predicted one previous solve's time ahead, rounded up to
-    // whole 20 ms knot intervals, and its plan takes over there, or once it has ended if
+    // whole 10 ms knot intervals, and its plan takes over there, or once it has ended if
     // that is later.
-    const double ahead = 0.02 * std::ceil(previous_wall / 0.02 - 1e-9);
+    const double ahead = 0.01 * std::ceil(previous_wall / 0.01 - 1e-9);
     CHECK(s.t - s.read_t == Approx(ahead).margin(1e-9));
     CHECK(s.applied_t - s.read_t == Approx(std::max(wall, ahead)).margin(1e-9));
     // One solver: the next solve starts at the first 20 ms period after the previous
@@ -161,8 +161,13 @@ TEST_CASE("a measured latency is each solve's own wall time with its prediction"
 }
 
 TEST_CASE("a period off the knot grid is named, with what it costs", "[mpc][latency]") {
-  MpcOptions mpc;  // 0.5 s over 25 intervals: knots 20 ms apart
+  MpcOptions mpc;  // 0.25 s over 25 intervals: knots 10 ms apart
   CHECK(off_grid_period_note(mpc).empty());  // the default 20 ms
+  mpc.period = 0.01;
+  CHECK(off_grid_period_note(mpc).empty());
+  mpc.period = 0.03;
+  CHECK(off_grid_period_note(mpc).empty());
+  mpc.horizon = 0.5;  // knots 20 ms apart
   mpc.period = 0.04;
   CHECK(off_grid_period_note(mpc).empty());
   mpc.period = 0.01;
@@ -172,10 +177,7 @@ TEST_CASE("a period off the knot grid is named, with what it costs", "[mpc][late
   CHECK(note.find("three times the iterations") != std::string::npos);
   mpc.latency = MpcLatency::measured;
   CHECK(off_grid_period_note(mpc).find("at most every 0.02 s") != std::string::npos);
-  mpc.horizon = 0.25;  // knots 10 ms apart
-  CHECK(off_grid_period_note(mpc).empty());
-  mpc.period = 0.03;
-  CHECK(off_grid_period_note(mpc).empty());
+  mpc.horizon = 0.25;
   mpc.period = 0.015;
   CHECK_FALSE(off_grid_period_note(mpc).empty());
 }

@@ -37,9 +37,12 @@ struct Run {
                       (optimizer ? " --plan " + plan_file + " --solves " + solves_file : std::string()));
     summary = parse_flat_json(run.out);
     csv = parse_csv(read_file(out));
+    std::remove(out.c_str());
     if (!optimizer) return;
     plan = parse_csv(read_file(plan_file));
     std::istringstream in(read_file(solves_file));
+    std::remove(plan_file.c_str());
+    std::remove(solves_file.c_str());
     std::string line, cell;
     while (std::getline(in, line)) {
       std::vector<std::string> row;
@@ -122,7 +125,7 @@ TEST_CASE("mpc: a solve every 20 ms, warm started, converged, on the beam, withi
   const Run& r = walk("mpc");
   check_walks_on_the_beam(r);
   CHECK(r.num("solve_count") == 175);  // 3.5 s / 20 ms
-  CHECK(r.num("t_f") == Approx(0.5));
+  CHECK(r.num("t_f") == Approx(0.25));  // mpc.horizon
   CHECK(r.num("fallback_count") >= 0);
   int failed = 0;
   for (std::size_t k = 1; k < r.solves.size(); ++k) {
@@ -184,6 +187,7 @@ TEST_CASE("a plan that does not converge: exit 4, the status named, nothing writ
   CHECK(r.out.find("did not converge") != std::string::npos);
   CHECK(r.out.find("Maximum_Iterations_Exceeded") != std::string::npos);
   CHECK(read_file(out) == "keep\n");
+  std::remove(out.c_str());
 }
 
 /// The keys of a one-line JSON object, in order.

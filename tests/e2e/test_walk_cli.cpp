@@ -31,6 +31,7 @@ struct DefaultWalk {
     summary = parse_flat_json(run.out);
     csv_text = read_file(out);
     csv = parse_csv(csv_text);
+    std::remove(out.c_str());
   }
   static const DefaultWalk& get() {
     static const DefaultWalk w;
@@ -141,11 +142,14 @@ TEST_CASE("the same config gives a byte-identical CSV", "[e2e][determinism]") {
   const CommandResult r = run_command(kExe + " --quiet --controller pd --output " + out);
   REQUIRE(r.exit_code == 0);
   CHECK(read_file(out) == w.csv_text);
+  std::remove(out.c_str());
 }
 
 TEST_CASE("the default controller is mpc", "[e2e][walk]") {
   // 0.1 s: five solves, one per 20 ms period.
-  const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.1 --output " + tmp("mpc.csv"));
+  const std::string out = tmp("mpc.csv");
+  const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.1 --output " + out);
+  std::remove(out.c_str());
   INFO(r.out);
   REQUIRE(r.exit_code == 0);
   const auto s = parse_flat_json(r.out);
@@ -170,15 +174,19 @@ TEST_CASE("without thrust the walk falls or rolls past 20 degrees, and the summa
     REQUIRE(!c.rows.empty());
     CHECK(c.rows.back()[c.col("t")] == Approx(std::stod(s.at("fall_time_s"))).margin(1e-9));
   }
+  std::remove(out.c_str());
 }
 
 TEST_CASE("output to stdout: the CSV on stdout and the summary on stderr", "[e2e][cli]") {
-  const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.05 --output - 2>" + tmp("stderr.txt"));
+  const std::string err = tmp("stderr.txt");
+  const CommandResult r = run_command(kExe + " --quiet --summary --duration 0.05 --output - 2>" + err);
+  const std::string err_text = read_file(err);
+  std::remove(err.c_str());
   REQUIRE(r.exit_code == 0);
   const Csv c = parse_csv(r.out);
   CHECK(c.columns.front() == "t");
   CHECK(c.rows.size() == 11);  // 0, 5 ms, ..., 50 ms at 200 Hz
-  const auto s = parse_flat_json(read_file(tmp("stderr.txt")));
+  const auto s = parse_flat_json(err_text);
   CHECK(std::stod(s.at("duration_s")) == Approx(0.05));
 }
 

@@ -394,16 +394,18 @@ TEST_CASE("an ipopt.opt in the working folder is not read, and --check writes no
 }
 
 TEST_CASE("an mpc.period off the knot grid is valid, with a note on stderr unless --quiet", "[robustness][mpc]") {
-  const CommandResult noted = run_command(kExe + " --check --set mpc.period=0.01 2>&1");
+  const CommandResult noted = run_command(kExe + " --check --set mpc.period=0.015 2>&1");
   INFO(noted.out);
   CHECK(noted.exit_code == 0);
-  CHECK(noted.out.find("hrom-walk: note: mpc.period 0.01 s is not a whole number of knot intervals") == 0);
-  CHECK(noted.out.find("(mpc.horizon / mpc.intervals = 0.02 s)") != std::string::npos);
-  const CommandResult quiet = run_command(kExe + " --check --quiet --set mpc.period=0.01 2>&1");
+  CHECK(noted.out.find("hrom-walk: note: mpc.period 0.015 s is not a whole number of knot intervals") == 0);
+  CHECK(noted.out.find("(mpc.horizon / mpc.intervals = 0.01 s)") != std::string::npos);
+  const CommandResult quiet = run_command(kExe + " --check --quiet --set mpc.period=0.015 2>&1");
   CHECK(quiet.exit_code == 0);
   CHECK(quiet.out.empty());
-  // 10 ms knots: on the grid, no note.
-  const CommandResult on_grid = run_command(kExe + " --check --set mpc.period=0.01 --set mpc.horizon=0.25 2>&1");
+  // The default 10 ms knots take 10 and 20 ms periods; on 20 ms knots 10 ms is off the grid.
+  const CommandResult noted_20 = run_command(kExe + " --check --set mpc.period=0.01 --set mpc.horizon=0.5 2>&1");
+  CHECK(noted_20.out.find("(mpc.horizon / mpc.intervals = 0.02 s)") != std::string::npos);
+  const CommandResult on_grid = run_command(kExe + " --check --set mpc.period=0.01 2>&1");
   CHECK(on_grid.out == "hrom-walk: the arguments and the config are valid (nothing was run)\n");
 }
 

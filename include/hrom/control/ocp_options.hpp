@@ -164,7 +164,9 @@ struct MpcOptions {
   /// joined plans and the light feedback below, it keeps the fans' travel within twice
   /// PD's (docs/controllers.md, "How busy the fans are").
   Vec4<double> R_rate = Vec4<double>(1e-3, 1e-2, 1e-2, 1e-2);
-  double horizon = 0.5;  ///< [s]
+  /// [s]: with `intervals` 25 the knots are 10 ms apart, so that a period of 10 or 20 ms
+  /// keeps every warm start an exact shift (docs/controllers.md, "Real time").
+  double horizon = 0.25;
   /// Collocation intervals over the horizon.
   int intervals = 25;
   double period = 0.02;  ///< re-solve every period [s]; the plan is tracked in between
