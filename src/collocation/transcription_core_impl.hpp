@@ -300,17 +300,23 @@ void TranscriptionCore<NX, NU>::gauss_newton_hessian(const ConstVecRef& y, doubl
   std::vector<double> knot_weight(L.N + 1, simpson ? 0.0 : 1.0);
   if (simpson) {
     MatVV Hloc(nv_, nv_);
+    MatZV HkZ(nz_, nv_);
     VecV r(nv_);
     for (int j = 0; j < L.N; ++j) {
       const double h = step(j, y), delta = tau_(j + 1) - tau_(j);
       knot_weight[j] += h / 6.0;
       knot_weight[j + 1] += h / 6.0;
       running_cost_model_hessian(zm_[j], sigma, Hk);
-      Hloc.noalias() = (4.0 * h / 6.0) * (Zc_[j].transpose() * Hk * Zc_[j]);
-      // The step h = Delta t_f multiplies the interval's cost: its first-order cross terms.
+      // Zc^T Hk Zc, its lower triangle only (what goes to the solver), as hessian_values.
+      HkZ.noalias() = Hk.lazyProduct(Zc_[j]);
+      const double c = 4.0 * h / 6.0;
+      for (Eigen::Index b = 0; b < nv_; ++b)
+        for (Eigen::Index a = b; a < nv_; ++a) Hloc(a, b) = c * Zc_[j].col(a).dot(HkZ.col(b));
+      // The step h = Delta t_f multiplies the interval's cost: its first-order cross terms,
+      // in the t_f row (the lower part), twice on the diagonal.
       r = (delta / 6.0 * sigma) * dQ_[j].row(nx_).transpose();
-      Hloc.col(nv_ - 1) += r;
       Hloc.row(nv_ - 1) += r.transpose();
+      Hloc(nv_ - 1, nv_ - 1) += r(nv_ - 1);
       add_lower(Hloc, &interval_hmap_[static_cast<std::size_t>(j) * tri(nv_)], values);
     }
   }
@@ -529,9 +535,15 @@ void TranscriptionCore<NX, NU>::update_first_order(const ConstVecRef& y) {
         delta / 8.0 * (Fk_[j].head(nx_) - Fk_[j + 1].head(nx_));
     Z(nz_ - 1, nv_ - 1) = 0.5 * (tau_(j) + tau_(j + 1));
     point_jacobian(zm_[j], value, Jm_[j]);
-    // dQ/dv = J_a S_a + J_b S_b + 4 J_c Z.
+    // dQ/dv = J_a S_a + J_b S_b + 4 J_c Z. Below its state rows Z is the controls' mean
+    // and the midpoint's time: only the state rows take a product, coefficient-based
+    // (Eigen's blocked GEMM cost 8 % of an MPC walk's instructions here, on 14 x 18 x 35).
     MatFV& dQ = dQ_[j];
-    dQ.noalias() = 4.0 * Jm_[j] * Z;
+    const MatFZ& Jc = Jm_[j];
+    dQ.noalias() = (4.0 * Jc.template leftCols<NX>(nx_)).lazyProduct(Z.template topRows<NX>(nx_));
+    dQ.middleCols(nx_, nu_) += 2.0 * Jc.middleCols(nx_, nu_);
+    dQ.middleCols(nxu + nx_, nu_) += 2.0 * Jc.middleCols(nx_, nu_);
+    dQ.col(nv_ - 1) += 4.0 * Z(nz_ - 1, nv_ - 1) * Jc.col(nz_ - 1);
     dQ.leftCols(nxu) += Jk_[j].leftCols(nxu);
     dQ.block(0, nxu, nx_ + 1, nxu) += Jk_[j + 1].leftCols(nxu);
     dQ.col(nv_ - 1) += tau_(j) * Jk_[j].col(nz_ - 1) + tau_(j + 1) * Jk_[j + 1].col(nz_ - 1);

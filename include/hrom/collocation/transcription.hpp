@@ -397,7 +397,7 @@ class Transcription final : private detail::ProblemHolder<P>, public detail::cor
       Eigen::Matrix<double, Cost::kResiduals, 1> r;
       Eigen::Matrix<double, Cost::kResiduals, PZ> Jr;
       residual_jacobian_at(zp, r, Jr);
-      Hp.noalias() = (2.0 * sigma) * (Jr.transpose() * Jr);
+      Hp.noalias() = (2.0 * sigma) * Jr.transpose().lazyProduct(Jr);  // coefficient-based: GEMM costs more here
     } else {
       Hp.setZero(z.size(), z.size());
       add_running_cost_hessian(zp, sigma, Hp);
