@@ -91,8 +91,8 @@ TEST_CASE("linearly_implicit_euler: bounded at RK4-unstable steps, first order, 
   const DefaultModel m;
   const ThrustOcpModel& f = m.f;
   const BodyTrajectory pd = pd_rollout(m.cfg, m.cfg.pd);
-  const double h = 0.02;  // the default knot interval [s]
-  const int steps = 4;    // as MpcThrust's warm start: 5 ms, about 20 times 1 / rho in stance
+  const double h = 0.01;  // the default knot interval [s]
+  const int steps = 4;    // as MpcThrust's warm start: 2.5 ms, about 9 times 1 / rho in stance
   int samples = 0, better = 0, rk4_off = 0;
   for (Eigen::Index k = 100; k + 1 < pd.times.size(); k += 100) {
     const double t = pd.times(k);
