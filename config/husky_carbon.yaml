@@ -131,7 +131,7 @@ ocp:
 mpc:
   # The receding horizon solves the ocp problem with its own weights [measured:
   # docs/controllers.md]
-  Q_attitude: [20000.0, 30000.0, 40000.0]  # 1/rad^2
+  Q_attitude: [30000.0, 50000.0, 50000.0]  # 1/rad^2 [measured: docs/controllers.md, "Tuning"]
   Q_rate: [20.0, 20.0, 2.0]                # s^2/rad^2
   R_wrench: [0.001, 0.1, 0.1, 0.1]         # 1/N^2 and 1/(N m)^2
   R_rate: [0.001, 0.01, 0.01, 0.01]        # s^2/N^2 and s^2/(N m)^2, on the wrench's rate of change [design:

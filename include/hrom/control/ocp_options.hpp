@@ -156,7 +156,7 @@ enum class MpcLatency {
 /// The receding-horizon controller: the problem of ThrustOcpOptions with its own
 /// weights, re-solved every period (docs/controllers.md, "mpc" and "Tuning").
 struct MpcOptions {
-  Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(2e4, 3e4, 4e4).asDiagonal());  ///< [1/rad^2]
+  Mat3<double> Q_attitude = Mat3<double>(Vec3<double>(3e4, 5e4, 5e4).asDiagonal());  ///< [1/rad^2]
   Mat3<double> Q_rate = Mat3<double>(Vec3<double>(20.0, 20.0, 2.0).asDiagonal());   ///< [s^2/rad^2]
   Mat4<double> R_wrench =
       Mat4<double>(Vec4<double>(1e-3, 0.1, 0.1, 0.1).asDiagonal());  ///< [1/N^2, 1/(N m)^2]
