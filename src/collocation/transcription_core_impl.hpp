@@ -254,12 +254,7 @@ void TranscriptionCore<NX, NU>::hessian_values(const solvers::ConstVecRef& y, do
     W[j] += -h / 6.0 * mu - h * h / 12.0 * nu_w;
     W[j + 1] += -h / 6.0 * mu + h * h / 12.0 * nu_w;
     point_hessian(zm_[j], mu, Hc);
-    // Coefficient-based products: at these sizes Eigen's blocked GEMM costs more.
-    HcZ.noalias() = Hc.lazyProduct(Zc_[j]);
-    // Only the lower triangle goes to Ipopt: Zc^T Hc Zc there, one dot product an entry.
-    const double c = -2.0 * h / 3.0;
-    for (Eigen::Index b = 0; b < nv_; ++b)
-      for (Eigen::Index a = b; a < nv_; ++a) Hloc(a, b) = c * Zc_[j].col(a).dot(HcZ.col(b));
+    midpoint_congruence_lower(j, Hc, -2.0 * h / 3.0, HcZ, Hloc);
     // t_f enters through h as well: rank-two terms in the t_f row/column.
     g_ab = knot_pullback(j, 0, Jk_[j].transpose() * mu) + knot_pullback(j, 1, Jk_[j + 1].transpose() * mu);
     g_c.noalias() = Zc_[j].transpose() * JcTmu;
@@ -291,6 +286,16 @@ void TranscriptionCore<NX, NU>::hessian_values(const solvers::ConstVecRef& y, do
 }
 
 template <int NX, int NU>
+void TranscriptionCore<NX, NU>::midpoint_congruence_lower(int j, const MatZZ& H, double c, MatZV& HZ,
+                                                          MatVV& out) const {
+  // Coefficient-based products: at these sizes Eigen's blocked GEMM costs more. Only the
+  // lower triangle goes to the solver: one dot product an entry.
+  HZ.noalias() = H.lazyProduct(Zc_[j]);
+  for (Eigen::Index b = 0; b < nv_; ++b)
+    for (Eigen::Index a = b; a < nv_; ++a) out(a, b) = c * Zc_[j].col(a).dot(HZ.col(b));
+}
+
+template <int NX, int NU>
 void TranscriptionCore<NX, NU>::gauss_newton_hessian(const ConstVecRef& y, double sigma, VecRef values) {
   update_first_order(y);
   const Layout& L = layout_;
@@ -307,11 +312,7 @@ void TranscriptionCore<NX, NU>::gauss_newton_hessian(const ConstVecRef& y, doubl
       knot_weight[j] += h / 6.0;
       knot_weight[j + 1] += h / 6.0;
       running_cost_model_hessian(zm_[j], sigma, Hk);
-      // Zc^T Hk Zc, its lower triangle only (what goes to the solver), as hessian_values.
-      HkZ.noalias() = Hk.lazyProduct(Zc_[j]);
-      const double c = 4.0 * h / 6.0;
-      for (Eigen::Index b = 0; b < nv_; ++b)
-        for (Eigen::Index a = b; a < nv_; ++a) Hloc(a, b) = c * Zc_[j].col(a).dot(HkZ.col(b));
+      midpoint_congruence_lower(j, Hk, 4.0 * h / 6.0, HkZ, Hloc);
       // The step h = Delta t_f multiplies the interval's cost: its first-order cross terms,
       // in the t_f row (the lower part), twice on the diagonal.
       r = (delta / 6.0 * sigma) * dQ_[j].row(nx_).transpose();

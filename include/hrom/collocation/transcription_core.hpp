@@ -212,6 +212,9 @@ class TranscriptionCore : public solvers::NlpInterface {
   int rate_variable(int j, int a) const;
   template <class M>
   static void add_lower(const M& H, const int* map, VecRef values);
+  /// The lower triangle of c Zc_j^T H Zc_j (nv x nv) into `out` for a point Hessian H
+  /// (nz x nz) at interval j's midpoint; HZ is workspace (nz x nv).
+  void midpoint_congruence_lower(int j, const MatZZ& H, double c, MatZV& HZ, MatVV& out) const;
   void add_boundary_hessian(const ConstVecRef& y, const Eigen::VectorXd& wb, VecRef values) const;
   void add_knot_hessian(int j, MatZZ& Hk, VecRef values) const;
   double step(int j, const ConstVecRef& y) const { return (tau_(j + 1) - tau_(j)) * y(layout_.tf_index()); }
