@@ -15,9 +15,40 @@ option(HROM_BUILD_BENCHMARKS "Build the benchmark programs (with the apps)" ON)
 option(HROM_WERROR "Treat warnings as errors" OFF)
 option(HROM_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(HROM_FUZZ "Also build the libFuzzer targets of tests/fuzz (clang++, with HROM_SANITIZE)" OFF)
+set(HROM_ARCH "" CACHE STRING
+    "CPU to build hrom and everything that links it for: empty (the compiler's portable default), auto (x86-64-v3 when this machine has AVX2 and FMA), or a -march value such as x86-64-v3 or native")
 
 include(GNUInstallDirs)
 find_package(PkgConfig REQUIRED)
+# HROM_MARCH: the -march value HROM_ARCH resolves to (empty: none).
+set(HROM_MARCH "${HROM_ARCH}")
+if(HROM_ARCH STREQUAL "auto")
+  # The machine that builds is the one that runs (make walk, make test): x86-64-v3 where
+  # its CPU and OS support AVX2, FMA and BMI2 (__builtin_cpu_supports checks the OS's
+  # AVX state too), else the portable default. A cross build cannot run the check and
+  # stays portable.
+  include(CheckCXXSourceRuns)
+  check_cxx_source_runs([=[
+    int main() {
+      __builtin_cpu_init();
+      return __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma") && __builtin_cpu_supports("bmi2") ? 0 : 1;
+    }]=] HROM_CPU_HAS_X86_64_V3)
+  if(HROM_CPU_HAS_X86_64_V3)
+    set(HROM_MARCH x86-64-v3)
+    message(STATUS "HROM_ARCH=auto: -march=x86-64-v3 (this CPU has AVX2, FMA and BMI2)")
+  else()
+    set(HROM_MARCH "")
+    message(STATUS "HROM_ARCH=auto: the compiler's portable default (no AVX2, FMA and BMI2 found)")
+  endif()
+endif()
+if(HROM_MARCH)
+  include(CheckCXXCompilerFlag)
+  string(MAKE_C_IDENTIFIER "HROM_MARCH_${HROM_MARCH}_SUPPORTED" march_check)  # one cache entry per value
+  check_cxx_compiler_flag(-march=${HROM_MARCH} ${march_check})
+  if(NOT ${march_check})
+    message(FATAL_ERROR "HROM_ARCH='${HROM_ARCH}': ${CMAKE_CXX_COMPILER} does not accept -march=${HROM_MARCH}")
+  endif()
+endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 # Debian's Ipopt 3.11 ships no CMake package; its pkg-config flags carry -DHAVE_CSTDDEF,
@@ -51,6 +82,12 @@ function(hrom_library target export_name)
   target_compile_features(${target} PUBLIC cxx_std_17)
   target_compile_options(${target} PRIVATE ${HROM_WARNING_FLAGS})
   target_link_libraries(${target} PUBLIC Eigen3::Eigen)
+  # PUBLIC, and so in the installed targets too: Eigen's fixed-size types take their
+  # alignment from the instruction set, so a user compiled for another CPU than the
+  # library would disagree with it on their layout (docs/performance.md, "Builds for one CPU").
+  if(HROM_MARCH)
+    target_compile_options(${target} PUBLIC -march=${HROM_MARCH})
+  endif()
 endfunction()
 
 hrom_library(hrom_core core)

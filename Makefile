@@ -7,6 +7,9 @@ JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 OUT ?= out
 # Extra CMake arguments, e.g. make test CMAKE_ARGS=-DHROM_WERROR=ON (as CI does)
 CMAKE_ARGS ?=
+# The CPU to build for (CMake's HROM_ARCH): auto builds for x86-64-v3 where this machine
+# has AVX2 and FMA, the machine these two commands run on; ARCH= builds portable binaries.
+ARCH ?= auto
 
 .PHONY: all deps configure build walk test bench check-fresh config-docs docs clean
 
@@ -20,7 +23,7 @@ deps:
 GENERATOR ?= $(if $(wildcard $(BUILD)/CMakeCache.txt),,$(if $(shell command -v ninja 2>/dev/null),-G Ninja,))
 
 configure: deps
-	@cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS) >/dev/null
+	@cmake -S . -B $(BUILD) $(GENERATOR) -DCMAKE_BUILD_TYPE=Release -DHROM_ARCH=$(ARCH) $(CMAKE_ARGS) >/dev/null
 
 build: configure
 	@cmake --build $(BUILD) -j$(JOBS)

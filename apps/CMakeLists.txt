@@ -16,6 +16,8 @@ add_executable(hrom-bench-core bench_core.cpp)
 target_link_libraries(hrom-bench-core PRIVATE hrom::hrom hrom_warnings)
 # Its fast-path row times the simulator's private FastDynamics (src/sim/).
 target_include_directories(hrom-bench-core PRIVATE ${PROJECT_SOURCE_DIR}/src)
+# Its header names the CPU the build targets (HROM_ARCH, resolved), which its figures depend on.
+target_compile_definitions(hrom-bench-core PRIVATE HROM_ARCH_NAME="${HROM_MARCH}")
 
 # hrom-bench-collocation: Kelly's cart-pole swing-up; exact vs limited-memory vs FD derivatives.
 add_executable(hrom-bench-collocation bench_collocation.cpp)

@@ -177,7 +177,9 @@ int main(int argc, char** argv) {
   }
   const double w_bare = median_of(t_bare), w_inline = median_of(t_inline), w_thread = median_of(t_thread);
 
-  std::printf("hrom-bench-core: medians of %d batches, this machine, this run\n", batches);
+  const char* arch = HROM_ARCH_NAME;
+  std::printf("hrom-bench-core: medians of %d batches, this machine, this run; built for %s%s\n", batches,
+              *arch ? "-march=" : "the compiler's default CPU", arch);
   std::printf("%-44s %14s\n", "what", "time");
   std::printf("%-44s %11.3f us\n", "dynamics f(x, u_L, T), double", t_dyn * 1e6);
   std::printf("%-44s %11.3f us\n", "RK4 step (4 evaluations)", t_rk4 * 1e6);
