@@ -29,6 +29,7 @@
 #include "hrom/core/state.hpp"
 #include "hrom/core/state_trig.hpp"
 #include "hrom/core/thrusters.hpp"
+#include "hrom/math/pack.hpp"
 
 namespace hrom {
 
@@ -106,7 +107,8 @@ class FastDynamics {
   /// The same with the EDFs' wrench `edf` = thrust(T) computed once for all stages.
   void operator()(const State& x, const LegInputVec<double>& u_L, const ThrustLoad& edf, State& xdot,
                   const StateTrig& sc) const {
-    const double sy = sc.s(0), cy = sc.c(0), sp = sc.s(1), cp = sc.c(1), sr = sc.s(2), cr = sc.c(2);
+    const double sy = sc.s(StateTrig::kYaw), cy = sc.c(StateTrig::kYaw), sp = sc.s(StateTrig::kPitch),
+                 cp = sc.c(StateTrig::kPitch), sr = sc.s(StateTrig::kRoll), cr = sc.c(StateTrig::kRoll);
     // R_WB = Rz Ry Rx, as EulerTrig::rotation().
     const double R00 = cy * cp, R01 = cy * sp * sr - sy * cr, R02 = cy * sp * cr + sy * sr;
     const double R10 = sy * cp, R11 = sy * sp * sr + cy * cr, R12 = sy * sp * cr - cy * sr;
@@ -124,8 +126,8 @@ class FastDynamics {
       const int i0 = kPairs[pr][0], i1 = kPairs[pr][1];
       const A2 l(x(StateLayout::q_L + 3 * i0 + 2), x(StateLayout::q_L + 3 * i1 + 2));
       // The pair's phi and gamma sit side by side in sc (StateTrig::phi, StateTrig::gamma).
-      const A2 sphi = sc.s.segment<2>(3 + 4 * pr), cphi = sc.c.segment<2>(3 + 4 * pr);
-      const A2 sgam = sc.s.segment<2>(5 + 4 * pr), cgam = sc.c.segment<2>(5 + 4 * pr);
+      const A2 sphi = sc.s.segment<2>(4 * pr), cphi = sc.c.segment<2>(4 * pr);
+      const A2 sgam = sc.s.segment<2>(2 + 4 * pr), cgam = sc.c.segment<2>(2 + 4 * pr);
       const A2 sc_ = sphi * cgam, cc_ = cphi * cgam;
       // r_B = hip + p_H, p_H = (-l sin(phi) cos(gamma), l sin(gamma), -l cos(phi) cos(gamma)).
       const A2 rx = hip_[pr][0] + -l * sc_, ry = hip_[pr][1] + l * sgam, rz = hip_[pr][2] + -l * cc_;
@@ -193,17 +195,21 @@ class FastDynamics {
     const Vec3<double> Iw = inertia_ * w;
     const Vec3<double> w_dot = inertia_inv_ * (Vec3<double>(mbx, mby, mbz) - w.cross(Iw));
 
-    xdot(0) = vx; xdot(1) = vy; xdot(2) = vz;
     // Phi_dot = E^-1 w_B, as EulerTrig::euler_rates().
     const double yaw_dot = (sr * wy + cr * wz) / cp;
-    xdot(3) = yaw_dot;
-    xdot(4) = cr * wy - sr * wz;
-    xdot(5) = wx + sp * yaw_dot;
-    legs(xdot) = legs_dot(x);
-    xdot(18) = gravity_(0) + fx * inv_mass_;
-    xdot(19) = gravity_(1) + fy * inv_mass_;
-    xdot(20) = gravity_(2) + fz * inv_mass_;
-    omega(xdot) = w_dot;
+    const double pitch_dot = cr * wy - sr * wz, roll_dot = wx + sp * yaw_dot;
+    // x_dot = (v, Phi_dot, q_L_dot, p_ddot, w_dot, u_L), written by packets (pack4):
+    // the RK4 step reads it by packets next.
+    static_assert(StateLayout::euler == 3 && StateLayout::q_L == 6 && StateLayout::v_W == 18 &&
+                      StateLayout::w_B == 21 && StateLayout::qd_L == 24,
+                  "the packets below follow the state layout");
+    double* o = xdot.data();
+    pack4(o, vx, vy, vz, yaw_dot);
+    pack4(o + 4, pitch_dot, roll_dot, x(24), x(25));
+    pack4(o + 8, x(26), x(27), x(28), x(29));
+    pack4(o + 12, x(30), x(31), x(32), x(33));
+    pack4(o + 16, x(34), x(35), gravity_(0) + fx * inv_mass_, gravity_(1) + fy * inv_mass_);
+    pack4(o + 20, gravity_(2) + fz * inv_mass_, w_dot(0), w_dot(1), w_dot(2));
     legs_dot(xdot) = u_L;
   }
 

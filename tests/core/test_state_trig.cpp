@@ -55,6 +55,17 @@ TEST_CASE("StateTrig's pair layout: each diagonal pair's angles side by side", "
   }
   CHECK(StateTrig::phi(HL) == StateTrig::phi(FR) + 1);
   CHECK(StateTrig::phi(FL) == StateTrig::phi(HR) + 1);
+  CHECK(StateTrig::gamma(HL) == StateTrig::gamma(FR) + 1);
+  CHECK(StateTrig::gamma(FL) == StateTrig::gamma(HR) + 1);
+  // Each pair starts at an even entry, so its two-lane load lies inside one packet of
+  // two or four (a load across two packets' stores is not forwarded: pack.hpp).
+  for (int i : {FR, HR}) {
+    CHECK(StateTrig::phi(i) % 2 == 0);
+    CHECK(StateTrig::gamma(i) % 2 == 0);
+  }
+  CHECK(StateTrig::kIndex[StateTrig::kYaw] == StateLayout::euler + 0);
+  CHECK(StateTrig::kIndex[StateTrig::kPitch] == StateLayout::euler + 1);
+  CHECK(StateTrig::kIndex[StateTrig::kRoll] == StateLayout::euler + 2);
 }
 
 TEST_CASE("StageTrigCache's first stage is exact sin/cos after a reset of the series", "[state_trig]") {

@@ -48,7 +48,9 @@ template <class S>
 void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<S>& u_L,
               const ThrustVec<S>& T, StateVec<S>& xdot, DynamicsDataTpl<S>* data,
               const StateTrigTpl<S>& sc) {
-  const EulerTrig<S> trig(sc.s(0), sc.c(0), sc.s(1), sc.c(1), sc.s(2), sc.c(2));
+  using Trig = StateTrigTpl<S>;
+  const EulerTrig<S> trig(sc.s(Trig::kYaw), sc.c(Trig::kYaw), sc.s(Trig::kPitch), sc.c(Trig::kPitch),
+                          sc.s(Trig::kRoll), sc.c(Trig::kRoll));
   const Mat3<S> R = trig.rotation();
   const Vec3<S> p = pos(x), v = vel(x), w = omega(x);
 
@@ -57,7 +59,7 @@ void dynamics(const ModelTpl<S>& model, const StateVec<S>& x, const LegInputVec<
   for (int i = 0; i < kNumLegs; ++i) {
     Vec3<S> p_H;
     Mat3<S> J;
-    const int ph = StateTrigTpl<S>::phi(i), ga = StateTrigTpl<S>::gamma(i);
+    const int ph = Trig::phi(i), ga = Trig::gamma(i);
     leg_kinematics<S>(leg(x, i)(2), sc.s(ph), sc.c(ph), sc.s(ga), sc.c(ga), p_H, J);
     const FootKinematics<S> foot = foot_kinematics<S>(model, i, p, R, v, w, p_H, J, leg_dot(x, i));
     const FootContact<S> c = ground_force(model.ground, model.terrain, foot.p_W, foot.v_W);

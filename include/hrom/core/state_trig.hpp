@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "hrom/core/state.hpp"
+#include "hrom/math/pack.hpp"
 
 namespace hrom {
 
@@ -18,29 +19,34 @@ namespace hrom {
 template <class S> struct StateTrigTpl {
   /// Number of angles: yaw, pitch, roll and (phi, gamma) of four legs.
   static constexpr int n = 11;
-  /// s(k), c(k): sine and cosine of angle k. k = 0, 1, 2: yaw, pitch, roll; then phi and
-  /// gamma of the legs by diagonal pairs, phi(i) and gamma(i) below, so that a pair's
-  /// two legs sit side by side (the fast path loads them as one Eigen::Array2d). Entry
-  /// 11 pads the 11 angles to 6 registers of two (sin 0, cos 1).
+  /// s(k), c(k): sine and cosine of angle k. k = 0..7: phi and gamma of the legs by
+  /// diagonal pairs, phi(i) and gamma(i) below, so that a pair's two legs sit side by
+  /// side (the fast path loads them as one Eigen::Array2d, and each such load lies
+  /// inside one packet of four); then yaw, pitch, roll at kYaw, kPitch, kRoll. Entry 11
+  /// pads the 11 angles to 3 packets of four or 6 of two (sin 0, cos 1).
   ///@{
   Eigen::Array<S, 12, 1> s, c;
   ///@}
 
-  /// Index of leg i's phi and gamma: pair (FR, HL) at 3, 4 (phi) and 5, 6 (gamma), pair
-  /// (HR, FL) at 7, 8 and 9, 10.
+  /// Index of leg i's phi and gamma: pair (FR, HL) at 0, 1 (phi) and 2, 3 (gamma), pair
+  /// (HR, FL) at 4, 5 and 6, 7.
   ///@{
   static constexpr int pair_of(int i) { return (i == FR || i == HL) ? 0 : 1; }
   static constexpr int lane_of(int i) { return (i == FR || i == HR) ? 0 : 1; }
-  static constexpr int phi(int i) { return 3 + 4 * pair_of(i) + lane_of(i); }
-  static constexpr int gamma(int i) { return 5 + 4 * pair_of(i) + lane_of(i); }
+  static constexpr int phi(int i) { return 4 * pair_of(i) + lane_of(i); }
+  static constexpr int gamma(int i) { return 2 + 4 * pair_of(i) + lane_of(i); }
+  ///@}
+  /// Index of the Z-Y-X Euler angles.
+  ///@{
+  static constexpr int kYaw = 8, kPitch = 9, kRoll = 10;
   ///@}
 
   /// Where angle k sits in the state vector.
   static constexpr std::array<int, n> kIndex = {
-      StateLayout::euler + 0,          StateLayout::euler + 1,          StateLayout::euler + 2,
       StateLayout::q_L + 3 * FR + 0,   StateLayout::q_L + 3 * HL + 0,   StateLayout::q_L + 3 * FR + 1,
       StateLayout::q_L + 3 * HL + 1,   StateLayout::q_L + 3 * HR + 0,   StateLayout::q_L + 3 * FL + 0,
-      StateLayout::q_L + 3 * HR + 1,   StateLayout::q_L + 3 * FL + 1};
+      StateLayout::q_L + 3 * HR + 1,   StateLayout::q_L + 3 * FL + 1,   StateLayout::euler + 0,
+      StateLayout::euler + 1,          StateLayout::euler + 2};
   /// Angle k of state x [rad].
   static const S& angle(const StateVec<S>& x, int k) { return x(kIndex[k]); }
   /// All 11 by sin and cos of x's angles.
@@ -80,8 +86,12 @@ class StageTrigCache {
 
   /// The sines and cosines of stage state x; valid until the next call.
   const StateTrig& get(const State& x) {
-    Angles a = Angles::Zero();  // the 12th entry pads the 11 angles to 6 registers
-    for (int k = 0; k < StateTrig::n; ++k) a(k) = StateTrig::angle(x, k);
+    // The angles gathered in registers (pack4): rotate() reads them by packets.
+    Angles a;
+    constexpr const std::array<int, StateTrig::n>& i = StateTrig::kIndex;
+    pack4(a.data(), x(i[0]), x(i[1]), x(i[2]), x(i[3]));
+    pack4(a.data() + 4, x(i[4]), x(i[5]), x(i[6]), x(i[7]));
+    pack4(a.data() + 8, x(i[8]), x(i[9]), x(i[10]), 0.0);  // the 12th entry pads
     if (!have_base_) {
       have_base_ = true;
       if (steps_since_exact_ < kExactEvery && have_previous_ && rotate(a, base_s_, base_c_)) {
