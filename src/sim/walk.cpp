@@ -194,8 +194,10 @@ struct Walk::Impl {
     }
   }
 
-  /// The logged row at t: the reference dynamics with every output filled in.
+  /// The logged row at t: the reference dynamics with every output filled in (nothing
+  /// without a sink to take it).
   void emit(double t) {
+    if (!on_sample) return;
     WalkSample s;
     s.t = t;
     s.x = x;
@@ -206,7 +208,7 @@ struct Walk::Impl {
     dynamics(model, x, u_L, T_fans, xd, &s.data);
     s.thrust_N = T_fans;
     s.thrust_cmd_N = cmd.forces_N;
-    if (on_sample) on_sample(s);
+    on_sample(s);
   }
 
   /// The control period's work at t: support, feet off the path, the joint references,
