@@ -22,7 +22,10 @@
 /// - J q_dot is formed from the leg's products directly (J has a zero and repeats);
 /// - the legs go two at a time, one diagonal pair per Eigen::Array2d (SSE2 register);
 ///   a pair with both feet in the air, half the pairs in a swing, stops after the
-///   feet's heights.
+///   feet's heights;
+/// - x_dot is written by whole packets (pack4, hrom/math/pack.hpp), because the RK4
+///   step reads it by packets at once (docs/performance.md, "Store-to-load
+///   forwarding").
 #include "fast_math.hpp"
 #include "hrom/core/ground.hpp"
 #include "hrom/core/model.hpp"
