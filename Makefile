@@ -8,7 +8,7 @@ OUT ?= out
 # Extra CMake arguments, e.g. make test CMAKE_ARGS=-DHROM_WERROR=ON (as CI does)
 CMAKE_ARGS ?=
 # The CPU to build for (CMake's HROM_ARCH): auto builds for x86-64-v3 where this machine
-# has AVX2 and FMA, the machine these two commands run on; ARCH= builds portable binaries.
+# has AVX2, FMA and BMI2, the machine these two commands run on; ARCH= builds portable binaries.
 ARCH ?= auto
 
 .PHONY: all deps configure build walk test bench check-fresh config-docs docs clean
