@@ -213,9 +213,11 @@ SideFiles write_side_files(const Options& o, const hrom::NamedController& choice
   SideFiles files;
   if (!o.plan_path.empty()) {
     files.plan = std::make_unique<hrom::AtomicFile>(o.plan_path);
-    files.plan->stream() << fmt.header(hrom::plan_csv_columns()) << '\n';
+    const hrom::collocation::Solution* joints = choice.optimal ? choice.optimal->whole_body_plan() : nullptr;
+    files.plan->stream() << fmt.header(hrom::plan_csv_columns(joints != nullptr)) << '\n';
     if (choice.optimal)
-      hrom::write_plan_rows(files.plan->stream(), fmt, 0, choice.optimal->plan(), choice.optimal->plan_forces());
+      hrom::write_plan_rows(files.plan->stream(), fmt, 0, choice.optimal->plan(), choice.optimal->plan_forces(),
+                            joints);
     if (choice.mpc)
       for (std::size_t k = 0; k < choice.mpc->plans().size(); ++k)
         hrom::write_plan_rows(files.plan->stream(), fmt, static_cast<int>(k), choice.mpc->plans()[k],

@@ -115,7 +115,7 @@ ocp:
   legs: scripted                  # scripted (the gait's joint table) or free (the whole-body plan, docs/whole_body.md)
   edge_margin: 0.002              # m, free legs: stance feet this far inside the beam's edges [est]
   swing_clearance: 0.01           # m, free legs: swing feet this high over the middle half of the swing [est]
-  max_slip_speed: 0.05            # m/s, free legs: largest stance-foot slip [est; paper: "minimal slippage"]
+  max_slip_speed: 0.01            # m/s, free legs: largest stance-foot slip [paper: = ground.stribeck_velocity]
   stance_lift: 0.001              # m, free legs: stance feet at most this far above the top face [est]
   max_sink: 0.01                  # m, free legs: feet at most this far below the top face [est: 2 m g / k]
   joint_acceleration_weight: 1.0e-5  # s^4/rad^2, free legs: price on the joint accelerations per knot [est]

@@ -181,14 +181,16 @@ class PyWalk {
             .str());
     r.plan = r.plan_data = py::none();
     std::vector<double> plan;
-    if (named_.optimal) plan_csv_values(0, named_.optimal->plan(), named_.optimal->plan_forces(), plan);
+    const collocation::Solution* joints = named_.optimal ? named_.optimal->whole_body_plan() : nullptr;
+    if (named_.optimal) plan_csv_values(0, named_.optimal->plan(), named_.optimal->plan_forces(), plan, joints);
     if (named_.mpc)
       for (std::size_t k = 0; k < named_.mpc->plans().size(); ++k)
         plan_csv_values(static_cast<int>(k), named_.mpc->plans()[k], named_.mpc->plan_forces(named_.mpc->plans()[k]),
                         plan);
     if (named_.optimal || (named_.mpc && named_.mpc->keep_plans)) {
-      py::array pd = rows_array(std::move(plan), plan_csv_columns().size());
-      r.plan = column_views(pd, plan_csv_columns());
+      const std::vector<std::string>& cols = plan_csv_columns(joints != nullptr);
+      py::array pd = rows_array(std::move(plan), cols.size());
+      r.plan = column_views(pd, cols);
       r.plan_data = pd;
     }
     return r;

@@ -1,5 +1,7 @@
 #include "hrom/io/walk_output.hpp"
 
+#include <stdexcept>
+
 namespace hrom {
 
 const std::vector<std::string>& walk_csv_columns() {
@@ -144,17 +146,27 @@ JsonLine plan_failure_summary(const std::string& controller, const OptimizerRepo
   return summary_line(nullptr, controller, &failed, disturbances);
 }
 
-const std::vector<std::string>& plan_csv_columns() {
-  static const std::vector<std::string> cols = {
+const std::vector<std::string>& plan_csv_columns(bool joints) {
+  static const std::vector<std::string> body = {
       "solve",   "knot",    "t",       "base_x",    "base_y",    "base_z",    "yaw",       "pitch",
       "roll",    "base_vx", "base_vy", "base_vz",   "omega_x",   "omega_y",   "omega_z",   "sigma",
       "wrench_fz", "wrench_mx", "wrench_my", "wrench_mz", "thrust_FR", "thrust_HR", "thrust_FL", "thrust_HL",
       "t_f"};
-  return cols;
+  static const std::vector<std::string> with_joints = [] {
+    std::vector<std::string> c = body;
+    for (const char* leg : kLegNames)
+      for (const char* q : {"phi", "gamma", "l"})
+        for (const char* d : {"", "_dot", "_ddot"}) c.push_back(std::string(leg) + "_" + q + d);
+    return c;
+  }();
+  return joints ? with_joints : body;
 }
 
 void plan_csv_values(int solve, const collocation::Solution& plan, const Eigen::MatrixXd& forces,
-                     std::vector<double>& out) {
+                     std::vector<double>& out, const collocation::Solution* joints) {
+  if (joints && joints->states.cols() != plan.states.cols())
+    throw std::invalid_argument("plan_csv_values: the joints' plan has " + std::to_string(joints->states.cols()) +
+                                " knots, the plan " + std::to_string(plan.states.cols()));
   for (int j = 0; j <= plan.num_intervals(); ++j) {
     out.push_back(solve);
     out.push_back(j);
@@ -163,14 +175,20 @@ void plan_csv_values(int solve, const collocation::Solution& plan, const Eigen::
     for (int i = 0; i < 4; ++i) out.push_back(plan.controls(i, j));
     for (int i = 0; i < 4; ++i) out.push_back(forces(i, j));
     out.push_back(plan.final_time);
+    if (!joints) continue;
+    for (int k = 0; k < 12; ++k) {
+      out.push_back(joints->states(StateLayout::q_L + k, j));
+      out.push_back(joints->states(StateLayout::qd_L + k, j));
+      out.push_back(joints->controls(k, j));
+    }
   }
 }
 
 void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const collocation::Solution& plan,
-                     const Eigen::MatrixXd& forces) {
+                     const Eigen::MatrixXd& forces, const collocation::Solution* joints) {
   std::vector<double> v;
-  plan_csv_values(solve, plan, forces, v);
-  const std::size_t n = plan_csv_columns().size();
+  plan_csv_values(solve, plan, forces, v, joints);
+  const std::size_t n = plan_csv_columns(joints != nullptr).size();
   std::string line;
   for (std::size_t row = 0; row < v.size() / n; ++row) {
     fmt.row(line, v.data() + row * n, n);

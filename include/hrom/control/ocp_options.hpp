@@ -134,7 +134,7 @@ struct ThrustOcpOptions {
   /// A swing foot is at least this high above the top face over the middle half of its swing [m].
   double swing_clearance = 0.01;
   /// A stance foot's world x and y speeds are at most this [m/s].
-  double max_slip_speed = 0.05;
+  double max_slip_speed = 0.01;
   /// A stance foot is at most this far above the top face [m] ...
   double stance_lift = 0.001;
   /// ... and any foot at most this far below it [m].

@@ -41,15 +41,19 @@ JsonLine plan_failure_summary(const std::string& controller, const OptimizerRepo
                               const std::string& disturbances = "none");
 
 /// The plan CSV's columns: solve, knot, t, the body state (as the walk CSV names it),
-/// sigma, the wrench, the EDF forces, t_f.
-const std::vector<std::string>& plan_csv_columns();
+/// sigma, the wrench, the EDF forces, t_f; with `joints` (a whole-body plan) then per
+/// leg its planned joints, rates and accelerations (`FR_phi` ... `FR_l_ddot`, 36).
+const std::vector<std::string>& plan_csv_columns(bool joints = false);
 /// The values of one solved plan (index `solve`) with its EDF forces (4 x (N+1)), one
-/// row per knot in the order of plan_csv_columns(), appended to `out` (row after row).
+/// row per knot in the order of plan_csv_columns(joints != nullptr), appended to `out`
+/// (row after row). `joints`: the whole-body plan on the same knots (its states hold
+/// q_L and q_L_dot in core/state.hpp's layout, its first 12 controls u_L), or null.
 void plan_csv_values(int solve, const collocation::Solution& plan, const Eigen::MatrixXd& forces,
-                     std::vector<double>& out);
-/// Rows of one solved plan (index `solve`) with its EDF forces (4 x (N+1)).
+                     std::vector<double>& out, const collocation::Solution* joints = nullptr);
+/// Rows of one solved plan (index `solve`) with its EDF forces (4 x (N+1)) and, when
+/// not null, the whole-body plan's joints (as plan_csv_values()).
 void write_plan_rows(std::ostream& os, const CsvFormatter& fmt, int solve, const collocation::Solution& plan,
-                     const Eigen::MatrixXd& forces);
+                     const Eigen::MatrixXd& forces, const collocation::Solution* joints = nullptr);
 
 /// The solves CSV: t, status, iterations, wall_ms, function_ms, derivative_ms, cost, success.
 const std::vector<std::string>& solves_csv_columns();
