@@ -3,7 +3,8 @@
 // by the generic dynamics<double>() and by the walk's double fast path (FastDynamics
 // with the stage trig cache), the 36 x 52 Jacobian of f by forward AD and by central
 // finite differences (and their ratio), and the real-time factor of the default 3.5 s
-// PD walk, bare and with hrom-walk's CSV rows (formatted in the loop, or on a thread).
+// PD walk, bare and with hrom-walk's CSV rows (formatted in the loop, or on a thread);
+// and one evaluation of the whole-body plan's NLP callbacks at the default size.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "hrom/control/pd_thrust.hpp"
+#include "hrom/control/whole_body_ocp.hpp"
 #include "hrom/core/dynamics.hpp"
 #include "sim/fast_dynamics.hpp"  // the simulator's private fast path (src/)
 #include "hrom/integrators/rk4.hpp"
@@ -68,6 +70,42 @@ State sample_state(const Config& cfg) {
   leg(x, FR)(2) -= 0.02;  // one diagonal pair lifted
   leg(x, HL)(2) -= 0.02;
   return x;
+}
+
+/// Times per call of the whole-body plan's constraints, Jacobian and Lagrangian Hessian
+/// on cfg.ocp.intervals intervals [s], at the initial state held at every knot, and the
+/// NLP's sizes: what one interior-point iteration evaluates besides its factorization.
+struct WholeBodyTimes {
+  double constraints = 0.0, jacobian = 0.0, hessian = 0.0;
+  int n = 0, m = 0, jacobian_nnz = 0, hessian_nnz = 0;
+};
+
+WholeBodyTimes whole_body_times(const Config& cfg, int batches) {
+  WholeBodyOcp ocp(planned_walk(cfg), cfg.ocp);
+  WholeBodyTranscription& t = ocp.transcription();
+  t.set_hessian_model(solvers::HessianMode::exact);
+  const int N = cfg.ocp.intervals;
+  collocation::Guess g;
+  g.states = initial_state(cfg).replicate(1, N + 1);
+  g.controls = Eigen::MatrixXd::Zero(whole_body::kNu, N + 1);
+  g.controls.bottomRows(4).setConstant(2.7);
+  g.final_time = cfg.sim.duration;
+  t.set_guess(g);
+  // Two points in turn: the transcription keeps the last point's evaluations.
+  const Eigen::VectorXd y0 = t.start_point(), y1 = y0 + Eigen::VectorXd::Constant(y0.size(), 1e-9);
+  long calls = 0;
+  const auto y = [&]() -> const Eigen::VectorXd& { return ++calls % 2 ? y1 : y0; };
+  WholeBodyTimes r;
+  r.n = t.num_variables();
+  r.m = t.num_constraints();
+  r.jacobian_nnz = t.jacobian_nonzeros();
+  r.hessian_nnz = t.hessian_nonzeros();
+  Eigen::VectorXd c(r.m), jac(r.jacobian_nnz), hess(r.hessian_nnz);
+  const Eigen::VectorXd lambda = Eigen::VectorXd::Constant(r.m, 0.1);
+  r.constraints = median_time([&] { t.constraints(y(), c); g_sink = c(0); }, 5, batches);
+  r.jacobian = median_time([&] { t.jacobian_values(y(), jac); g_sink = jac(0); }, 2, batches);
+  r.hessian = median_time([&] { t.hessian_values(y(), 1.0, lambda, hess); g_sink = hess(0); }, 1, batches);
+  return r;
 }
 
 }  // namespace
@@ -176,6 +214,7 @@ int main(int argc, char** argv) {
     t_thread.push_back(std::chrono::duration<double>(Clock::now() - t0).count());
   }
   const double w_bare = median_of(t_bare), w_inline = median_of(t_inline), w_thread = median_of(t_thread);
+  const WholeBodyTimes wb = whole_body_times(cfg, batches);
 
   const char* arch = HROM_ARCH_NAME;
   std::printf("hrom-bench-core: medians of %d batches, this machine, this run; built for %s%s\n", batches,
@@ -196,5 +235,10 @@ int main(int argc, char** argv) {
               res.duration_s / w_inline, w_inline, w_inline / w_bare);
   std::printf("%-44s %11.1f x  (%.4f s, %.2f x the walk without CSV)\n", "  CSV rows by CsvRowWriter's thread",
               res.duration_s / w_thread, w_thread, w_thread / w_bare);
+  std::printf("whole-body plan, %d intervals (n = %d, m = %d, %d + %d nonzeros):\n", cfg.ocp.intervals, wb.n, wb.m,
+              wb.jacobian_nnz, wb.hessian_nnz);
+  std::printf("%-44s %11.3f ms\n", "  constraints", wb.constraints * 1e3);
+  std::printf("%-44s %11.3f ms\n", "  constraint Jacobian (forward AD)", wb.jacobian * 1e3);
+  std::printf("%-44s %11.3f ms\n", "  Lagrangian Hessian (Dual2 by terms)", wb.hessian * 1e3);
   return 0;
 }
