@@ -135,9 +135,10 @@ ocp:
   hessian: auto                   # exact | gauss_newton | limited_memory | auto (exact for a free t_f,
                                   #   gauss_newton for a fixed one) [measured: see docs/controllers.md]
   max_iterations: 300
-  tolerance: 1.0e-6               # Ipopt tol
+  tolerance: 1.0e-6               # Ipopt's tol, on either solver
   threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see docs/controllers.md]
-  ipopt: {}                       # more Ipopt options, e.g. {print_level: 5, mu_strategy: adaptive}
+  ipopt: {}                       # more Ipopt options for Ipopt's solves (and solves handed to it), e.g.
+                                  #   {print_level: 5, mu_strategy: adaptive}
 
 mpc:
   # The receding horizon solves the ocp problem with its own weights [measured:
@@ -157,13 +158,16 @@ mpc:
   solver: interior_point          # ipopt | interior_point (hrom's own) [measured: docs/controllers.md]
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
   max_iterations: 150             # per solve; a warm one takes 3 (median) [measured: docs/controllers.md]
-  tolerance: 0.1                  # Ipopt tol per solve (acceptable 1.0) [measured: see docs/controllers.md]
-  max_solve_time: 0.5             # s, Ipopt max_cpu_time; a slower solve falls back to PD
+  tolerance: 0.1                  # Ipopt's tol per solve, on either solver (acceptable 1.0) [measured: see
+                                  #   docs/controllers.md]
+  max_solve_time: 0.5             # s per solve: wall time on interior_point, Ipopt's max_cpu_time on ipopt; a
+                                  #   slower solve falls back to PD
   latency: none                   # none | measured (each solve's wall time) | seconds: when a solve's plan takes
                                   #   over; the solve starts from the state predicted for then
   deadline: 0.0                   # s, wall-clock limit per solve (late: the plan in force goes on); 0: none
   threads: 2                      # for each solve's derivatives (1: the calling thread only) [measured: see docs/controllers.md]
-  ipopt: {}                       # more Ipopt options, on top of the measured ones (docs/controllers.md)
+  ipopt: {}                       # more Ipopt options for Ipopt's solves (and solves handed to it), on top of
+                                  #   the measured ones (docs/controllers.md)
 
 disturbance:
   # What pushes the robot and what its controllers get wrong; every kind off

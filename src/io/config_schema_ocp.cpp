@@ -47,8 +47,8 @@ OcpHessian hessian_from_string(const std::string& s) {
 template <class Field>
 KeySpec hessian_key(std::string key, Field field) {
   KeySpec s{std::move(key), "",
-            "Hessian of the Lagrangian Ipopt gets: exact (second-order AD through the dynamics), gauss_newton "
-            "(the cost's curvature only), limited_memory (Ipopt's L-BFGS), auto (exact when t_f is free, "
+            "Hessian of the Lagrangian the solver gets: exact (second-order AD through the dynamics), gauss_newton "
+            "(the cost's curvature only), limited_memory (Ipopt's L-BFGS; ipopt only), auto (exact when t_f is free, "
             "gauss_newton when it is fixed)",
             Kind::choice, Range{}, {"exact", "gauss_newton", "limited_memory", "auto"}, {}, {}};
   s.set = [field](Config& c, const Value& v) { field(c) = hessian_from_string(v.text); };
@@ -198,14 +198,18 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            positive(), [](auto& c) -> auto& { return c.ocp.smoothing.friction; }));
   out.push_back(solver_key("ocp.solver", "the offline plan's solves", [](auto& c) -> auto& { return c.ocp.solver; }));
   out.push_back(hessian_key("ocp.hessian", [](auto& c) -> auto& { return c.ocp.hessian; }));
-  out.push_back(count_key("ocp.max_iterations", "Ipopt iteration limit of the offline plan", 1e6,
-                          [](auto& c) -> auto& { return c.ocp.max_iterations; }));
-  out.push_back(scalar_key("ocp.tolerance", "-", "Ipopt tol of the offline plan (acceptable_tol is 10x)", positive(),
+  out.push_back(count_key("ocp.max_iterations",
+                          "iteration limit of each of the plan's solves, on either solver (a solve handed to Ipopt "
+                          "counts anew)",
+                          1e6, [](auto& c) -> auto& { return c.ocp.max_iterations; }));
+  out.push_back(scalar_key("ocp.tolerance", "-",
+                           "Ipopt's tol for the plan's solves, on either solver (acceptable_tol is 10x)", positive(),
                            [](auto& c) -> auto& { return c.ocp.tolerance; }));
   out.push_back(count_key("ocp.threads", "threads for the plan's derivatives (1: the calling thread only)", 256,
                           [](auto& c) -> auto& { return c.ocp.threads; }));
   out.push_back(ipopt_options_key(
-      "ocp.ipopt", "more Ipopt options for the plan's solve, name: value (checked against Ipopt's own list), applied last",
+      "ocp.ipopt", "more Ipopt options for the plan's Ipopt solves (and each interior-point solve handed to Ipopt), "
+      "name: value (checked against Ipopt's own list), applied last",
       {{"tol", "ocp.tolerance"}, {"max_iter", "ocp.max_iterations"}, {"hessian_approximation", "ocp.hessian"}},
       [](auto& c) -> auto& { return c.ocp.ipopt; }));
 
@@ -232,10 +236,11 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            non_negative(), [](auto& c) -> auto& { return c.mpc.feedback_scale; }));
   out.push_back(solver_key("mpc.solver", "every solve", [](auto& c) -> auto& { return c.mpc.solver; }));
   out.push_back(hessian_key("mpc.hessian", [](auto& c) -> auto& { return c.mpc.hessian; }));
-  out.push_back(count_key("mpc.max_iterations", "iteration limit per solve, on either solver", 1e6,
+  out.push_back(count_key("mpc.max_iterations",
+                          "iteration limit per solve, on either solver (a solve handed to Ipopt counts anew)", 1e6,
                           [](auto& c) -> auto& { return c.mpc.max_iterations; }));
-  out.push_back(scalar_key("mpc.tolerance", "-", "Ipopt tol per solve (acceptable_tol is 10x)", positive(),
-                           [](auto& c) -> auto& { return c.mpc.tolerance; }));
+  out.push_back(scalar_key("mpc.tolerance", "-", "Ipopt's tol per solve, on either solver (acceptable_tol is 10x)",
+                           positive(), [](auto& c) -> auto& { return c.mpc.tolerance; }));
   out.push_back(scalar_key("mpc.max_solve_time", "s", "time limit per solve: wall time on interior_point, the process's CPU time (all threads) on ipopt "
                            "(Ipopt's max_cpu_time); a slower solve falls back to PD",
                            positive(), [](auto& c) -> auto& { return c.mpc.max_solve_time; }));
@@ -249,7 +254,8 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
   out.push_back(count_key("mpc.threads", "threads for each solve's derivatives (1: the calling thread only)", 256,
                           [](auto& c) -> auto& { return c.mpc.threads; }));
   out.push_back(ipopt_options_key(
-      "mpc.ipopt", "more Ipopt options for every solve, name: value (checked against Ipopt's own list), applied last",
+      "mpc.ipopt", "more Ipopt options for every Ipopt solve (and each interior-point solve handed to Ipopt), "
+      "name: value (checked against Ipopt's own list), applied last",
       {{"tol", "mpc.tolerance"},
        {"max_iter", "mpc.max_iterations"},
        {"hessian_approximation", "mpc.hessian"},
