@@ -1023,7 +1023,10 @@ void Solve::run() {
     // many times as the barrier problem is already solved well enough.
     // After a tiny step the barrier goes down at least once whatever the error (Ipopt's
     // forced decrease); a tiny step at the smallest barrier is the end.
-    const double mu_min = so_.tolerance / 10.0;
+    // The smallest barrier is Ipopt's (MonotoneMuUpdate, mu_target 0): min(tol,
+    // compl_inf_tol in the scaled problem) / (kappa_eps + 1), low enough for the
+    // convergence test's complementarity, which is measured unscaled (errors()).
+    const double mu_min = std::min(so_.tolerance, obj_scale_ * opt_.compl_inf_tol) / 11.0;
     Errors em = e;
     bool force = iter > 0 && info.tiny;
     if (force) {
