@@ -14,7 +14,8 @@
 /// quasi-definite, which the interior point's regularization makes it; the signs of D
 /// then give the inertia, which is exact when the factorization is (Sylvester's law).
 /// Its accuracy is what the relative pivot threshold of factorize() guards: a pivot tiny
-/// beside its column is refused, not used.
+/// beside its column is refused, not used. tests/collocation/test_ldlt_mumps.cpp compares
+/// the inertia and the solutions with MUMPS's (which pivots) on ill-conditioned KKT matrices.
 #include <Eigen/Sparse>
 #include <vector>
 
