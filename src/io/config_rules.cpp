@@ -166,6 +166,22 @@ std::optional<RuleViolation> ocp_rule(const Config& c) {
   return std::nullopt;
 }
 
+/// A solver that can run the Hessian mode asked for: L-BFGS is Ipopt's alone, and the
+/// whole-body plan runs on Ipopt.
+std::optional<RuleViolation> solver_rule(const Config& c) {
+  const auto lbfgs = [](const std::string& p) -> std::optional<RuleViolation> {
+    return RuleViolation{{{p + ".hessian", "exact, gauss_newton or auto with " + p +
+                                               ".solver interior_point (limited_memory is Ipopt's L-BFGS)"},
+                          {p + ".solver", "ipopt with " + p + ".hessian limited_memory (Ipopt's L-BFGS)"}}};
+  };
+  if (c.ocp.solver == OcpSolver::interior_point && c.ocp.hessian == OcpHessian::limited_memory) return lbfgs("ocp");
+  if (c.mpc.solver == OcpSolver::interior_point && c.mpc.hessian == OcpHessian::limited_memory) return lbfgs("mpc");
+  if (c.ocp.solver == OcpSolver::interior_point && c.ocp.legs == OcpLegs::free)
+    return RuleViolation{{{"ocp.solver", "ipopt with ocp.legs free (the whole-body plan runs on Ipopt)"},
+                          {"ocp.legs", "scripted with ocp.solver interior_point (the whole-body plan runs on Ipopt)"}}};
+  return std::nullopt;
+}
+
 }  // namespace
 
 std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
@@ -215,6 +231,7 @@ std::optional<RuleViolation> check_rules_between_keys(const Config& c) {
                                                  "lagging fans; give a time constant too)"},
                           {"thrusters.time_constant", "> 0 with thrusters.max_rate > 0"}}};
   if (auto v = ocp_rule(c)) return v;
+  if (auto v = solver_rule(c)) return v;
   // Only a fan that is off has a bound the controllers can plan with (zero).
   if (c.disturbance.fault.known && c.disturbance.fault.mode != FanFaultMode::off)
     return RuleViolation{{{"disturbance.fault.known", std::string("false with disturbance.fault.mode ") +
@@ -244,6 +261,8 @@ const std::vector<std::string>& rules_between_keys() {
       "ocp.tf_min_ratio <= ocp.tf_max_ratio",
       "2 ocp.force_margin < thrusters.max_force and 2 ocp.force_margin < ocp.force_budget",
       "mpc.period a whole multiple of 1/sim.control_rate (at least one): a solve starts at a control period",
+      "ocp.hessian and mpc.hessian limited_memory only with their solver ipopt (Ipopt's L-BFGS), and "
+      "ocp.legs free only with ocp.solver ipopt (the whole-body plan runs on Ipopt)",
       "disturbance.fault.known true only with disturbance.fault.mode off",
   };
   return rules;

@@ -115,6 +115,10 @@ const std::vector<BadInput> kBadInputs = {
   {"mpc: {ipopt: {mu_init: .nan}}", {}, "mpc.ipopt.mu_init", ".nan is not allowed: must be a number > 0"},
   {"mpc:\n  ipopt:\n    print_level: 1\n    print_level: 2\n", {}, "mpc.ipopt.print_level", "<string>: key 'mpc.ipopt.print_level' is given twice"},
   {"", {"mpc.solver=mumps"}, "mpc.solver", "'mumps' is not allowed: must be one of ipopt, interior_point"},
+  {"", {"mpc.hessian=limited_memory"}, "mpc.hessian", "limited_memory is not allowed: must be exact, gauss_newton or auto with mpc.solver interior_point"},
+  {"", {"ocp.hessian=limited_memory", "ocp.solver=interior_point"}, "ocp.solver", "interior_point is not allowed: must be ipopt with ocp.hessian limited_memory"},
+  {"", {"ocp.solver=interior_point", "ocp.legs=free"}, "ocp.legs", "free is not allowed: must be scripted with ocp.solver interior_point"},
+  {"", {"ocp.legs=free", "ocp.solver=interior_point"}, "ocp.solver", "interior_point is not allowed: must be ipopt with ocp.legs free (the whole-body plan runs on Ipopt)"},
   // a choice or a number
   {"", {"mpc.latency=soon"}, "mpc.latency", "'soon' is not allowed: must be one of none, measured, or a number [s]"},
   {"", {"mpc.latency=-0.01"}, "mpc.latency", "-0.01 is not allowed: must be >= 0 [s]"},
