@@ -103,6 +103,22 @@ double tracking_budget(const Model& model, const ThrustOcpOptions& o) {
 }
 }  // namespace
 
+void solve_scripted_from_pd(ThrustOcp& ocp, const PlannedWalk& walk, const ThrustOcpOptions& options,
+                            const BodyTrajectory& first_guess, std::vector<collocation::Solution>& solves) {
+  const auto guess_for = [&](const ThrustOcp& o) {
+    return collocation::resample_guess(o.problem(), first_guess.times, first_guess.states, first_guess.wrenches,
+                                       walk.duration);
+  };
+  solves.push_back(ocp.solve(guess_for(ocp)));
+  if (solves.back().success() || !(walk.model.thrusters.max_force < options.force_budget)) return;
+  PlannedWalk relaxed_walk = walk;
+  relaxed_walk.model.thrusters.max_force = options.force_budget;
+  const std::unique_ptr<ThrustOcp> relaxed = ThrustOcp::whole_walk(relaxed_walk, options);
+  solves.push_back(relaxed->solve(guess_for(*relaxed)));
+  if (!solves.back().success()) return;
+  solves.push_back(ocp.solve_from(solves.back().nlp.x));
+}
+
 OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback,
                              const ThrustOcpOptions& options, const BodyTrajectory& first_guess)
     : options_(options),
@@ -112,10 +128,6 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     solve_whole_body(walk, first_guess);
     return;
   }
-  const auto guess_for = [&](const ThrustOcp& ocp) {
-    return collocation::resample_guess(ocp.problem(), first_guess.times, first_guess.states, first_guess.wrenches,
-                                       walk.duration);
-  };
   // A solve ends the constructor with PlanNotConverged unless it converged; `what` names it.
   const auto record = [this](const collocation::Solution& s, const std::string& what) {
     solves_.push_back(record_of(s, 0.0));
@@ -123,6 +135,15 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
       throw PlanNotConverged(what + " did not converge: Ipopt returned " + s.status() + " after " +
                                  std::to_string(s.iterations()) + " iterations",
                              solves_report(s));
+  };
+  // The plan from the PD walk, by continuation on the EDF limit where needed; every
+  // solve recorded, the last one deciding.
+  const auto solve_recorded = [&](ThrustOcp& ocp, const ThrustOcpOptions& o, const std::string& what) {
+    std::vector<collocation::Solution> solves;
+    solve_scripted_from_pd(ocp, walk, o, first_guess, solves);
+    for (std::size_t k = 0; k + 1 < solves.size(); ++k) solves_.push_back(record_of(solves[k], 0.0));
+    record(solves.back(), solves.size() == 1 ? what : what + " (by continuation on the EDF limit)");
+    return solves.back();
   };
   if (options.objective == OcpObjective::min_time) {
     // From the PD guess min_time ends Restoration_Failed: its optimum's wrenches are far
@@ -132,8 +153,7 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     ThrustOcpOptions tracking = options;
     tracking.objective = OcpObjective::tracking;
     const std::unique_ptr<ThrustOcp> start_ocp = ThrustOcp::whole_walk(walk, tracking);
-    const collocation::Solution start = start_ocp->solve(guess_for(*start_ocp));
-    record(start, "the optimal controller's starting plan (ocp.objective tracking, for min_time)");
+    const collocation::Solution start = solve_recorded(*start_ocp, tracking, "the optimal controller's starting plan (ocp.objective tracking, for min_time)");
     // One solve converges from there only to a bound on t_f near walk.duration; a lower
     // one is reached in steps of at most ocp.min_time_step, each started from the last
     // (docs/controllers.md, "What stops min_time").
@@ -149,8 +169,7 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
       x = plan_.nlp.x;
     }
   } else {
-    plan_ = ocp_->solve(guess_for(*ocp_));
-    record(plan_, "the optimal controller's plan");
+    plan_ = solve_recorded(*ocp_, options, "the optimal controller's plan");
   }
 }
 

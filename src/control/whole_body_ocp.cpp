@@ -387,9 +387,11 @@ std::unique_ptr<WholeBodyOcp> solve_whole_body_plan(const PlannedWalk& walk, con
   scripted.objective = OcpObjective::tracking;
   scripted.legs = OcpLegs::scripted;
   const std::unique_ptr<ThrustOcp> start = ThrustOcp::whole_walk(walk, scripted);
-  record("scripted legs (tracking, t_f = " + std::to_string(T) + " s)",
-         start->solve(collocation::resample_guess(start->problem(), first_guess.times, first_guess.states,
-                                                  first_guess.wrenches, T)));
+  std::vector<collocation::Solution> scripted_solves;
+  solve_scripted_from_pd(*start, walk, scripted, first_guess, scripted_solves);
+  for (std::size_t k = 0; k + 1 < scripted_solves.size(); ++k)
+    steps.push_back({"scripted legs, a start", std::move(scripted_solves[k])});
+  record("scripted legs (tracking, t_f = " + std::to_string(T) + " s)", std::move(scripted_solves.back()));
   // (2) The whole-body problem from the scripted plan, the legs held, then released.
   ocp->set_objective(OcpObjective::tracking);
   // automatic: the exact Hessian, with t_f fixed too. Gauss-Newton, which lacks the

@@ -1,1 +1,1 @@
-hrom_add_test(test_control test_thrust_ocp_model.cpp test_thrust_ocp.cpp test_mpc_plan_start.cpp test_mpc_latency.cpp test_plan_tracker_lead.cpp test_mpc_solver.cpp test_prediction.cpp test_whole_body.cpp test_whole_body_plans.cpp)
+hrom_add_test(test_control test_thrust_ocp_model.cpp test_thrust_ocp.cpp test_mpc_plan_start.cpp test_mpc_latency.cpp test_plan_tracker_lead.cpp test_mpc_solver.cpp test_prediction.cpp test_whole_body.cpp test_whole_body_plans.cpp test_plan_continuation.cpp)

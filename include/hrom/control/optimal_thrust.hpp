@@ -113,6 +113,16 @@ void solve_time_stats(const std::vector<SolveRecord>& solves, OptimizerReport& r
 /// o.min_time_step (1 when tf_min_ratio >= 1).
 int min_time_steps(const ThrustOcpOptions& o);
 
+/// The whole-walk scripted plan of `ocp` (built for `walk` and `options`) from the PD
+/// walk's rollout `first_guess`. Where that solve does not converge and the EDF limit
+/// thrusters.max_force is below options.force_budget, by continuation on the limit: the
+/// same problem with every EDF allowed the budget, from the same guess, then `ocp` from
+/// that optimum (a PD walk saturated at a low limit is a poor start; a plan at a higher
+/// limit is a close one). Every solve is appended to `solves`, in order; the last one
+/// is the plan, converged or not.
+void solve_scripted_from_pd(ThrustOcp& ocp, const PlannedWalk& walk, const ThrustOcpOptions& options,
+                            const BodyTrajectory& first_guess, std::vector<collocation::Solution>& solves);
+
 /// Thrown by OptimalThrust when a plan's Ipopt solve does not converge. what() names
 /// the solve and its status; `report` carries the solves as far as they went
 /// (solve_status of the failed solve, iterations summed, t_f of its last iterate,
