@@ -46,3 +46,11 @@ set_tests_properties(viz_replay PROPERTIES TIMEOUT 300 SKIP_RETURN_CODE 77 LABEL
 # arguments with exit 2 and a message naming them, before running anything.
 add_test(NAME viz_results_args COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_results_args.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(viz_results_args PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77 LABELS "viz")
+
+# viz_results_robustness: scripts/results's robustness step alone on a tiny grid (pd and mpc,
+# one push, beam and seed, 1.2 s walks): --jobs and --robustness-args reach
+# scripts/robustness, and the step returns its note, table and figure (a PNG).
+add_test(NAME viz_results_robustness
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_results_robustness.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:hrom-walk>
+          ${HROM_VIZ_TMP}/results_robustness)
+set_tests_properties(viz_results_robustness PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "viz")

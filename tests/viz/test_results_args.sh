@@ -25,6 +25,9 @@ expect_bad "--jobs: '0' is not a positive whole number" --jobs 0
 expect_bad "--jobs needs a value" --jobs
 expect_bad "--build: no /nonexistent/hrom/apps/hrom-walk" --build /nonexistent/hrom
 expect_bad "--out: the folder of '/nonexistent/dir/results.md' does not exist" --out /nonexistent/dir/results.md
+expect_bad "--robustness-args: '--out' is set by results itself" --robustness-args "--seeds 2 --out /tmp/x"
+expect_bad "--robustness-args: '--report-only' is set by results itself" --robustness-args "--report-only"
+expect_bad "--robustness-args: ''--seeds' does not split" --robustness-args "'--seeds"
 
 [ "$(md5sum "$page" 2>/dev/null || true)" = "$before" ] || fail "docs/results.md changed"
-echo "test_results_args: 6 checks passed"
+echo "test_results_args: 9 checks passed"
