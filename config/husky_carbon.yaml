@@ -154,6 +154,8 @@ mpc:
   plan_start: joined              # joined: each plan starts at the wrench in force (no jump at a re-solve); free
   feedback_scale: 0.25            # PD feedback on the deviation from the plan, times pd.kp and pd.kd; 0: none
                                   #   [design: docs/controllers.md]
+  full_range_tilt: 0.005235987755982988  # rad (0.3 deg): above it a solve's EDF bounds drop ocp.force_margin
+                                  #   [measured: docs/disturbances.md, "After a push"]
   solver: interior_point          # ipopt | interior_point (hrom's own) [measured: docs/controllers.md]
   hessian: gauss_newton           # exact | gauss_newton | limited_memory [measured: see docs/controllers.md]
   max_iterations: 150             # per solve; a warm one takes 3 (median) [measured: docs/controllers.md]

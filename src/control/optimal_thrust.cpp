@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
@@ -103,11 +104,26 @@ double tracking_budget(const Model& model, const ThrustOcpOptions& o) {
 }
 }  // namespace
 
+namespace {
+/// The plan's options for a known dead fan: Ipopt without second-order corrections
+/// unless ocp.ipopt sets max_soc. With the dead fan's rows fixed at zero over a stretch
+/// of the walk, the corrected and the plain steps alternate between two iterates at a
+/// barrier of 0.1 and the plan stalls (FR or HL dead from 1.0 s: 300 iterations without
+/// converging; 136 without corrections; docs/disturbances.md, "Fan faults").
+ThrustOcpOptions outage_options(ThrustOcpOptions o, const FanOutage& outage) {
+  if (outage.on() && !o.ipopt.count("max_soc")) o.ipopt["max_soc"] = 0;
+  return o;
+}
+}  // namespace
+
 OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback,
-                             const ThrustOcpOptions& options, const BodyTrajectory& first_guess)
-    : options_(options),
-      ocp_(options.legs == OcpLegs::scripted ? ThrustOcp::whole_walk(walk, options) : nullptr),
-      tracker_(walk.model, feedback, tracking_budget(walk.model, options)) {
+                             const ThrustOcpOptions& options_in, const BodyTrajectory& first_guess,
+                             const FanOutage& outage)
+    : options_(outage_options(options_in, outage)),
+      ocp_(options_in.legs == OcpLegs::scripted ? ThrustOcp::whole_walk(walk, options_) : nullptr),
+      tracker_(walk.model, feedback, tracking_budget(walk.model, options_in)) {
+  const ThrustOcpOptions& options = options_;
+  if (outage.on()) tracker_.set_fan_outage(outage.fan, outage.from_s);
   if (options.legs == OcpLegs::free) {
     solve_whole_body(walk, first_guess);
     return;
@@ -124,6 +140,34 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
                                  std::to_string(s.iterations()) + " iterations",
                              solves_report(s));
   };
+  // A solve of `ocp` by `first` from a start at t_f = tf_start [s], the outage placed at
+  // tf_start; under a free t_f, solved again from its result while that result's t_f
+  // moves the outage's first knot (a fixed wall time on knots that scale with t_f).
+  // Each solve is recorded under `what`.
+  const auto placed = [&](ThrustOcp& ocp, double tf_start, const std::function<collocation::Solution()>& first,
+                          const std::string& what) {
+    if (!outage.on()) {
+      collocation::Solution s = first();
+      record(s, what);
+      return s;
+    }
+    int knot = ocp.set_dead_fan_from(outage.fan, outage.from_s, tf_start);
+    collocation::Solution s = first();
+    for (int k = 1;; ++k) {
+      record(s, what);
+      const int at_tf = ocp.set_dead_fan_from(outage.fan, outage.from_s, s.final_time);
+      if (at_tf == knot) break;
+      if (k == kOutagePlacements)
+        throw PlanNotConverged(what + ": the dead fan's first knot still moved with t_f after " +
+                                   std::to_string(k) + " solves (knot " + std::to_string(knot) + " then " +
+                                   std::to_string(at_tf) + ")",
+                               solves_report(s));
+      knot = at_tf;
+      s = ocp.solve_from(s.nlp.x);
+    }
+    outage_knot_ = knot;
+    return s;
+  };
   if (options.objective == OcpObjective::min_time) {
     // From the PD guess min_time ends Restoration_Failed: its optimum's wrenches are far
     // from PD's. The tracking plan at t_f = walk.duration is feasible for it (the force
@@ -132,25 +176,29 @@ OptimalThrust::OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& fee
     ThrustOcpOptions tracking = options;
     tracking.objective = OcpObjective::tracking;
     const std::unique_ptr<ThrustOcp> start_ocp = ThrustOcp::whole_walk(walk, tracking);
-    const collocation::Solution start = start_ocp->solve(guess_for(*start_ocp));
-    record(start, "the optimal controller's starting plan (ocp.objective tracking, for min_time)");
+    const collocation::Solution start =
+        placed(*start_ocp, walk.duration, [&] { return start_ocp->solve(guess_for(*start_ocp)); },
+               "the optimal controller's starting plan (ocp.objective tracking, for min_time)");
     // One solve converges from there only to a bound on t_f near walk.duration; a lower
     // one is reached in steps of at most ocp.min_time_step, each started from the last
     // (docs/controllers.md, "What stops min_time").
     const int steps = min_time_steps(options);
     Eigen::VectorXd x = start.nlp.x;
+    double tf_from = start.final_time;
     for (int k = 1; k <= steps; ++k) {
       const double lo = 1.0 - (1.0 - options.tf_min_ratio) * k / steps;
       ocp_->set_final_time_range(lo * walk.duration, options.tf_max_ratio * walk.duration);
-      plan_ = ocp_->solve_from(x);
-      record(plan_, steps == 1 ? std::string("the optimal controller's plan")
-                               : "the optimal controller's plan, min_time's step " + std::to_string(k) + " of " +
-                                     std::to_string(steps) + " (t_f >= " + std::to_string(lo * walk.duration) + " s),");
+      plan_ = placed(*ocp_, tf_from, [&] { return ocp_->solve_from(x); },
+                     steps == 1 ? std::string("the optimal controller's plan")
+                                : "the optimal controller's plan, min_time's step " + std::to_string(k) + " of " +
+                                      std::to_string(steps) + " (t_f >= " + std::to_string(lo * walk.duration) +
+                                      " s),");
       x = plan_.nlp.x;
+      tf_from = plan_.final_time;
     }
   } else {
-    plan_ = ocp_->solve(guess_for(*ocp_));
-    record(plan_, "the optimal controller's plan");
+    plan_ = placed(*ocp_, walk.duration, [&] { return ocp_->solve(guess_for(*ocp_)); },
+                   "the optimal controller's plan");
   }
 }
 
@@ -219,9 +267,11 @@ std::string active_constraints(const ThrustOcp& ocp, const collocation::Solution
   long f_lo = 0, f_hi = 0, roll = 0, pitch = 0;
   for (Eigen::Index j = 0; j < forces.cols(); ++j) {
     bool lo = false, hi = false;
+    const collocation::Bounds& b = p.path_bounds_at(static_cast<int>(j));
     for (int i = 0; i < 4; ++i) {
-      lo = lo || forces(i, j) <= p.path_bounds.lower(i) + kForceTol;
-      hi = hi || forces(i, j) >= p.path_bounds.upper(i) - kForceTol;
+      if (b.lower(i) == b.upper(i)) continue;  // a dead fan's: no choice of the plan's
+      lo = lo || forces(i, j) <= b.lower(i) + kForceTol;
+      hi = hi || forces(i, j) >= b.upper(i) - kForceTol;
     }
     f_lo += lo;
     f_hi += hi;
@@ -333,7 +383,8 @@ MpcThrust::MpcThrust(const PlannedWalk& walk, const PdThrustOptions& pd, const T
     : options_(mpc),
       ocp_(ThrustOcp::receding(walk, receding_problem_options(ocp, mpc), mpc.horizon, mpc.intervals)),
       pd_(walk.model, pd),
-      tracker_(walk.model, scaled_feedback(pd, mpc.feedback_scale), ocp.force_budget) {
+      tracker_(walk.model, scaled_feedback(pd, mpc.feedback_scale), ocp.force_budget),
+      full_range_max_N_(std::min(walk.model.thrusters.max_force, ocp.force_budget)) {
   ocp_->configure(mpc.hessian, mpc.max_iterations, mpc.tolerance, mpc_ipopt_options(mpc));
   ocp_->set_interior_point_options(mpc_interior_point_options(mpc));
   ocp_->set_solver(mpc.solver);
@@ -452,6 +503,19 @@ double MpcThrust::solve_at(const State& x, double t) {
   if (dead_fan_ >= 0 && !dead_bounded_ && t_start >= dead_from_) {
     ocp_->set_dead_fan(dead_fan_);
     dead_bounded_ = bounds_changed = true;
+  }
+  // Tilted past mpc.full_range_tilt (a push): the force margin, the tracking feedback's
+  // headroom, costs the plan the torque it needs to bring the body back within the
+  // horizon; within [margin, budget - margin] its solves follow a fall they cannot stop
+  // (docs/disturbances.md, "After a push").
+  const bool full_range = options_.full_range_tilt > 0.0 &&
+                          std::max(std::abs(x0(4)), std::abs(x0(5))) > options_.full_range_tilt;
+  if (full_range != full_range_) {
+    const collocation::Bounds& built = ocp_->built_edf_bounds();
+    if (full_range) ocp_->set_edf_force_range(0.0, full_range_max_N_);
+    else ocp_->set_edf_force_range(built.lower(0), built.upper(0));
+    full_range_ = full_range;
+    bounds_changed = true;
   }
   collocation::Solution s;
   // After a late solve its last iterate is the better start: a run of late solves then

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "hrom/gait/trot_gait.hpp"
@@ -89,6 +90,7 @@ ThrustOcp::ThrustOcp(const PlannedWalk& walk, const ThrustOcpOptions& options, i
       (min_time ? walk.model.thrusters.max_force : std::min(walk.model.thrusters.max_force, options.force_budget)) -
       margin;
   problem.path_bounds = {Eigen::VectorXd::Constant(4, margin), Eigen::VectorXd::Constant(4, upper)};
+  built_edf_bounds_ = problem.path_bounds;
   // All zero is no rate cost at all (and no Hessian pattern for it).
   if ((options.R_rate.array() != 0.0).any()) problem.control_rate_weight = Mat4<double>(options.R_rate.asDiagonal());
   Eigen::VectorXd zero = Eigen::VectorXd::Zero(free_time_scale ? 1 : 0);
@@ -142,7 +144,42 @@ void ThrustOcp::set_dead_fan(int fan) {
   transcription_->modify([&](ThrustProblem& p) {
     p.path_bounds.lower(fan) = 0.0;
     p.path_bounds.upper(fan) = 0.0;
+    for (collocation::Bounds& b : p.knot_path_bounds) b.lower(fan) = b.upper(fan) = 0.0;
   });
+}
+
+void ThrustOcp::set_edf_force_range(double lo, double hi) {
+  if (!(lo >= 0.0) || !(lo <= hi)) throw std::invalid_argument("ThrustOcp: EDF force range must satisfy 0 <= lo <= hi");
+  transcription_->modify([&](ThrustProblem& p) {
+    // A fan bounded to zero (set_dead_fan, or set_dead_fan_from at that knot) stays so.
+    auto set = [&](collocation::Bounds& b) {
+      for (int i = 0; i < 4; ++i) {
+        const bool dead = b.lower(i) == 0.0 && b.upper(i) == 0.0;
+        b.lower(i) = dead ? 0.0 : lo;
+        b.upper(i) = dead ? 0.0 : hi;
+      }
+    };
+    set(p.path_bounds);
+    for (collocation::Bounds& b : p.knot_path_bounds) set(b);
+  });
+}
+
+int ThrustOcp::set_dead_fan_from(int fan, double from_s, double t_f) {
+  if (fan < 0 || fan > 3) throw std::invalid_argument("ThrustOcp: a fan is 0 (FR) to 3 (HL)");
+  const Eigen::VectorXd t = collocation::knot_times(problem(), t_f);
+  const int knots = static_cast<int>(t.size());
+  // A knot computed as 0.99999999 s is at a fault from 1 s.
+  const double eps = 1e-9 * std::max(1.0, std::abs(from_s));
+  int first = 0;
+  while (first < knots && t(first) < from_s - eps) ++first;
+  transcription_->modify([&](ThrustProblem& p) {
+    p.knot_path_bounds.assign(static_cast<std::size_t>(knots), p.path_bounds);
+    for (int j = first; j < knots; ++j) {
+      collocation::Bounds& b = p.knot_path_bounds[static_cast<std::size_t>(j)];
+      b.lower(fan) = b.upper(fan) = 0.0;
+    }
+  });
+  return first;
 }
 
 void ThrustOcp::set_final_time_range(double tf_lo, double tf_hi) {

@@ -230,6 +230,11 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            "PD feedback on the deviation from the plan between solves, as a multiple of pd.kp and "
                            "pd.kd (0: the plan's wrench alone)",
                            non_negative(), [](auto& c) -> auto& { return c.mpc.feedback_scale; }));
+  out.push_back(scalar_key("mpc.full_range_tilt", "rad",
+                           "|roll| or |pitch| of a solve's start state above which its EDF bounds are the whole budget "
+                           "[0, ocp.force_budget], not ocp.force_margin inside it; 0: never",
+                           Range{0.0, M_PI / 2, false, true, "pi/2"},
+                           [](auto& c) -> auto& { return c.mpc.full_range_tilt; }));
   out.push_back(solver_key("mpc.solver", "every solve", [](auto& c) -> auto& { return c.mpc.solver; }));
   out.push_back(hessian_key("mpc.hessian", [](auto& c) -> auto& { return c.mpc.hessian; }));
   out.push_back(count_key("mpc.max_iterations", "iteration limit per solve, on either solver", 1e6,

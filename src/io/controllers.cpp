@@ -9,7 +9,10 @@
 namespace hrom {
 
 OptimalThrust make_optimal_thrust(const Config& cfg) {
-  return OptimalThrust(planned_walk(cfg), cfg.pd, cfg.ocp, pd_rollout(cfg, cfg.pd));
+  FanOutage outage;
+  if (cfg.disturbance.fault.known) outage = {cfg.disturbance.fault.fan, cfg.disturbance.fault.start};
+  return OptimalThrust(planned_walk(cfg), cfg.pd, cfg.ocp, pd_rollout(cfg, cfg.pd, outage.fan, outage.from_s),
+                       outage);
 }
 
 MpcThrust make_mpc_thrust(const Config& cfg) { return MpcThrust(planned_walk(cfg), cfg.pd, cfg.ocp, cfg.mpc); }

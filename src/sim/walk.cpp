@@ -108,11 +108,19 @@ PlannedWalk planned_walk(const WalkSetup& setup) {
   return w;
 }
 
-BodyTrajectory pd_rollout(const WalkSetup& setup, const PdThrustOptions& pd_options) {
+BodyTrajectory pd_rollout(const WalkSetup& setup, const PdThrustOptions& pd_options, int dead_fan,
+                          double dead_from_s) {
   WalkSetup s = setup;
   s.sim.output_rate = 1000.0;
   s.disturbance = DisturbanceOptions{};  // the planner's guess: its own model, undisturbed
   PdThrust pd(setup.model, pd_options);
+  if (dead_fan >= 0) {
+    s.disturbance.fault.mode = FanFaultMode::off;
+    s.disturbance.fault.fan = dead_fan;
+    s.disturbance.fault.start = dead_from_s;
+    s.disturbance.fault.known = true;
+    pd.set_fan_outage(dead_fan, dead_from_s);
+  }
   const Mat4<double> A = setup.model.thrusters.allocation_matrix();
   std::vector<double> ts;
   std::vector<ThrustOcpState> xs;

@@ -486,3 +486,68 @@ TEST_CASE("the receding horizon solves the tracking problem whatever the offline
   CHECK(r.objective == OcpObjective::tracking);
   CHECK(r.Q_attitude == mpc.Q_attitude);
 }
+
+TEST_CASE("set_dead_fan_from: the fan bounded to zero from the first knot at or after its time, placed anew per call",
+          "[control][ocp][fault]") {
+  const Config cfg = load_config(default_config_path());
+  auto ocp = ThrustOcp::whole_walk(planned_walk(cfg), cfg.ocp);  // 175 intervals over 3.5 s
+  const collocation::Bounds four = ocp->problem().path_bounds;
+  CHECK(ocp->problem().knot_path_bounds.empty());
+  auto check_placed = [&](int fan, int first) {
+    const ThrustProblem& p = ocp->problem();
+    REQUIRE(p.knot_path_bounds.size() == 176);
+    for (int j = 0; j <= 175; ++j)
+      for (int i = 0; i < 4; ++i) {
+        const collocation::Bounds& b = p.path_bounds_at(j);
+        const bool dead = i == fan && j >= first;
+        CHECK(b.lower(i) == (dead ? 0.0 : four.lower(i)));
+        CHECK(b.upper(i) == (dead ? 0.0 : four.upper(i)));
+      }
+    CHECK(p.path_bounds.lower == four.lower);  // the four-fan bounds stay the base
+  };
+  // Knot j is at 3.5 j / 175 = 0.02 j s: 1.0 s is knot 50 exactly, 1.001 s the next one.
+  CHECK(ocp->set_dead_fan_from(0, 1.0, 3.5) == 50);
+  check_placed(0, 50);
+  CHECK(ocp->set_dead_fan_from(3, 1.001, 3.5) == 51);
+  check_placed(3, 51);
+  // With t_f stretched, the same wall time falls on an earlier knot: 1.0 / (3.85 / 175) = 45.45.
+  CHECK(ocp->set_dead_fan_from(3, 1.0, 3.85) == 46);
+  check_placed(3, 46);
+  CHECK(ocp->set_dead_fan_from(3, 0.0, 3.5) == 0);
+  check_placed(3, 0);
+  CHECK(ocp->set_dead_fan_from(3, 4.0, 3.5) == 176);  // after the plan's end: nothing bounded
+  check_placed(3, 176);
+  CHECK_THROWS_AS(ocp->set_dead_fan_from(4, 1.0, 3.5), std::invalid_argument);
+  // A force range set afterwards keeps the dead knots.
+  ocp->set_dead_fan_from(1, 2.0, 3.5);
+  ocp->set_edf_force_range(0.0, 3.9);
+  CHECK(ocp->problem().path_bounds_at(99).upper(1) == 3.9);
+  CHECK(ocp->problem().path_bounds_at(100).upper(1) == 0.0);
+  CHECK(ocp->problem().path_bounds_at(100).upper(0) == 3.9);
+}
+
+TEST_CASE("free t_f on the HROM: a known dead fan is bounded from the knot at or after its time at the plan's t_f",
+          "[control][ocp][free_time][fault]") {
+  Config cfg = short_walk(OcpObjective::time_weighted, 10.0);
+  cfg.disturbance.fault.mode = FanFaultMode::off;  // HL from 1.0 s, known
+  cfg.disturbance.fault.fan = 3;
+  cfg.disturbance.fault.start = 1.0;
+  cfg.disturbance.fault.known = true;
+  const OptimalThrust opt = make_optimal_thrust(cfg);
+  const collocation::Solution& plan = opt.plan();
+  REQUIRE(plan.status() == "Solve_Succeeded");
+  const int first = opt.outage_knot();
+  INFO("t_f = " << plan.final_time << " s, first dead knot " << first << " of " << plan.times.size());
+  REQUIRE(first > 0);
+  REQUIRE(first < plan.times.size());
+  // The knot times are the plan's own (its t_f): the first bounded knot is the first at 1.0 s or later.
+  CHECK(plan.times(first) >= 1.0 - 1e-9);
+  CHECK(plan.times(first - 1) < 1.0);
+  CHECK(plan.final_time != Approx(cfg.sim.duration).epsilon(1e-3));  // t_f moved: a real test of the placement
+  const Eigen::MatrixXd T = opt.plan_forces();
+  for (Eigen::Index j = 0; j < T.cols(); ++j) {
+    if (j >= first) CHECK(std::abs(T(3, j)) <= 1e-6);
+    else CHECK(T(3, j) >= cfg.ocp.force_margin - 1e-6);
+  }
+  CHECK(opt.solves().size() <= static_cast<std::size_t>(OptimalThrust::kOutagePlacements));
+}

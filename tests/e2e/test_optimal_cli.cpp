@@ -139,6 +139,40 @@ TEST_CASE("mpc: a solve every 20 ms, warm started, converged, on the beam, withi
   CHECK(r.num("plan_tracking_error_deg") < 1.0);
 }
 
+TEST_CASE("optimal with FR known dead from 1.0 s: the plan gives it no force from then on, not before",
+          "[e2e][optimal][disturbance]") {
+  const Run r("optimal",
+              " --set disturbance.fault.mode=off --set disturbance.fault.fan=FR --set disturbance.fault.start=1.0"
+              " --set disturbance.fault.known=true",
+              "fr_known_");
+  INFO(r.run.out);
+  REQUIRE(r.run.exit_code == 0);
+  CHECK(r.summary.at("solve_status") == "Solve_Succeeded");
+  CHECK(r.summary.at("fell") == "false");
+  CHECK(r.num("duration_s") == Approx(3.5));
+  CHECK(r.num("solve_count") == 1);  // t_f fixed: the fault's knots are placed once
+  const int t = r.plan.col("t"), fr = r.plan.col("thrust_FR"), fl = r.plan.col("thrust_FL");
+  int after = 0, before = 0;
+  double fl_after = 0.0;
+  for (const auto& row : r.plan.rows) {
+    if (row[t] >= 1.0 - 1e-9) {
+      ++after;
+      CHECK(std::abs(row[fr]) <= 1e-6);  // bounded to zero, to the solver's tolerance
+      fl_after = std::max(fl_after, row[fl]);
+    } else {
+      ++before;
+      CHECK(row[fr] >= 0.3 - 1e-6);  // ocp.force_margin: the four-fan bounds, not forced to zero
+    }
+  }
+  CHECK(after == 126);  // knots 50 .. 175 at 20 ms
+  CHECK(before == 50);
+  CHECK(fl_after > 0.3);  // the working fans carry on
+  // The walk: FR gives nothing from 1.0 s on.
+  const int tw = r.csv.col("t"), fw = r.csv.col("thrust_FR");
+  for (const auto& row : r.csv.rows)
+    if (row[tw] >= 1.0 + 1e-3) CHECK(row[fw] == 0.0);
+}
+
 // Against PD on the same walk: each optimal controller's RMS attitude error is at most
 // 0.7 of PD's, and its peak EDF force is no higher than PD's.
 namespace {

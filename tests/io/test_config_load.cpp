@@ -85,7 +85,7 @@ TEST_CASE("the schema has exactly the keys of config/husky_carbon.yaml") {
       "ocp.max_pitch", "ocp.tf_min_ratio", "ocp.tf_max_ratio", "ocp.min_time_step", "ocp.smoothing.penetration", "ocp.smoothing.force",
       "ocp.smoothing.edge", "ocp.smoothing.friction", "ocp.solver", "ocp.hessian", "ocp.max_iterations", "ocp.tolerance",
       "ocp.threads", "mpc.Q_attitude", "mpc.Q_rate", "mpc.R_wrench", "mpc.R_rate", "mpc.horizon", "mpc.intervals", "mpc.period",
-      "mpc.plan_start", "mpc.feedback_scale", "mpc.solver", "mpc.hessian",
+      "mpc.plan_start", "mpc.feedback_scale", "mpc.full_range_tilt", "mpc.solver", "mpc.hessian",
       "mpc.max_iterations", "mpc.tolerance",
       "mpc.max_solve_time", "mpc.latency", "mpc.deadline", "mpc.threads", "ocp.ipopt", "mpc.ipopt",
       "disturbance.push.force", "disturbance.push.torque", "disturbance.push.point", "disturbance.push.start",

@@ -228,3 +228,36 @@ TEST_CASE("a fan known dead is never commanded by PD or the MPC, and its plans g
     }
   CHECK(bounded >= 15);
 }
+
+TEST_CASE("mpc after a push past mpc.full_range_tilt plans over the EDFs' whole budget, within the margin before",
+          "[disturbance][mpc]") {
+  // A 3.5 N lateral push at 1.0 s tilts the body past 0.3 deg within 0.1 s.
+  const std::vector<std::string> push = {"sim.duration=1.3", "thrusters.max_force=3.9",
+                                         "disturbance.push.force=[0,3.5,0]", "disturbance.push.start=1.0",
+                                         "disturbance.push.duration=0.1"};
+  const Config cfg = config(push);
+  const double lo = cfg.ocp.force_margin, hi = cfg.ocp.force_budget - cfg.ocp.force_margin;  // 0.3, 3.6 N
+  // The largest excursion of a plan's EDF forces out of [lo, hi] [N], before and after the push.
+  auto excursions = [&](const Config& c) {
+    MpcThrust mpc = make_mpc_thrust(c);
+    mpc.keep_plans = true;
+    (void)walk(c, mpc);
+    double before = 0.0, after = 0.0;
+    for (const collocation::Solution& p : mpc.plans()) {
+      const Eigen::MatrixXd T = mpc.plan_forces(p);
+      const double out = std::max(lo - T.minCoeff(), T.maxCoeff() - hi);
+      (p.times(0) < 1.0 ? before : after) = std::max(p.times(0) < 1.0 ? before : after, out);
+      CHECK(T.minCoeff() >= -1e-6);  // within [0, budget] always
+      CHECK(T.maxCoeff() <= cfg.ocp.force_budget + 1e-6);
+    }
+    return std::make_pair(before, after);
+  };
+  const auto [before, after] = excursions(cfg);
+  CHECK(before <= 1e-6);  // a calm walk: tilt below 0.3 deg, the margin kept
+  CHECK(after > 0.1);     // tilted: the plans use the margin
+  std::vector<std::string> never = push;
+  never.push_back("mpc.full_range_tilt=0");
+  const auto [before0, after0] = excursions(config(never));
+  CHECK(before0 <= 1e-6);
+  CHECK(after0 <= 1e-6);  // 0: the margin always
+}

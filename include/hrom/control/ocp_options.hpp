@@ -204,6 +204,13 @@ struct MpcOptions {
   /// Scale of the PD feedback on the deviation from the plan between solves, times
   /// pd.kp and pd.kd (0: the plan's wrench alone, the solves being the feedback) [-].
   double feedback_scale = 0.25;
+  /// Tilt (|roll| or |pitch| of the state a solve starts from) above which that solve
+  /// bounds each EDF force to the whole budget [0, min(max_force, ocp.force_budget)]
+  /// instead of ocp.force_margin inside it: past it the plan needs the fans' whole range
+  /// to bring the body back, more than the tracking feedback needs headroom
+  /// (docs/disturbances.md, "After a push") [rad]; 0: never. The default lies above the
+  /// default walk's largest tilt (0.23 deg), so that walk keeps the margin throughout.
+  double full_range_tilt = 0.3 * M_PI / 180.0;
   /// The NLP solver of every solve: hrom's interior point, which analyses the KKT
   /// matrix once for the whole walk (docs/controllers.md, "The solver").
   OcpSolver solver = OcpSolver::interior_point;

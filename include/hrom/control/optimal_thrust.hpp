@@ -123,6 +123,14 @@ struct PlanNotConverged : std::runtime_error {
   OptimizerReport report;  ///< the solves so far (OptimalThrust::report()'s keys, no plan figures)
 };
 
+/// A fan known dead from a time on (disturbance.fault.known), for the offline plan.
+struct FanOutage {
+  int fan = -1;         ///< 0 FR, 1 HR, 2 FL, 3 HL; -1: every fan works
+  double from_s = 0.0;  ///< walk time from which it gives no force [s]
+  /// Whether a fan is dead.
+  bool on() const { return fan >= 0; }
+};
+
 /// The offline optimal controller: one plan of the whole walk, solved in the
 /// constructor, tracked with PD on the deviation (PlanTracker).
 class OptimalThrust final : public ThrustController {
@@ -137,16 +145,29 @@ class OptimalThrust final : public ThrustController {
   /// With options.legs = free the plan is the whole-body plan (solve_whole_body_plan(),
   /// docs/whole_body.md), whose joints become the joint tracker's references
   /// (joint_references()).
+  /// With `outage` on and scripted legs, every solve bounds the dead fan's force to zero
+  /// at the knots from outage.from_s on (ThrustOcp::set_dead_fan_from), placed at the
+  /// t_f the solve starts from; under a free t_f a converged plan whose t_f moves the
+  /// first such knot is solved again from itself with the fault placed at its t_f, at
+  /// most kOutagePlacements solves in all (docs/disturbances.md, "Fan faults"), and
+  /// Ipopt makes no second-order corrections unless options.ipopt sets max_soc. The
+  /// tracker allocates over the three working fans from then on. With free legs only the
+  /// tracker knows of it.
   OptimalThrust(const PlannedWalk& walk, const PdThrustOptions& feedback, const ThrustOcpOptions& options,
-                const BodyTrajectory& first_guess);
+                const BodyTrajectory& first_guess, const FanOutage& outage = {});
+  /// The most solves one plan takes to place a fan outage at its own t_f (see above).
+  static constexpr int kOutagePlacements = 4;
   std::string name() const override { return "optimal"; }
   ThrustCommand compute(const State& x, double t) override;
   /// The whole-body plan's joints at t (Hermite interpolants of q_L and q_L_dot, u_L
   /// linear between knots); false for scripted legs.
   bool joint_references(double t, JointVec<double>& q, JointVec<double>& q_dot, JointVec<double>& q_ddot) const override;
   /// The tracker allocates over the three working fans from from_s on; the plan, solved
-  /// at construction for four fans, is not solved again.
+  /// at construction (for the constructor's `outage`), is not solved again.
   void set_fan_outage(int fan, double from_s) override { tracker_.set_fan_outage(fan, from_s); }
+  /// The plan's first knot at which the dead fan is bounded to zero (the constructor's
+  /// `outage`), or -1 with no outage or free legs.
+  int outage_knot() const { return outage_knot_; }
 
   /// The plan: knot times, body states (13), wrenches (4), t_f. With free legs, the body
   /// part of the whole-body plan (sigma = T_nominal / t_f; wrenches of its EDF forces).
@@ -182,6 +203,7 @@ class OptimalThrust final : public ThrustController {
   std::vector<SolveRecord> solves_;
   double max_dev_ = 0.0, sum_dev2_ = 0.0;
   long n_dev_ = 0;
+  int outage_knot_ = -1;
 };
 
 /// Empty when mpc.period is a whole number of knot intervals (mpc.horizon /
@@ -205,7 +227,9 @@ solvers::InteriorPointOptions mpc_interior_point_options(const MpcOptions& mpc);
 /// between; a failed solve hands its period to PD. With `mpc.latency`, a solve's plan
 /// takes over only that much later, and the solve starts from the state the optimizer's
 /// model predicts for then (delay compensation); with `mpc.deadline`, a solve that runs
-/// out of time leaves the previous plan in force. For real-time use, call
+/// out of time leaves the previous plan in force. A solve that starts tilted past
+/// mpc.full_range_tilt bounds the EDF forces to the whole budget, without
+/// ocp.force_margin (docs/disturbances.md, "After a push"). For real-time use, call
 /// solvers::retain_freed_memory() once at program start (hrom-walk does): without
 /// it MUMPS's per-solve workspace costs about a quarter of each solve in page faults.
 class MpcThrust final : public ThrustController {
@@ -288,6 +312,8 @@ class MpcThrust final : public ThrustController {
   int dead_fan_ = -1;          ///< set_fan_outage(): the fan and from when [s]
   double dead_from_ = 0.0;
   bool dead_bounded_ = false;  ///< the problem bounds it already
+  double full_range_max_N_ = 0.0;  ///< the EDF bound past mpc.full_range_tilt [N]
+  bool full_range_ = false;        ///< the problem's EDF bounds are [0, full_range_max_N_] now
 };
 
 }  // namespace hrom

@@ -165,6 +165,19 @@ class ThrustOcp {
   /// Bound EDF `fan`'s force (0 FR ... 3 HL) to zero at every knot of the next solves:
   /// a fan known dead (disturbance.fault.known). The other fans keep their bounds.
   void set_dead_fan(int fan);
+  /// Bound EDF `fan`'s force (0 FR ... 3 HL) to zero at the knots whose walk time
+  /// t0 + tau_j t_f is at or after from_s [s] for a horizon of t_f [s], as knot-by-knot
+  /// path bounds (collocation::ProblemData::knot_path_bounds); the knots before keep the
+  /// EDF bounds of every fan. Replaces the previous call's placement, so that a solve with
+  /// a free t_f can place the fault again at the t_f it reached. Returns the first bounded
+  /// knot, N + 1 when the horizon ends before from_s.
+  int set_dead_fan_from(int fan, double from_s, double t_f);
+  /// Bound every EDF force to [lo, hi] [N] at every knot of the next solves, but a fan
+  /// bounded to zero (set_dead_fan(), or set_dead_fan_from() at a knot), which stays so.
+  void set_edf_force_range(double lo, double hi);
+  /// The EDF-force bounds the problem was built with: [margin, upper] [N] (the thrust
+  /// budget less ocp.force_margin), the same for every fan.
+  const collocation::Bounds& built_edf_bounds() const { return built_edf_bounds_; }
   /// Bounds of the next solves on t_f [s] (and so on the gait's time scale sigma =
   /// T_nominal / t_f); lo == hi fixes it.
   void set_final_time_range(double tf_lo, double tf_hi);
@@ -249,6 +262,7 @@ class ThrustOcp {
   solvers::InteriorPointOptions interior_point_options_;
   std::unique_ptr<solvers::IpoptSolver> ipopt_;  // re-optimizing Ipopt; null: a new one per solve
   long ipopt_rescues_ = 0;
+  collocation::Bounds built_edf_bounds_;
   double wall_time_limit_ = 0.0;
   double interval_error_limit_ = solvers::SolveOptions{}.max_interval_error;
 };

@@ -14,8 +14,10 @@ namespace hrom {
 
 /// `optimal` for cfg: the whole walk of planned_walk(cfg) planned with cfg.ocp from the
 /// PD walk's rollout (pd_rollout(cfg, cfg.pd)), tracked with cfg.pd's gains. Simulate it
-/// on stretch_walk(cfg, final_time()). Throws std::runtime_error when the plan does not
-/// converge.
+/// on stretch_walk(cfg, final_time()). A fan known dead (disturbance.fault.known) is
+/// bounded to zero in the plan from disturbance.fault.start on (FanOutage), from the PD
+/// rollout with that fan dead and known. Throws
+/// std::runtime_error when the plan does not converge.
 OptimalThrust make_optimal_thrust(const Config& cfg);
 
 /// `mpc` for cfg: the receding horizon of cfg.mpc on the problem of cfg.ocp for

@@ -163,7 +163,11 @@ PlannedWalk planned_walk(const WalkSetup& setup);
 
 /// The walk of `setup` under PD thrust with `pd`'s gains, sampled every millisecond as
 /// the optimizer's body states and the EDF wrench acting: the optimal plan's first guess.
-BodyTrajectory pd_rollout(const WalkSetup& setup, const PdThrustOptions& pd);
+/// Undisturbed, but with dead_fan in 0..3 (FR HR FL HL) that fan is off from
+/// dead_from_s [s] on and PD knows it: the guess of a plan for that fault, whose
+/// wrenches three fans can give.
+BodyTrajectory pd_rollout(const WalkSetup& setup, const PdThrustOptions& pd, int dead_fan = -1,
+                          double dead_from_s = 0.0);
 
 /// `setup` (a WalkSetup, or anything built on one such as a Config) with its gait
 /// stretched so that the walk lasts t_f [s] instead of sim.duration: the same steps,
