@@ -91,7 +91,10 @@ TEST_CASE("whole-body plan on a short walk: dJ*/dt_f from the multipliers equals
   const int tf = ocp.transcription().layout().tf_index();
   const double predicted = lagrangian_gradient(ocp.transcription(), plan.nlp)(tf);
   const double T = plan.final_time, delta = 0.005 * T;
-  ocp.configure(OcpHessian::exact, 300, 1e-9);
+  // Started near the optimum with a small barrier, so that each re-solve stays on the
+  // optimum's branch (the free legs' problem has others nearby).
+  ocp.configure(OcpHessian::exact, 1000, 1e-8,
+                {{"mu_init", 1e-6}, {"bound_push", 1e-8}, {"bound_frac", 1e-8}});
   double J[2];
   for (int k = 0; k < 2; ++k) {
     const double t = T + (k == 0 ? -delta : delta);
