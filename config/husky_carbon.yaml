@@ -115,6 +115,7 @@ ocp:
   legs: scripted                  # scripted (the gait's joint table) or free (the whole-body plan, docs/whole_body.md)
   edge_margin: 0.002              # m, free legs: stance feet this far inside the beam's edges [est]
   swing_clearance: 0.01           # m, free legs: swing feet this high over the middle half of the swing [est]
+  max_height_change: 0.05         # m, free legs: the body's height within this of its start [est: fall.max_rise / 2]
   max_slip_speed: 0.01            # m/s, free legs: largest stance-foot slip [paper: = ground.stribeck_velocity]
   stance_lift: 0.001              # m, free legs: stance feet at most this far above the top face [est]
   max_sink: 0.01                  # m, free legs: feet at most this far below the top face [est: 2 m g / k]
@@ -124,6 +125,7 @@ ocp:
   max_roll: 0.08726646259971647   # rad (5 deg), min_time: |roll| bound at every knot
   max_pitch: 0.08726646259971647  # rad (5 deg), min_time: |pitch| bound at every knot
   tf_min_ratio: 0.9               # time_weighted, min_time: shortest walk the plan may pick, x sim.duration
+  free_tf_min_ratio: 0.15         # free legs, time_weighted, min_time: shortest walk, x sim.duration [measured: docs/whole_body.md]
   tf_max_ratio: 1.1               # time_weighted, min_time: longest walk, x sim.duration [measured: docs/controllers.md]
   min_time_step: 0.1              # min_time: largest step of t_f's lower bound per solve, x sim.duration [measured]
   smoothing:                      # the optimizer's smooth ground (the simulator keeps its own) [est]
@@ -135,6 +137,7 @@ ocp:
   hessian: auto                   # exact | gauss_newton | limited_memory | auto (exact for a free t_f,
                                   #   gauss_newton for a fixed one) [measured: see docs/controllers.md]
   max_iterations: 300
+  free_max_iterations: 1000       # free legs: per whole-body solve; their min_time takes 531 on the default walk [measured]
   tolerance: 1.0e-6               # Ipopt's tol, on either solver
   threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see docs/controllers.md]
   ipopt: {}                       # more Ipopt options for Ipopt's solves (and solves handed to it), e.g.

@@ -120,7 +120,7 @@ WholeBodyOcp::WholeBodyOcp(const PlannedWalk& walk, const ThrustOcpOptions& opti
   full.set_initial_state(walk.x0);
   transcription_ = std::make_unique<WholeBodyTranscription>(full);
   set_objective(options.objective);
-  configure(options.hessian, options.max_iterations, options.tolerance, options.ipopt);
+  configure(options.hessian, options.free_max_iterations, options.tolerance, options.ipopt);
   transcription_->set_threads(options.threads);
   solve_options_.threads = options.threads;
 }
@@ -174,6 +174,10 @@ void WholeBodyOcp::set_bounds() {
       lo(qd + 2) = -L.length_rate_max;
       hi(qd + 2) = L.length_rate_max;
     }
+    // The body's height: free legs would otherwise stand the body up on straight legs
+    // wherever that lowers the cost.
+    lo(StateLayout::p_W + 2) = walk_.x0(StateLayout::p_W + 2) - options_.max_height_change;
+    hi(StateLayout::p_W + 2) = walk_.x0(StateLayout::p_W + 2) + options_.max_height_change;
     if (min_time) {
       lo(4) = -options_.max_pitch;
       hi(4) = options_.max_pitch;
@@ -305,7 +309,8 @@ std::string whole_body_active_constraints(const WholeBodyOcp& ocp, const colloca
   constexpr double kTol = 1e-4;  // within this (relative to the bound's scale) counts as on it
   const auto on = [](double v, double bound) { return std::isfinite(bound) && std::abs(v - bound) <= kTol * std::max(1.0, std::abs(bound)); };
   std::map<std::string, long> count;
-  const std::vector<std::string> order = {"edf_force_min", "edf_force_max", "roll",      "pitch",      "phi_rate",
+  const std::vector<std::string> order = {"edf_force_min", "edf_force_max", "roll",      "pitch",      "height",
+                                          "phi_rate",
                                           "gamma_rate",    "length_rate",   "phi",       "gamma",      "length",
                                           "slip",          "edge",          "clearance", "sink"};
   const int N = p.num_intervals;
@@ -329,6 +334,8 @@ std::string whole_body_active_constraints(const WholeBodyOcp& ocp, const colloca
     if (j > 0) {
       hit["pitch"] = on(x(4), xb.lower(4)) || on(x(4), xb.upper(4));
       hit["roll"] = on(x(5), xb.lower(5)) || on(x(5), xb.upper(5));
+      const int z = StateLayout::p_W + 2;
+      hit["height"] = on(x(z), xb.lower(z)) || on(x(z), xb.upper(z));
     } else {
       for (const char* k : {"phi", "gamma", "length", "phi_rate", "gamma_rate", "length_rate"}) hit[k] = false;
     }
@@ -400,7 +407,7 @@ std::unique_ptr<WholeBodyOcp> solve_whole_body_plan(const PlannedWalk& walk, con
   const auto hessian_for = [&options](bool /*free_tf*/) {
     return options.hessian == OcpHessian::automatic ? OcpHessian::exact : options.hessian;
   };
-  ocp->configure(hessian_for(false), options.max_iterations, options.tolerance, options.ipopt);
+  ocp->configure(hessian_for(false), options.free_max_iterations, options.tolerance, options.ipopt);
   const double hold = kHoldWeight;
   ocp->set_hold(hold, hold * kHoldRateScale);
   record("legs held (tracking, t_f = " + std::to_string(T) + " s)", ocp->solve(ocp->scripted_guess(steps.back().solution)));
@@ -409,25 +416,17 @@ std::unique_ptr<WholeBodyOcp> solve_whole_body_plan(const PlannedWalk& walk, con
   if (options.objective == OcpObjective::tracking) return ocp;
   const collocation::Solution released = steps.back().solution;
   ocp->set_objective(options.objective);
-  ocp->configure(hessian_for(true), options.max_iterations, options.tolerance, options.ipopt);
-  if (options.objective == OcpObjective::time_weighted) {
-    ocp->set_final_time_range(options.tf_min_ratio * T, options.tf_max_ratio * T);
-    record("time_weighted, t_f free", ocp->solve_from(released.nlp.x));
-    return ocp;
-  }
-  // min_time: the distance the released plan covers, in less time, the lower bound on
-  // t_f brought down in steps.
+  ocp->configure(hessian_for(true), options.free_max_iterations, options.tolerance, options.ipopt);
+  // Both cover the distance the released plan covers (else the free legs would take
+  // shorter steps), t_f freed in one solve down to free_tf_min_ratio: the free legs'
+  // min_time is held by the robot's limits above that bound, and one solve from the
+  // released plan converges where a bound brought down in steps leaves each step's
+  // solve creeping along that bound (docs/whole_body.md).
   ocp->set_min_distance(released.states(0, released.states.cols() - 1) - released.states(0, 0));
-  const int n = min_time_steps(options);
-  Eigen::VectorXd y = released.nlp.x;
-  for (int k = 1; k <= n; ++k) {
-    const double lo = 1.0 - (1.0 - options.tf_min_ratio) * k / n;
-    ocp->set_final_time_range(lo * T, options.tf_max_ratio * T);
-    std::ostringstream name;
-    name << "min_time step " << k << " of " << n << " (t_f >= " << lo * T << " s)";
-    record(name.str(), ocp->solve_from(y));
-    y = steps.back().solution.nlp.x;
-  }
+  ocp->set_final_time_range(options.free_tf_min_ratio * T, options.tf_max_ratio * T);
+  std::ostringstream name;
+  name << to_string(options.objective) << ", t_f free (t_f >= " << options.free_tf_min_ratio * T << " s)";
+  record(name.str(), ocp->solve_from(released.nlp.x));
   return ocp;
 }
 

@@ -142,6 +142,9 @@ std::optional<RuleViolation> ocp_rule(const Config& c) {
   if (!(o.tf_min_ratio <= o.tf_max_ratio))
     return RuleViolation{{{"ocp.tf_min_ratio", "<= ocp.tf_max_ratio = " + num(o.tf_max_ratio)},
                           {"ocp.tf_max_ratio", ">= ocp.tf_min_ratio = " + num(o.tf_min_ratio)}}};
+  if (!(o.free_tf_min_ratio <= o.tf_max_ratio))
+    return RuleViolation{{{"ocp.free_tf_min_ratio", "<= ocp.tf_max_ratio = " + num(o.tf_max_ratio)},
+                          {"ocp.tf_max_ratio", ">= ocp.free_tf_min_ratio = " + num(o.free_tf_min_ratio)}}};
   const double max_force = c.model.thrusters.max_force;
   if (!(2.0 * o.force_margin < max_force))
     return RuleViolation{{{"ocp.force_margin", "< thrusters.max_force / 2 = " + num(0.5 * max_force) + " N"},
@@ -258,7 +261,7 @@ const std::vector<std::string>& rules_between_keys() {
       "thrusters.positions, thrusters.torque_coefficient, thrusters.spin: an invertible allocation matrix (the "
       "EDFs make any lift and torque)",
       "thrusters.time_constant 0 or >= sim.dt, and thrusters.max_rate 0 unless thrusters.time_constant > 0",
-      "ocp.tf_min_ratio <= ocp.tf_max_ratio",
+      "ocp.tf_min_ratio <= ocp.tf_max_ratio and ocp.free_tf_min_ratio <= ocp.tf_max_ratio",
       "2 ocp.force_margin < thrusters.max_force and 2 ocp.force_margin < ocp.force_budget",
       "mpc.period a whole multiple of 1/sim.control_rate (at least one): a solve starts at a control period",
       "ocp.hessian and mpc.hessian limited_memory only with their solver ipopt (Ipopt's L-BFGS), and "

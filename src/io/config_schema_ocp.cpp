@@ -159,6 +159,9 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                            "free legs: a swing foot's least height above the top face over the middle half of its "
                            "swing",
                            non_negative(), [](auto& c) -> auto& { return c.ocp.swing_clearance; }));
+  out.push_back(scalar_key("ocp.max_height_change", "m",
+                           "free legs: the body's height stays within this of its start at every knot", positive(),
+                           [](auto& c) -> auto& { return c.ocp.max_height_change; }));
   out.push_back(scalar_key("ocp.max_slip_speed", "m/s", "free legs: largest world x and y speed of a stance foot",
                            positive(), [](auto& c) -> auto& { return c.ocp.max_slip_speed; }));
   out.push_back(scalar_key("ocp.stance_lift", "m", "free legs: a stance foot is at most this far above the top face",
@@ -180,6 +183,10 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
   out.push_back(scalar_key("ocp.tf_min_ratio", "-",
                            "time_weighted, min_time: shortest walk the plan may pick, as a multiple of sim.duration",
                            positive(), [](auto& c) -> auto& { return c.ocp.tf_min_ratio; }));
+  out.push_back(scalar_key("ocp.free_tf_min_ratio", "-",
+                           "free legs, time_weighted and min_time: shortest walk the plan may pick, as a multiple of "
+                           "sim.duration (ocp.tf_min_ratio is the scripted legs')",
+                           positive(), [](auto& c) -> auto& { return c.ocp.free_tf_min_ratio; }));
   out.push_back(scalar_key("ocp.tf_max_ratio", "-",
                            "time_weighted, min_time: longest walk the plan may pick, as a multiple of sim.duration",
                            positive(), [](auto& c) -> auto& { return c.ocp.tf_max_ratio; }));
@@ -202,6 +209,10 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                           "iteration limit of each of the plan's solves, on either solver (a solve handed to Ipopt "
                           "counts anew)",
                           1e6, [](auto& c) -> auto& { return c.ocp.max_iterations; }));
+  out.push_back(count_key("ocp.free_max_iterations",
+                          "free legs: iteration limit of each whole-body solve (the scripted-legs start keeps "
+                          "ocp.max_iterations)",
+                          1e6, [](auto& c) -> auto& { return c.ocp.free_max_iterations; }));
   out.push_back(scalar_key("ocp.tolerance", "-",
                            "Ipopt's tol for the plan's solves, on either solver (acceptable_tol is 10x)", positive(),
                            [](auto& c) -> auto& { return c.ocp.tolerance; }));

@@ -111,3 +111,33 @@ TEST_CASE("whole-body plan on a short walk: dJ*/dt_f from the multipliers equals
   INFO("dJ*/dt_f: multipliers " << predicted << ", re-solves " << measured << " (J* = " << plan.cost << ")");
   CHECK(std::abs(predicted - measured) <= 0.05 * std::abs(measured) + 1e-3);
 }
+
+TEST_CASE("whole-body plan on a short walk: min_time held by the leg-speed limit moves with it",
+          "[control][whole_body][slow]") {
+  // The free legs' min_time ends where a leg extends at legs.length_rate_max: raising
+  // that limit must shorten the walk, lowering it lengthen it, each t_f strictly inside
+  // its bounds and the limit named among the active constraints.
+  const double limits[3] = {0.8, 1.0, 1.25};  // [m/s]; 1.0 is the default
+  double t_f[3];
+  for (int k = 0; k < 3; ++k) {
+    Config cfg = short_walk();
+    cfg.ocp.objective = OcpObjective::min_time;
+    cfg.model.leg_limits.length_rate_max = limits[k];
+    std::vector<WholeBodyStep> steps;
+    const auto ocp = solve_whole_body_plan(planned_walk(cfg), cfg.ocp, pd_rollout(cfg, cfg.pd), steps);
+    const collocation::Solution& plan = steps.back().solution;
+    const std::string active = whole_body_active_constraints(*ocp, plan);
+    INFO("length_rate_max " << limits[k] << " m/s: t_f " << plan.final_time << " s, " << plan.status() << " after "
+                            << plan.iterations() << " iterations, active " << active);
+    REQUIRE(plan.success());
+    const double T = cfg.sim.duration;
+    CHECK(plan.final_time > cfg.ocp.free_tf_min_ratio * T + 1e-3);
+    CHECK(plan.final_time < cfg.ocp.tf_max_ratio * T - 1e-3);
+    CHECK(active.find("length_rate:") != std::string::npos);
+    CHECK(active.find("t_f_m") == std::string::npos);
+    t_f[k] = plan.final_time;
+  }
+  INFO("t_f at 0.8, 1.0, 1.25 m/s: " << t_f[0] << ", " << t_f[1] << ", " << t_f[2] << " s");
+  CHECK(t_f[0] > t_f[1] * 1.02);
+  CHECK(t_f[1] > t_f[2] * 1.02);
+}

@@ -289,6 +289,8 @@ TEST_CASE("bad --set values: exit 2, the argument, key and value named, nothing 
       args_row("ocp.hessian unknown", "--set ocp.hessian=newton",
                {"key 'ocp.hessian'", "'newton'", "one of exact, gauss_newton, limited_memory, auto"}),
       args_row("ocp.tf bounds crossed", "--set ocp.tf_min_ratio=1.2", {"ocp.tf_min_ratio", "<= ocp.tf_max_ratio = 1.1"}),
+      args_row("ocp.free_tf_min_ratio past tf_max_ratio", "--set ocp.free_tf_min_ratio=1.2",
+               {"ocp.free_tf_min_ratio", "<= ocp.tf_max_ratio = 1.1"}),
       args_row("ocp.force_margin past half the EDF range", "--set ocp.force_margin=10",
                {"ocp.force_margin", "< thrusters.max_force / 2 = 9.8 N"}),
       args_row("mpc.period shorter than a control period", "--set mpc.period=0.0001",

@@ -120,6 +120,10 @@ struct ThrustOcpOptions {
   ///@{
   double tf_min_ratio = 0.9, tf_max_ratio = 1.1;
   ///@}
+  /// The lower bound of t_f / sim.duration for the free legs (ocp.legs = free), in place
+  /// of tf_min_ratio: their min_time is held by the robot's limits (docs/whole_body.md),
+  /// so the bound lies below where those limits hold it.
+  double free_tf_min_ratio = 0.15;
   /// min_time: the largest step of the lower bound on t_f per solve, as a multiple of
   /// sim.duration; the bound goes down from sim.duration to tf_min_ratio in
   /// min_time_steps() solves, each started from the last (optimal_thrust.hpp).
@@ -133,6 +137,8 @@ struct ThrustOcpOptions {
   double edge_margin = 0.002;
   /// A swing foot is at least this high above the top face over the middle half of its swing [m].
   double swing_clearance = 0.01;
+  /// The body's height stays within this of its start [m].
+  double max_height_change = 0.05;
   /// A stance foot's world x and y speeds are at most this [m/s].
   double max_slip_speed = 0.01;
   /// A stance foot is at most this far above the top face [m] ...
@@ -151,6 +157,9 @@ struct ThrustOcpOptions {
   OcpSolver solver = OcpSolver::ipopt;
   /// Ipopt's iteration limit for the plan.
   int max_iterations = 300;
+  /// Ipopt's iteration limit for each of the whole-body plan's solves (ocp.legs = free):
+  /// ten times the scripted plan's size, and its min_time takes 531 on the default walk.
+  int free_max_iterations = 1000;
   double tolerance = 1e-6;  ///< Ipopt tol
   /// Threads for the transcription's per-point derivatives (Transcription::set_threads).
   int threads = 2;

@@ -222,16 +222,16 @@ std::string whole_body_active_constraints(const WholeBodyOcp& ocp, const colloca
 
 /// One solve of the continuation: what it was and how it ended.
 struct WholeBodyStep {
-  std::string name;                  ///< e.g. "scripted legs", "legs released", "t_f >= 3.15 s"
+  std::string name;                  ///< e.g. "scripted legs", "legs released", "min_time, t_f free"
   collocation::Solution solution;    ///< its result
 };
 
 /// The whole-body plan of `walk` for options.objective, by continuation from
 /// `first_guess` (the PD walk's rollout): (1) the scripted plan (ThrustOcp, legs held
-/// to the script, t_f = walk.duration); (2) the legs released, t_f fixed; then for
-/// time_weighted t_f freed in [tf_min_ratio, tf_max_ratio] walk.duration, and for
-/// min_time the lower bound on t_f brought down in min_time_steps(options) steps, the
-/// distance of (2) required. Each step starts from the last. Throws PlanNotConverged
+/// to the script, t_f = walk.duration); (2) the legs held to the script's spline, then
+/// released, t_f fixed; then for time_weighted and min_time one solve with t_f free in
+/// [free_tf_min_ratio, tf_max_ratio] walk.duration, covering at least the distance of
+/// (2). Each step starts from the last. Throws PlanNotConverged
 /// naming the step that did not converge. `steps` receives every solve, in order.
 std::unique_ptr<WholeBodyOcp> solve_whole_body_plan(const PlannedWalk& walk, const ThrustOcpOptions& options,
                                                     const BodyTrajectory& first_guess,
