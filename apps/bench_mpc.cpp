@@ -30,6 +30,7 @@
 #include "hrom/control/optimal_thrust.hpp"
 #include "hrom/control/pd_thrust.hpp"
 #include "hrom/control/thrust_ocp.hpp"
+#include "hrom/control/whole_body_ocp.hpp"
 #include "hrom/io/config.hpp"
 #include "hrom/io/controllers.hpp"
 #include "hrom/sim/walk.hpp"
@@ -346,6 +347,47 @@ void loaded_table(const hrom::Config& cfg, const MpcWalk& walk) {
   }
 }
 
+/// The whole-body plan (ocp.legs = free, the config's objective) of the walk, solved by
+/// its continuation: the problem's size, then per step its iterations and wall time split
+/// into derivatives (gradient, Jacobian, Hessian), function evaluations and the solver
+/// (Ipopt with MUMPS). Returns false when a step did not converge (its rows are printed).
+bool whole_body_table(const hrom::Config& cfg) {
+  hrom::Config c = cfg;
+  c.ocp.legs = hrom::OcpLegs::free;
+  std::vector<hrom::WholeBodyStep> steps;
+  std::string failure;
+  try {
+    hrom::solve_whole_body_plan(hrom::planned_walk(c), c.ocp, hrom::pd_rollout(c, c.pd), steps);
+  } catch (const hrom::PlanNotConverged& e) {
+    failure = e.what();
+  }
+  hrom::WholeBodyOcp sized(hrom::planned_walk(c), c.ocp);  // the problem, for its size
+  const auto& t = sized.transcription();
+  std::printf("\nThe whole-body plan (ocp.legs = free, %s, %d intervals: n = %d, m = %d, %d Jacobian + %d Hessian "
+              "nonzeros),\nits continuation's solves (the first is the scripted-legs plan, a smaller problem):\n",
+              hrom::to_string(c.ocp.objective), c.ocp.intervals, t.num_variables(), t.num_constraints(),
+              t.jacobian_nonzeros(), t.hessian_nonzeros());
+  std::printf("%-44s %-26s %6s %9s %12s %10s %10s %9s\n", "step", "status", "iter", "wall [s]", "derivs [s]",
+              "funcs [s]", "solver [s]", "ms/iter");
+  double wall = 0.0, derivs = 0.0, solver = 0.0;
+  long iterations = 0;
+  for (const hrom::WholeBodyStep& k : steps) {
+    const hrom::solvers::NlpResult& r = k.solution.nlp;
+    std::printf("%-44.44s %-26s %6d %9.2f %12.2f %10.2f %10.2f %9.1f\n", k.name.c_str(), r.status_name.c_str(),
+                r.iterations, r.total_seconds, r.derivative_seconds, r.function_seconds, r.solver_seconds(),
+                1e3 * r.total_seconds / std::max(1, r.iterations));
+    wall += r.total_seconds;
+    derivs += r.derivative_seconds;
+    solver += r.solver_seconds();
+    iterations += r.iterations;
+  }
+  std::printf("%-44s %-26s %6ld %9.2f %12.2f %10s %10.2f   (derivatives %.0f %%, solver %.0f %%)\n", "all",
+              failure.empty() ? "converged" : "did not converge", iterations, wall, derivs, "", solver,
+              100.0 * derivs / std::max(1e-12, wall), 100.0 * solver / std::max(1e-12, wall));
+  if (!failure.empty()) std::printf("%s\n", failure.c_str());
+  return failure.empty();
+}
+
 /// The walk on each NLP solver (mpc.solver) in turn, `rounds` times, medians over them.
 void solver_table(const hrom::Config& cfg, int rounds) {
   // Each solver walks in turn, `rounds` times, so that a change of load hits both alike.
@@ -502,7 +544,7 @@ void fd_table(const hrom::Config& cfg, int fd_states) {
 int main(int argc, char** argv) {
   CLI::App app{"Receding-horizon thrust controller: solve-time distribution, exact vs FD derivatives"};
   int fd_states = 5;  // ~5 s per FD solve here: 5 keeps the run near 40 s
-  bool skip_fd = false, loaded = false, solvers = false;
+  bool skip_fd = false, loaded = false, solvers = false, whole_body = false;
   int rounds = 3;
   std::vector<std::string> overrides;
   app.add_option("--fd-states", fd_states,
@@ -512,6 +554,9 @@ int main(int argc, char** argv) {
   app.add_flag("--loaded", loaded, "walk once more with one core kept busy beside it, and compare");
   app.add_option("--set", overrides, "KEY=VALUE config override, as hrom-walk's (e.g. mpc.latency=measured)");
   app.add_flag("--solvers", solvers, "walk on Ipopt (a new application per solve, then one kept: ReOptimizeTNLP) and the interior point in turn, and compare");
+  app.add_flag("--whole-body", whole_body,
+               "solve the whole-body plan (ocp.legs = free) of the walk too and print each step's iterations and "
+               "time split into derivatives and solver (about two minutes)");
   app.add_option("--rounds", rounds, "walks per solver with --solvers (in turn; medians over them)")
       ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
@@ -529,6 +574,7 @@ int main(int argc, char** argv) {
 
   if (loaded) loaded_table(cfg, walk);
   if (solvers) solver_table(cfg, rounds);
+  if (whole_body && !whole_body_table(cfg)) return 1;
   if (skip_fd) return 0;
 
   fd_table(cfg, fd_states);
