@@ -137,7 +137,7 @@ ocp:
   hessian: auto                   # exact | gauss_newton | limited_memory | auto (exact for a free t_f,
                                   #   gauss_newton for a fixed one) [measured: see docs/controllers.md]
   max_iterations: 300
-  free_max_iterations: 1000       # free legs: per whole-body solve; their min_time takes 531 on the default walk [measured]
+  free_max_iterations: 1000       # free legs: per whole-body solve (409 and 396 on the default walk's last two) [measured]
   tolerance: 1.0e-6               # Ipopt's tol, on either solver
   threads: 2                      # for the plan's derivatives (1: the calling thread only) [measured: see docs/controllers.md]
   ipopt: {}                       # more Ipopt options for Ipopt's solves (and solves handed to it), e.g.

@@ -309,10 +309,9 @@ std::string whole_body_active_constraints(const WholeBodyOcp& ocp, const colloca
   constexpr double kTol = 1e-4;  // within this (relative to the bound's scale) counts as on it
   const auto on = [](double v, double bound) { return std::isfinite(bound) && std::abs(v - bound) <= kTol * std::max(1.0, std::abs(bound)); };
   std::map<std::string, long> count;
-  const std::vector<std::string> order = {"edf_force_min", "edf_force_max", "roll",      "pitch",      "height",
-                                          "phi_rate",
-                                          "gamma_rate",    "length_rate",   "phi",       "gamma",      "length",
-                                          "slip",          "edge",          "clearance", "sink"};
+  const std::vector<std::string> order = {"edf_force_min", "edf_force_max", "roll",   "pitch",  "height",
+                                          "phi_rate",      "gamma_rate",    "length_rate", "phi", "gamma",
+                                          "length",        "slip",          "edge",   "clearance", "sink"};
   const int N = p.num_intervals;
   Eigen::VectorXd g(whole_body::kPathRows);
   for (int j = 0; j <= N; ++j) {
