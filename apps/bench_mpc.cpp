@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
@@ -356,13 +357,14 @@ bool whole_body_table(const hrom::Config& cfg) {
   c.ocp.legs = hrom::OcpLegs::free;
   std::vector<hrom::WholeBodyStep> steps;
   std::string failure;
+  std::unique_ptr<hrom::WholeBodyOcp> ocp;
   try {
-    hrom::solve_whole_body_plan(hrom::planned_walk(c), c.ocp, hrom::pd_rollout(c, c.pd), steps);
+    ocp = hrom::solve_whole_body_plan(hrom::planned_walk(c), c.ocp, hrom::pd_rollout(c, c.pd), steps);
   } catch (const hrom::PlanNotConverged& e) {
     failure = e.what();
+    ocp = std::make_unique<hrom::WholeBodyOcp>(hrom::planned_walk(c), c.ocp);  // the problem, for its size
   }
-  hrom::WholeBodyOcp sized(hrom::planned_walk(c), c.ocp);  // the problem, for its size
-  const auto& t = sized.transcription();
+  const auto& t = ocp->transcription();
   std::printf("\nThe whole-body plan (ocp.legs = free, %s, %d intervals: n = %d, m = %d, %d Jacobian + %d Hessian "
               "nonzeros),\nits continuation's solves (the first is the scripted-legs plan, a smaller problem):\n",
               hrom::to_string(c.ocp.objective), c.ocp.intervals, t.num_variables(), t.num_constraints(),
