@@ -33,7 +33,7 @@ KEY_UNITS = {
     "gait.swing_time": "s", "gait.pause_time": "s", "gait.step_height": "m", "gait.lateral_clearance": "m",
     "gait.stance_width": "m", "body.mass": "kg", "ground.stiffness": "N/m", "ground.damping": "N s/m",
     "ground.mu_coulomb": "-", "ground.mu_static": "-", "pd.lift_share": "-", "sim.duration": "s", "sim.dt": "s",
-    "thrusters.torque_coefficient": "N m/N", "legs.nominal_length": "m",
+    "thrusters.torque_coefficient": "N m/N", "legs.nominal_length": "m", "legs.length_rate_max": "m/s",
 }
 SUMMARY_UNITS = {"fell": "1 = fell, 0 = walked", "exit_code": "-", "steps": "-", "feet_off_path": "-",
                  "thrust_saturated_fraction": "-", "realtime_factor": "-"}

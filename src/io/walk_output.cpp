@@ -84,6 +84,7 @@ JsonLine summary_line(const WalkResult* r, const std::string& controller, const 
   put("rms_attitude_error_deg", [](const W& w) { return w.rms_attitude_error_deg; });
   put("thrust_max_N", [](const W& w) { return w.thrust_max_N; });
   put("thrust_min_N", [](const W& w) { return w.thrust_min_N; });
+  put("thrust_mean_N", [](const W& w) { return w.thrust_mean_N; });
   put("thrust_saturated_fraction", [](const W& w) { return w.thrust_saturated_fraction; });
   put("thrust_total_variation_N", [](const W& w) { return w.thrust_total_variation_N; });
   put("thrust_total_variation_FR_N", [](const W& w) { return w.thrust_variation_per_fan_N(0); });

@@ -282,6 +282,7 @@ struct Walk::Impl {
     if (cmd.saturated) ++n_saturated;
     res.thrust_max_N = std::max(res.thrust_max_N, cmd.forces_N.maxCoeff());
     res.thrust_min_N = std::min(res.thrust_min_N, cmd.forces_N.minCoeff());
+    thrust_sum_N += cmd.forces_N.sum();
     const double c = std::clamp(0.5 * (R.trace() - 1.0), -1.0, 1.0);
     const double angle = std::acos(c);
     sum_err2 += angle * angle;
@@ -376,6 +377,7 @@ struct Walk::Impl {
     res.max_abs_pitch_deg = std::max(res.max_abs_pitch_deg, std::abs(x(4)) * kRadToDeg);
     res.rms_attitude_error_deg = n_control ? std::sqrt(sum_err2 / n_control) * kRadToDeg : 0.0;
     res.thrust_saturated_fraction = n_control ? double(n_saturated) / n_control : 0.0;
+    res.thrust_mean_N = n_control ? thrust_sum_N / (4.0 * n_control) : 0.0;
     res.thrust_total_variation_N = fan_variation.maxCoeff();
     res.thrust_variation_per_fan_N = fan_variation;
     if (!fan_rates.empty()) {
@@ -422,7 +424,7 @@ struct Walk::Impl {
   // The fans' forces at the control instants: their total variation and rates.
   ThrustVec<double> T_last_control = ThrustVec<double>::Zero(), fan_variation = ThrustVec<double>::Zero();
   std::vector<double> fan_rates;
-  double sum_err2 = 0.0;
+  double sum_err2 = 0.0, thrust_sum_N = 0.0;
   long n_control = 0, n_saturated = 0;
   // Per leg: the reference segment last seen, and whether it was flagged off the path.
   std::array<const GaitSegment*, 4> seg_seen{};

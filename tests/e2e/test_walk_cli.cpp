@@ -80,6 +80,15 @@ TEST_CASE("default walk: every EDF force within 0..max_force and never saturated
   }
   CHECK(std::stod(w.summary.at("thrust_saturated_fraction")) == 0.0);
   CHECK(std::stod(w.summary.at("thrust_max_N")) <= max_force);
+  // The mean over the CSV's rows (every 5 ms) samples the summary's (every 1 ms).
+  double sum_rows = 0.0;
+  for (const char* leg : {"FR", "HR", "FL", "HL"})
+    for (const auto& r : c.rows) sum_rows += r[c.col(std::string("thrust_") + leg)];
+  const double mean_rows = sum_rows / (4.0 * static_cast<double>(c.rows.size()));
+  const double mean = std::stod(w.summary.at("thrust_mean_N"));
+  CHECK(mean >= std::stod(w.summary.at("thrust_min_N")));
+  CHECK(mean <= std::stod(w.summary.at("thrust_max_N")));
+  CHECK(mean == Approx(mean_rows).epsilon(0.02));
   // The forces' travel from the CSV's rows (every 5 ms) is at most the summary's, which
   // sums over every control period (1 ms): a coarser sampling skips back-and-forths.
   double tv_rows = 0.0, tv_fans_max = 0.0;

@@ -54,3 +54,11 @@ add_test(NAME viz_results_robustness
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_results_robustness.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:hrom-walk>
           ${HROM_VIZ_TMP}/results_robustness)
 set_tests_properties(viz_results_robustness PROPERTIES TIMEOUT 120 SKIP_RETURN_CODE 77 LABELS "viz")
+
+# viz_speed_frontier: scripts/speed-frontier on 1.2 s walks, scripted legs on two beams and
+# --rates with the free legs, its bad options refused; scripts/results's table of the
+# scripted and free legs' frontiers, cell by cell.
+add_test(NAME viz_speed_frontier
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_speed_frontier.sh ${PROJECT_SOURCE_DIR} $<TARGET_FILE:hrom-walk>
+          ${HROM_VIZ_TMP}/speed_frontier)
+set_tests_properties(viz_speed_frontier PROPERTIES TIMEOUT 180 SKIP_RETURN_CODE 77 LABELS "viz")

@@ -69,6 +69,8 @@ struct WalkResult {
   double thrust_max_N = 0.0;
   /// Smallest EDF force commanded [N].
   double thrust_min_N = 0.0;
+  /// EDF force commanded, averaged over the four fans and the control periods [N].
+  double thrust_mean_N = 0.0;
   double thrust_saturated_fraction = 0.0;  ///< share of control periods whose wish was clipped
   /// How much the EDF forces acting move, sampled at each control period: the largest
   /// of the four fans' total variation sum |T(t_k+1) - T(t_k)| [N], and the 95th
