@@ -70,8 +70,9 @@ WholeBodyOcp::WholeBodyOcp(const PlannedWalk& walk, const ThrustOcpOptions& opti
   base.set_final_time(walk.duration);
 
   // The schedule, and the feet's bounds knot by knot. A stance foot: on the top face
-  // (between max_sink below and stance_lift above), inside the edges by edge_margin, its
-  // slip within max_slip_speed. A swing foot: above the sink limit, and clear of the
+  // (between max_sink below and stance_lift above), inside the edges by edge_margin and
+  // sunk less than its distance to the nearer side by as much, its slip within
+  // max_slip_speed. A swing foot: above the sink limit, and clear of the
   // face by swing_clearance over the middle half of its swing.
   const double inf = collocation::kInfinity;
   const double half = terrain.type == TerrainType::beam ? 0.5 * terrain.width - options.edge_margin : inf;
@@ -90,6 +91,11 @@ WholeBodyOcp::WholeBodyOcp(const PlannedWalk& walk, const ThrustOcpOptions& opti
       if (stands) {
         b.lower(r) = -half;
         b.upper(r) = half;
+        // The top face nearer than either side (|y| + depth < width/2), else the
+        // ground's nearest-face law pushes the foot off sideways: fast steps sink
+        // the feet deeper than the foot's distance to the edge of a narrow beam.
+        b.upper(r + 4) = half;
+        b.upper(r + 5) = half;
         b.upper(r + 1) = options.stance_lift;
         for (int k = 2; k < 4; ++k) {
           b.lower(r + k) = -options.max_slip_speed;
@@ -343,7 +349,8 @@ std::string whole_body_active_constraints(const WholeBodyOcp& ocp, const colloca
     for (int i = 0; i < 4; ++i) {
       const int r = whole_body::kFootRows * i;
       if (ocp.stance(i, j)) {
-        hit["edge"] = hit["edge"] || on(g(r), gb.lower(r)) || on(g(r), gb.upper(r));
+        hit["edge"] = hit["edge"] || on(g(r), gb.lower(r)) || on(g(r), gb.upper(r)) || on(g(r + 4), gb.upper(r + 4)) ||
+                      on(g(r + 5), gb.upper(r + 5));
         hit["slip"] = hit["slip"] || on(g(r + 2), gb.lower(r + 2)) || on(g(r + 2), gb.upper(r + 2)) ||
                       on(g(r + 3), gb.lower(r + 3)) || on(g(r + 3), gb.upper(r + 3));
         hit["sink"] = hit["sink"] || on(g(r + 1), gb.lower(r + 1));

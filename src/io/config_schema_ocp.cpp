@@ -153,7 +153,8 @@ void append_ocp_keys(std::vector<KeySpec>& out) {
                           [](auto& c) -> auto& { return c.ocp.intervals; }));
   out.push_back(objective_key());
   out.push_back(legs_key());
-  out.push_back(scalar_key("ocp.edge_margin", "m", "free legs: a stance foot stays this far inside the beam's edges",
+  out.push_back(scalar_key("ocp.edge_margin", "m", "free legs: a stance foot stays this far inside the beam's edges, and sinks this much "
+                           "less than its distance to the nearer side",
                            non_negative(), [](auto& c) -> auto& { return c.ocp.edge_margin; }));
   out.push_back(scalar_key("ocp.swing_clearance", "m",
                            "free legs: a swing foot's least height above the top face over the middle half of its "

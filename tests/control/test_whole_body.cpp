@@ -216,3 +216,45 @@ TEST_CASE("whole-body transcription: Jacobian, gradient and Hessian against cent
   }
 }
 
+
+TEST_CASE("whole-body schedule: a stance foot within its bounds on a beam is pushed by the top face",
+          "[control][whole_body]") {
+  // The simulated ground pushes a foot by the nearest face (core/terrain.hpp): a foot
+  // sunk deeper than its distance to the edge is pushed off sideways. The plan's bounds
+  // must keep every stance foot where the top face is the nearer one.
+  for (const double width : {0.01, 0.03, 0.10}) {
+    Config cfg = load_config(default_config_path());
+    cfg.sim.duration = 1.2;
+    cfg.ocp.intervals = 60;
+    cfg.model.terrain.width = width;
+    const WholeBodyOcp ocp(planned_walk(cfg), cfg.ocp);
+    const Terrain& terrain = cfg.model.terrain;
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> a(0, 1);
+    long inside = 0, outside = 0;
+    for (int j = 0; j <= cfg.ocp.intervals; ++j) {
+      const collocation::Bounds& b = ocp.problem().path_bounds_at(j);
+      for (int i = 0; i < 4; ++i) {
+        if (!ocp.stance(i, j)) continue;
+        const int r = whole_body::kFootRows * i;
+        for (int s = 0; s < 50; ++s) {
+          // y over the beam's whole width, h from max_sink deep to just below the face.
+          const double y = (a(rng) - 0.5) * width;
+          const double h = b.lower(r + 1) * a(rng) - 1e-6;
+          const bool within = y >= b.lower(r) && y <= b.upper(r) && y - h <= b.upper(r + 4) && -y - h <= b.upper(r + 5);
+          const ContactFace face = terrain.contact_face(0.1, y, terrain.height + h);
+          if (within) {
+            ++inside;
+            CHECK(face == ContactFace::top);
+          } else if (std::abs(y) - h > 0.5 * width) {
+            ++outside;
+            CHECK(face == ContactFace::side);
+          }
+        }
+      }
+    }
+    INFO("beam " << width << " m: " << inside << " samples within the bounds, " << outside << " beyond the edge");
+    CHECK(inside > 100);
+    CHECK(outside > 100);
+  }
+}

@@ -32,9 +32,10 @@ inline constexpr int kNz = kNx + kNu + 1;
 ///@}
 /// Offset of the EDF forces in u.
 inline constexpr int kThrust = StateLayout::nu_legs;
-/// Path rows per leg: the foot's world y and height above the top face, and its world
-/// x and y velocities (the slip while it stands).
-inline constexpr int kFootRows = 4;
+/// Path rows per leg: the foot's world y and height h above the top face, its world x
+/// and y velocities (the slip while it stands), and y - h, -y - h (|y| plus the depth,
+/// against the beam's half width: which face the ground's law pushes with).
+inline constexpr int kFootRows = 6;
 /// Path rows of the four feet.
 inline constexpr int kPathRows = 4 * kFootRows;
 /// Entries of z one leg's terms read: p_y, p_z, Phi (3), the leg's q (3), v_W (3), w_B
@@ -207,9 +208,10 @@ struct WholeBodyOcpModel {
   }
 };
 
-/// The feet as path rows g (16): per leg FR HR FL HL, the foot's world y [m], its
-/// height above the terrain's top face [m], and its world x and y velocities [m/s].
-/// The contact schedule is their bounds knot by knot (whole_body_ocp.hpp).
+/// The feet as path rows g (24): per leg FR HR FL HL, the foot's world y [m], its
+/// height h above the terrain's top face [m], its world x and y velocities [m/s], and
+/// y - h, -y - h [m]. The contact schedule is their bounds knot by knot
+/// (whole_body_ocp.hpp).
 struct WholeBodyFeet {
   /// The model whose feet these are (its kinematics, terrain height).
   WholeBodyOcpModel model;
@@ -219,17 +221,18 @@ struct WholeBodyFeet {
   Eigen::Matrix<S, whole_body::kFootRows, 1> leg_rows(const X& x, const Mat3<S>& R, int leg) const {
     const WholeBodyFoot<S> f = model.foot<S>(x, R, leg);
     Eigen::Matrix<S, whole_body::kFootRows, 1> g;
-    g << f.p_W(1), f.p_W(2) - S(model.model.terrain.height), f.v_W(0), f.v_W(1);
+    const S h = f.p_W(2) - S(model.model.terrain.height);
+    g << f.p_W(1), h, f.v_W(0), f.v_W(1), f.p_W(1) - h, -f.p_W(1) - h;
     return g;
   }
-  /// g (16) at x (36), u (16, unused).
+  /// g (24) at x (36), u (16, unused).
   template <class X, class U, class G>
   void operator()(const X& x, const U& /*u*/, G& g) const {
     using S = typename G::Scalar;
     const Mat3<S> R = rotation_zyx<S>(Vec3<S>(S(x(3)), S(x(4)), S(x(5))));
     for (int i = 0; i < 4; ++i) g.template segment<whole_body::kFootRows>(whole_body::kFootRows * i) = leg_rows<S>(x, R, i);
   }
-  /// The Hessian H (53 x 53) of w^T g (w: 16) at x (36), u (16), one leg at a time.
+  /// The Hessian H (53 x 53) of w^T g (w: 24) at x (36), u (16), one leg at a time.
   void hessian(const Eigen::Matrix<double, whole_body::kNx, 1>& x, const Eigen::Matrix<double, whole_body::kNu, 1>& u,
                const Eigen::VectorXd& w, Eigen::Matrix<double, whole_body::kNz, whole_body::kNz>& H) const {
     using namespace whole_body;
