@@ -13,13 +13,7 @@ before=$(md5sum "$page" 2>/dev/null || true)
 out=$("$script" --help) || fail "--help exited $?"
 grep -q "(default docs/results.md)" <<<"$out" || fail "--help does not say what it writes"
 
-expect_bad() {  # expect_bad MESSAGE ARGS...: exit 2, MESSAGE on stderr
-  local msg=$1; shift
-  local err rc=0
-  err=$("$script" "$@" 2>&1 >/dev/null) || rc=$?
-  [ "$rc" -eq 2 ] || fail "'$*' exited $rc, not 2 ($err)"
-  grep -qF -- "$msg" <<<"$err" || fail "'$*' said '$err', not '$msg'"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect_bad.sh"
 expect_bad "unknown argument '--frobnicate'" --frobnicate
 expect_bad "--jobs: '0' is not a positive whole number" --jobs 0
 expect_bad "--jobs needs a value" --jobs

@@ -18,13 +18,7 @@ before=$(md5sum "$page" 2>/dev/null || true)
 rm -rf "$tmp" && mkdir -p "$tmp"
 export HROM_WALK=$walk
 
-expect_bad() {  # expect_bad MESSAGE ARGS...: exit 2, MESSAGE on stderr
-  local msg=$1; shift
-  local err rc=0
-  err=$("$script" "$@" 2>&1 >/dev/null) || rc=$?
-  [ "$rc" -eq 2 ] || fail "'$*' exited $rc, not 2 ($err)"
-  grep -qF -- "$msg" <<<"$err" || fail "'$*' said '$err', not '$msg'"
-}
+source "$(dirname "${BASH_SOURCE[0]}")/expect_bad.sh"
 expect_bad "--legs: 'bogus' is neither scripted nor free" --legs bogus --out "$tmp/bad"
 expect_bad "--forces: '2,5' must be one value with --rates" --rates 1,2 --forces 2,5 --out "$tmp/bad"
 expect_bad "unknown option '--frobnicate'" --frobnicate

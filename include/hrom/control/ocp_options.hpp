@@ -158,8 +158,8 @@ struct ThrustOcpOptions {
   /// Ipopt's iteration limit for the plan.
   int max_iterations = 300;
   /// Ipopt's iteration limit for each of the whole-body plan's solves (ocp.legs = free):
-  /// ten times the scripted plan's size; the default walk's released and min_time solves
-  /// take 409 and 396.
+  /// ten times the scripted plan's size; the default walk's whole-body solves each take
+  /// a few hundred.
   int free_max_iterations = 1000;
   double tolerance = 1e-6;  ///< Ipopt tol
   /// Threads for the transcription's per-point derivatives (Transcription::set_threads).
